@@ -1,0 +1,48 @@
+"""The shared controller protocol: `act(observations, infos) -> actions`, one phase index per agent."""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+
+class Controller(Protocol):
+    name: str
+
+    def reset(self, agents: list[str], n_phases: int, seed: int | None = None) -> None:
+        """Called at the start of every episode."""
+
+    def act(self, observations: dict, infos: dict) -> dict[str, int]:
+        """Phase index per agent for the next decision step."""
+
+    def params(self) -> dict:
+        """Plain parameters, recorded in dataset metadata."""
+
+
+class EpsilonGreedy:
+    """Mixes uniformly random phases into any controller with probability `epsilon` (seeded)."""
+
+    def __init__(self, inner: Controller, epsilon: float, seed: int = 0):
+        if not 0.0 <= epsilon <= 1.0:
+            raise ValueError(f"epsilon must be in [0, 1]; got {epsilon}")
+        self.inner, self.epsilon = inner, float(epsilon)
+        self.name = inner.name
+        self.rng = np.random.default_rng(seed)
+        self.n_phases = 0
+
+    def reset(self, agents, n_phases, seed=None):
+        self.inner.reset(agents, n_phases, seed)
+        self.n_phases = n_phases
+        if seed is not None:
+            self.rng = np.random.default_rng([seed, 7919])
+
+    def act(self, observations, infos):
+        actions = self.inner.act(observations, infos)
+        for a in actions:
+            if self.rng.random() < self.epsilon:
+                actions[a] = int(self.rng.integers(self.n_phases))
+        return actions
+
+    def params(self):
+        return dict(self.inner.params(), epsilon=self.epsilon)

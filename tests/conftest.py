@@ -1,0 +1,27 @@
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+os.environ.setdefault("TSC_GODA_SCENARIOS", str(ROOT / "scenarios"))
+
+
+def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) -> subprocess.CompletedProcess:
+    """Run `python -m module args` in a fresh process (libsumo allows one simulation per process)."""
+    res = subprocess.run([sys.executable, "-m", module, *map(str, args)], capture_output=True, text=True,
+                         timeout=timeout, cwd=ROOT)
+    if check and res.returncode != 0:
+        raise AssertionError(f"{module} {args} failed ({res.returncode}):\n{res.stdout}\n{res.stderr}")
+    return res
+
+
+@pytest.fixture(scope="session")
+def single_log(tmp_path_factory) -> Path:
+    """A small fixed-time log (epsilon 0.2) on single_intersection, collected once per test session."""
+    out = tmp_path_factory.mktemp("logs") / "single"
+    run_cli("tsc_goda.collect", "--scenario", "single_intersection", "--controller", "fixed_time", "--epsilon",
+            "0.2", "--samples", "96", "--seed", "3", "--out", out, "--quiet", check=True)
+    return out

@@ -1,0 +1,63 @@
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from tests.conftest import ROOT, run_cli
+from tsc_goda import data
+
+
+def test_collected_log_follows_the_schema(single_log):
+    d, meta = data.load(single_log / "dataset.npz")
+    n_steps = 360 // 15
+    assert meta["counts"]["episodes"] == 4 and len(d["actions"]) == 4 * n_steps
+    assert set(np.unique(d["timesteps"])) == set(range(n_steps))
+    assert d["truncations"].sum() == 4 and not d["terminations"].any()
+    assert (d["truncations"] == (d["timesteps"] == n_steps - 1)).all()
+    # next observation of step t is the observation of step t+1 within an episode
+    for e in range(4):
+        m = d["episode_ids"] == e
+        np.testing.assert_array_equal(d["next_observations"][m][:-1], d["observations"][m][1:])
+    rtg0 = d["returns_to_go"][d["timesteps"] == 0]
+    np.testing.assert_allclose(rtg0, [d["rewards"][d["episode_ids"] == e].sum() for e in range(4)], rtol=1e-4)
+    for key in ("schema_version", "package_version", "scenario", "sumo_version", "backend", "controller",
+                "episode_seeds", "delta_time", "yellow_time", "num_seconds", "phases", "observation_features",
+                "observation_spec", "action_phases", "reward", "counts", "behavior_travel_time"):
+        assert key in meta, key
+    assert meta["episode_seeds"] == [3, 4, 5, 6]
+    assert meta["controller"] == {"controller": "fixed_time", "epsilon": 0.2, "params": {}}
+    assert len(meta["observation_features"]) == d["observations"].shape[1]
+    assert len(meta["behavior_travel_time"]["episodes"]) == 4
+    # epsilon exploration puts more than the 4 cyclic phases into the log
+    assert len(np.unique(d["actions"])) > 4
+
+
+def test_parallel_workers_give_the_same_log(tmp_path, single_log):
+    out = tmp_path / "w2"
+    run_cli("tsc_goda.collect", "--scenario", "single_intersection", "--controller", "fixed_time", "--epsilon",
+            "0.2", "--samples", "96", "--seed", "3", "--workers", "2", "--out", out, "--quiet", check=True)
+    a, _ = data.load(single_log)
+    b, _ = data.load(out)
+    for k in data.SCHEMA:
+        np.testing.assert_array_equal(a[k], b[k])
+
+
+def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
+    out = tmp_path / "interrupted"
+    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "jinan_1", "--samples",
+                             "100000", "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE, text=True)
+    time.sleep(6)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_dry_run_prints_the_resolved_config():
+    res = run_cli("tsc_goda.collect", "--scenario", "jinan_2", "--out", "x", "--dry-run", check=True)
+    cfg = json.loads(res.stdout)
+    assert cfg["env"]["scenario"] == "jinan_2" and cfg["samples"] == 24000

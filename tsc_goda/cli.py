@@ -1,0 +1,122 @@
+"""Shared command-line plumbing: one-line errors with exit code 2, scenario/env options, output folders."""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import tempfile
+from collections.abc import Callable
+from contextlib import contextmanager
+from pathlib import Path
+
+from tsc_goda.errors import UsageError, unknown
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2, as for every other bad value
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def parser(prog: str, description: str) -> argparse.ArgumentParser:
+    return _Parser(prog=prog, description=description, formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+
+
+def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None) -> int:
+    """Run a stage's main: a UsageError becomes one line on stderr and exit code 2; Ctrl-C exits 130."""
+    try:
+        return int(main(argv) or 0)
+    except UsageError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted: nothing was written", file=sys.stderr)
+        return 130
+
+
+def add_scenario_args(p: argparse.ArgumentParser, env: bool = True) -> None:
+    g = p.add_argument_group("scenario (one of --scenario, --scenario-dir, --net/--routes)")
+    g.add_argument("--scenario", default=None, help="embedded scenario name (default jinan_1); see "
+                   "`python -m tsc_goda.scenarios list`")
+    g.add_argument("--scenario-dir", default=None, help="a folder with one .net.xml and one .rou.xml")
+    g.add_argument("--net", default=None, help="your own SUMO network (.net.xml), with --routes")
+    g.add_argument("--routes", default=None, help="your own SUMO route file (.rou.xml), with --net")
+    if not env:
+        return
+    e = p.add_argument_group("environment")
+    e.add_argument("--observation", default="amp", help="observation: amp, datalight, queue")
+    e.add_argument("--reward", default="pressure", help="reward: pressure, queue")
+    e.add_argument("--delta-time", type=int, default=15, help="seconds per decision step")
+    e.add_argument("--yellow-time", type=int, default=5, help="yellow seconds inserted on a phase change")
+    e.add_argument("--num-seconds", type=int, default=None, help="episode length (default: the scenario's)")
+    e.add_argument("--phases", type=int, default=8, choices=(4, 8), help="phase set size")
+    e.add_argument("--tls", default=None, help="comma-separated TLS ids to control (default: all)")
+    e.add_argument("--depart-offset", type=float, default=10.0,
+                   help="seeded random departure delay in [0, X] s per vehicle (0 = replay the route file exactly)")
+    e.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"), help="SUMO binding")
+    e.add_argument("--gui", action="store_true", help="watch in sumo-gui (uses the TraCI backend)")
+
+
+def env_kwargs(args: argparse.Namespace) -> dict:
+    """Plain (JSON-able) keyword arguments for `tsc_goda.env.parallel_env`, validated early."""
+    from tsc_goda.env.observations import OBSERVATIONS, REWARDS
+    from tsc_goda.scenarios import scenario_names
+
+    if args.observation not in OBSERVATIONS:
+        raise unknown("observation", args.observation, OBSERVATIONS)
+    if args.reward not in REWARDS:
+        raise unknown("reward", args.reward, REWARDS)
+    if args.scenario and args.scenario not in scenario_names():
+        raise unknown("scenario", args.scenario, scenario_names())
+    kw = dict(scenario=args.scenario, net_file=args.net, route_file=args.routes, scenario_dir=args.scenario_dir,
+              observation=args.observation, reward=args.reward, delta_time=args.delta_time,
+              yellow_time=args.yellow_time, num_seconds=args.num_seconds, phases=args.phases,
+              backend=args.backend, gui=args.gui, depart_offset=args.depart_offset,
+              tls_ids=args.tls.split(",") if args.tls else None)
+    if not (kw["scenario"] or kw["net_file"] or kw["route_file"] or kw["scenario_dir"]):
+        kw["scenario"] = "jinan_1"
+    return kw
+
+
+def check_out_dir(out: str | Path, overwrite: bool) -> Path:
+    """Refuse an existing output folder without --overwrite, and a parent we cannot write into."""
+    out = Path(out)
+    if out.exists() and not overwrite and (not out.is_dir() or any(out.iterdir())):
+        raise UsageError(f"output '{out}' already exists; pass --overwrite to replace it")
+    parent = out.resolve().parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        probe = tempfile.NamedTemporaryFile(dir=parent, prefix=".tsc_goda_probe_")
+        probe.close()
+    except OSError as exc:
+        raise UsageError(f"output '{out}' is not writable: {exc.strerror or exc}") from exc
+    return out
+
+
+@contextmanager
+def staged_output(out: Path, overwrite: bool):
+    """Yield a temporary folder beside `out`; on success it replaces `out` in one rename, else it is removed."""
+    out = Path(out)
+    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.resolve().parent))
+    try:
+        yield stage
+        if out.exists():
+            if not overwrite and any(out.iterdir()):
+                raise UsageError(f"output '{out}' appeared while running; pass --overwrite to replace it")
+            backup = out.with_name(f".{out.name}.old")
+            shutil.rmtree(backup, ignore_errors=True)
+            out.rename(backup)
+            stage.rename(out)
+            shutil.rmtree(backup, ignore_errors=True)
+        else:
+            stage.rename(out)
+    finally:
+        if stage.exists():
+            shutil.rmtree(stage, ignore_errors=True)
+
+
+def progress(total: int | float, desc: str, quiet: bool = False, unit: str = "it"):
+    from tqdm.auto import tqdm
+
+    return tqdm(total=total, desc=desc, unit=unit, disable=quiet or not sys.stderr.isatty(), dynamic_ncols=True)

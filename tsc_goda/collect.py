@@ -1,0 +1,149 @@
+"""`python -m tsc_goda.collect`: run a behaviour controller in SUMO and write an offline log.
+
+Whole episodes run (episode k seeded `seed + k`) until at least `--samples` intersection-transitions exist; the
+dataset and its metadata are written into a staging folder that replaces `--out` in one rename, so a crash or
+Ctrl-C never leaves a half-written dataset.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import platform
+import time
+
+import numpy as np
+
+import tsc_goda
+from tsc_goda import cli, data
+from tsc_goda._sumo import sumo_version
+from tsc_goda.errors import UsageError, unknown
+from tsc_goda.rollout import run_episodes
+
+
+def parse_args(argv=None):
+    p = cli.parser("python -m tsc_goda.collect", __doc__.splitlines()[0])
+    p.add_argument("--controller", default="fixed_time", help="fixed_time, max_pressure, advanced_max_pressure, "
+                   "random")
+    p.add_argument("--epsilon", type=float, default=0.0, help="probability of a uniformly random phase per step")
+    p.add_argument("--controller-params", default="{}", help="JSON object of controller parameters, e.g. "
+                   "'{\"order\": [0, 1, 2, 3], \"steps\": [2, 2, 1, 1]}' for fixed_time")
+    p.add_argument("--samples", type=int, default=24000, help="minimum intersection-transitions to collect")
+    p.add_argument("--seed", type=int, default=0, help="episode k runs with SUMO seed `seed + k`")
+    p.add_argument("--workers", type=int, default=1, help="parallel episode processes")
+    p.add_argument("--out", required=True, help="output folder (dataset.npz + metadata.json)")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
+    cli.add_scenario_args(p)
+    return p.parse_args(argv)
+
+
+def controller_spec(args) -> dict:
+    from behavior_policies import CONTROLLERS
+
+    if args.controller not in CONTROLLERS:
+        raise unknown("controller", args.controller, CONTROLLERS)
+    try:
+        params = json.loads(args.controller_params)
+    except json.JSONDecodeError as exc:
+        raise UsageError(f"--controller-params is not valid JSON: {exc}") from exc
+    if not 0.0 <= args.epsilon <= 1.0:
+        raise UsageError(f"--epsilon must be in [0, 1]; got {args.epsilon}")
+    return {"controller": args.controller, "epsilon": args.epsilon, "params": params}
+
+
+def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers: int = 1,
+            quiet: bool = False) -> tuple[dict, dict]:
+    """Collect episodes; returns (arrays, metadata)."""
+    from tsc_goda.env import parallel_env
+
+    probe = parallel_env(**env_kwargs)  # validates the scenario before any worker starts
+    n_agents, steps = len(probe.possible_agents), probe.num_seconds // probe.delta_time
+    n_episodes = max(1, math.ceil(samples / (n_agents * steps)))
+    seeds = [seed + k for k in range(n_episodes)]
+    bar = cli.progress(n_episodes * probe.num_seconds, f"collect {controller['controller']}", quiet, unit="sim-s")
+    done_samples = [0]
+
+    def on_step(step, t):
+        bar.update(probe.delta_time)
+        bar.set_postfix(samples=done_samples[0] + step * n_agents)
+
+    def on_done(i, res):
+        done_samples[0] += res["steps"] * n_agents
+        if workers > 1:
+            bar.update(probe.num_seconds)
+        bar.set_postfix(samples=done_samples[0], travel_time=f"{res['metrics']['average_travel_time']:.1f}")
+
+    t0 = time.perf_counter()
+    results = run_episodes(env_kwargs, controller, seeds, workers=workers, record=True, on_done=on_done,
+                           on_step=on_step if workers <= 1 else None)
+    bar.close()
+    wall = time.perf_counter() - t0
+    parts = []
+    for k, res in enumerate(results):
+        tr = res["transitions"]
+        tr["episode_ids"] = np.full(len(tr["actions"]), k, dtype=np.int32)
+        parts.append(tr)
+    arrays = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    arrays["returns_to_go"] = data.returns_to_go(arrays["rewards"], arrays["episode_ids"],
+                                                 arrays["intersection_ids"], arrays["timesteps"])
+    arrays = {k: arrays[k] for k in data.SCHEMA}
+    spec = probe.observation_spec()
+    episodes = [dict(r["metrics"], episode=k) for k, r in enumerate(results)]
+    meta = {
+        "package_version": tsc_goda.__version__,
+        "scenario": probe.scenario.describe(),
+        "sumo_version": sumo_version(),
+        "backend": probe.backend_name,
+        "controller": controller,
+        "seed": seed,
+        "episode_seeds": seeds,
+        "sumo_seeds": seeds,
+        "delta_time": probe.delta_time,
+        "yellow_time": probe.yellow_time,
+        "num_seconds": probe.num_seconds,
+        "phases": probe.n_phases,
+        "depart_offset": probe.depart_offset,
+        "env_kwargs": env_kwargs,
+        "intersections": list(probe.possible_agents),
+        "observation": probe.observation_name,
+        "observation_features": [f["name"] for f in spec],
+        "observation_spec": spec,
+        "action_phases": probe.phase_names,
+        "reward": probe.reward_name,
+        "reward_doc": (probe.reward_fn.__doc__ or "").strip(),
+        "counts": {"episodes": n_episodes, "intersections": n_agents, "steps_per_episode": steps,
+                   "transitions": int(len(arrays["actions"]))},
+        "behavior_travel_time": {
+            "average_travel_time": float(np.mean([e["average_travel_time"] for e in episodes])),
+            "episodes": episodes},
+        "wall_seconds": round(wall, 2),
+        "host": {"python": platform.python_version(), "machine": platform.machine()},
+    }
+    return arrays, meta
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    env_kwargs = cli.env_kwargs(args)
+    controller = controller_spec(args)
+    if args.samples < 1:
+        raise UsageError(f"--samples must be positive; got {args.samples}")
+    if args.dry_run:
+        print(json.dumps({"env": env_kwargs, "controller": controller, "samples": args.samples,
+                          "seed": args.seed, "workers": args.workers, "out": args.out}, indent=2))
+        return 0
+    out = cli.check_out_dir(args.out, args.overwrite)
+    arrays, meta = collect(env_kwargs, controller, args.samples, args.seed, args.workers, args.quiet)
+    with cli.staged_output(out, args.overwrite) as stage:
+        data.save(stage, arrays, meta)
+    bt = meta["behavior_travel_time"]
+    print(f"wrote {out / 'dataset.npz'}: {meta['counts']['transitions']} transitions from "
+          f"{meta['counts']['episodes']} episode(s) x {meta['counts']['intersections']} intersection(s); "
+          f"behaviour average travel time {bt['average_travel_time']:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))

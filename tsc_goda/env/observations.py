@@ -1,0 +1,161 @@
+"""Observation and reward registries.
+
+Every observation is a fixed-length float32 vector per intersection, documented feature by feature in
+`feature_spec`, which the dataset stores as its observation spec (GODA projects generated samples onto it).
+Feature kinds: `onehot` (a block summing to one), `count` (non-negative integer, bounded by lane capacity),
+`nonneg` (non-negative real, bounded), `signed` (real, bounded on both sides).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tsc_goda.env.network import MOVEMENTS, IntersectionMap
+from tsc_goda.errors import unknown
+
+VEHICLE_SPACE = 7.5  # metres per queued vehicle: length 5 + minGap 2.5
+SEGMENT_LENGTH = 50.0
+N_SEGMENTS = 4
+
+
+@dataclass
+class IntersectionState:
+    """Per-step measurements of one intersection, shared by observations, rewards and controllers."""
+
+    phase: int
+    queue_in: np.ndarray
+    """halting vehicles (speed < 0.1 m/s) on the incoming lanes of each of the 12 movements"""
+    queue_out_mean: np.ndarray
+    """mean halting vehicles per lane of each movement's downstream road"""
+    running: np.ndarray
+    """effective running vehicles per movement: moving (> 0.1 m/s) and within v_max * delta_time of the stop line"""
+    segments: np.ndarray
+    """[12, 4, 3]: per movement and 50-m segment from the stop line: count, sum(1 - v/vmax), sum(v/vmax)"""
+
+    @property
+    def efficient_pressure(self) -> np.ndarray:
+        """Advanced-MP efficient pressure per movement: incoming queue minus mean downstream queue per lane."""
+        return self.queue_in - self.queue_out_mean
+
+
+def capacity(length: float) -> float:
+    return float(np.ceil(length / VEHICLE_SPACE) + 1)
+
+
+def _movement_caps(imap: IntersectionMap) -> tuple[np.ndarray, np.ndarray]:
+    cap_in = np.array([sum(capacity(imap.lane_length[ln]) for ln in imap.movement_lanes[m]) for m in MOVEMENTS])
+    cap_out = np.array([max((capacity(imap.lane_length[ln]) for ln in imap.movement_out_lanes[m]), default=0.0)
+                        for m in MOVEMENTS])
+    return cap_in, cap_out
+
+
+def _phase_features(imap: IntersectionMap) -> list[dict]:
+    return [dict(name=f"phase_{p}", kind="onehot", group="phase", low=0.0, high=1.0) for p in imap.phases]
+
+
+class Observation:
+    name = ""
+    needs_vehicles = True
+
+    def feature_spec(self, imap: IntersectionMap, delta_time: float) -> list[dict]:
+        raise NotImplementedError
+
+    def compute(self, state: IntersectionState, imap: IntersectionMap) -> np.ndarray:
+        raise NotImplementedError
+
+    @staticmethod
+    def one_hot(state: IntersectionState, imap: IntersectionMap) -> np.ndarray:
+        v = np.zeros(len(imap.phases), dtype=np.float32)
+        v[state.phase] = 1.0
+        return v
+
+
+class AMPObservation(Observation):
+    """Advanced-MP state (Zhang et al., ICML 2022): phase one-hot, efficient pressure and effective running
+    vehicles per movement (12 movements N/E/S/W x L/T/R)."""
+
+    name = "amp"
+
+    def feature_spec(self, imap, delta_time):
+        cap_in, cap_out = _movement_caps(imap)
+        run_cap = capacity(imap.speed_limit * delta_time)
+        spec = _phase_features(imap)
+        spec += [dict(name=f"efficient_pressure_{m}", kind="signed", low=-float(cap_out[i]), high=float(cap_in[i]))
+                 for i, m in enumerate(MOVEMENTS)]
+        spec += [dict(name=f"running_{m}", kind="count", low=0.0,
+                      high=float(min(run_cap * max(len(imap.movement_lanes[m]), 1), max(cap_in[i], 0.0))))
+                 for i, m in enumerate(MOVEMENTS)]
+        return spec
+
+    def compute(self, state, imap):
+        return np.concatenate([self.one_hot(state, imap), state.efficient_pressure, state.running]).astype(np.float32)
+
+
+class DataLightObservation(Observation):
+    """DataLight state (Zhang & Deng 2023): phase one-hot plus, per movement lane group and each of the 4 segments
+    of 50 m nearest the stop line, the vehicle count, velocity saturation sum(1 - v/vmax) and unsaturation
+    sum(v/vmax)."""
+
+    name = "datalight"
+
+    def feature_spec(self, imap, delta_time):
+        spec = _phase_features(imap)
+        seg_cap = capacity(SEGMENT_LENGTH)
+        for m in MOVEMENTS:
+            n_lanes = max(len(imap.movement_lanes[m]), 1)
+            for s in range(N_SEGMENTS):
+                hi = seg_cap * n_lanes
+                spec.append(dict(name=f"count_{m}_seg{s}", kind="count", low=0.0, high=hi))
+                spec.append(dict(name=f"saturation_{m}_seg{s}", kind="nonneg", low=0.0, high=hi))
+                spec.append(dict(name=f"unsaturation_{m}_seg{s}", kind="nonneg", low=0.0, high=hi))
+        return spec
+
+    def compute(self, state, imap):
+        return np.concatenate([self.one_hot(state, imap), state.segments.reshape(-1)]).astype(np.float32)
+
+
+class QueueObservation(Observation):
+    """Phase one-hot plus halting vehicles on the incoming lanes of each of the 12 movements."""
+
+    name = "queue"
+    needs_vehicles = False
+
+    def feature_spec(self, imap, delta_time):
+        cap_in, _ = _movement_caps(imap)
+        return _phase_features(imap) + [dict(name=f"queue_{m}", kind="count", low=0.0, high=float(cap_in[i]))
+                                        for i, m in enumerate(MOVEMENTS)]
+
+    def compute(self, state, imap):
+        return np.concatenate([self.one_hot(state, imap), state.queue_in]).astype(np.float32)
+
+
+OBSERVATIONS: dict[str, type[Observation]] = {c.name: c for c in (AMPObservation, DataLightObservation,
+                                                                   QueueObservation)}
+
+
+def pressure_reward(state: IntersectionState) -> float:
+    """Negated intersection pressure: r = -| sum_m (q_in(m) - mean_q_out(m)) | over the 12 movements, with q the
+    halting vehicles (PressLight's pressure on queues, the variant used with Advanced-MP). Always <= 0."""
+    return -abs(float(state.efficient_pressure.sum()))
+
+
+def queue_reward(state: IntersectionState) -> float:
+    """Negated total queue on the incoming lanes: r = -sum_m q_in(m). Always <= 0."""
+    return -float(state.queue_in.sum())
+
+
+REWARDS = {"pressure": pressure_reward, "queue": queue_reward}
+
+
+def get_observation(name: str) -> Observation:
+    if name not in OBSERVATIONS:
+        raise unknown("observation", name, OBSERVATIONS)
+    return OBSERVATIONS[name]()
+
+
+def get_reward(name: str):
+    if name not in REWARDS:
+        raise unknown("reward", name, REWARDS)
+    return REWARDS[name]

@@ -1,0 +1,288 @@
+"""PettingZoo ParallelEnv over SUMO: one agent per signalised intersection (agent id = TLS id).
+
+Each decision step lasts `delta_time` simulated seconds. When an agent changes phase, the links that lose their
+green show yellow for the first `yellow_time` seconds of the step; right turns are always permitted (`g`).
+The episode ends by time: all agents are truncated at `num_seconds`, terminations are always False.
+"""
+
+from __future__ import annotations
+
+import functools
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from tsc_goda import scenarios
+from tsc_goda._sumo import load_backend, sumo_binary
+from tsc_goda.env.metrics import episode_metrics, scheduled_departures
+from tsc_goda.env.network import MOVEMENTS, build_maps
+from tsc_goda.env.observations import N_SEGMENTS, SEGMENT_LENGTH, IntersectionState, get_observation, get_reward
+from tsc_goda.errors import UsageError
+
+_ACTIVE: list[TrafficSignalEnv] = []  # libsumo runs one simulation per process
+
+
+class TrafficSignalEnv(ParallelEnv):
+    metadata = {"name": "tsc_goda_v0", "render_modes": ["human"], "is_parallelizable": True}
+
+    def __init__(self, scenario: str | None = "jinan_1", *, net_file: str | None = None, route_file: str | None = None,
+                 scenario_dir: str | None = None, observation: str = "amp", reward: str = "pressure",
+                 delta_time: int = 15, yellow_time: int = 5, num_seconds: int | None = None, phases: int = 8,
+                 seed: int = 0, backend: str = "libsumo", gui: bool = False, tls_ids: list[str] | None = None,
+                 depart_offset: float = 10.0, time_to_teleport: int = 300, sumo_args: tuple[str, ...] = (),
+                 render_mode: str | None = None):
+        if not 0 <= yellow_time < delta_time:
+            raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
+        self.scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir)
+        self.obs_fn = get_observation(observation)
+        self.reward_fn = get_reward(reward)
+        self.observation_name, self.reward_name = observation, reward
+        self.delta_time, self.yellow_time, self.n_phases = int(delta_time), int(yellow_time), int(phases)
+        self.num_seconds = int(num_seconds or self.scenario.num_seconds or 3600)
+        if self.num_seconds % self.delta_time:
+            raise UsageError(f"num_seconds ({self.num_seconds}) must be a multiple of delta_time ({self.delta_time})")
+        self.seed_value = int(seed)
+        self.backend_name = "traci" if gui else backend
+        self.gui = gui
+        self.depart_offset, self.time_to_teleport = float(depart_offset), int(time_to_teleport)
+        self.sumo_args = tuple(sumo_args)
+        self.render_mode = render_mode
+        self.maps = build_maps(self.scenario.net_file, self.n_phases, tls_ids)
+        self.map_of = {m.tls_id: m for m in self.maps}
+        self.possible_agents = [m.tls_id for m in self.maps]
+        self.agents: list[str] = []
+        self.feature_specs = {m.tls_id: self.obs_fn.feature_spec(m, self.delta_time) for m in self.maps}
+        self._spaces = {}
+        for a, spec in self.feature_specs.items():
+            low = np.array([f["low"] for f in spec], dtype=np.float32)
+            high = np.array([f["high"] for f in spec], dtype=np.float32)
+            self._spaces[a] = spaces.Box(low, high, dtype=np.float32)
+        self._controlled_edges = {ln.rsplit("_", 1)[0] for m in self.maps for ln in m.incoming_lanes}
+        self._scheduled = scheduled_departures(self.scenario.route_file)
+        self._sim = None
+        self._outdir: Path | None = None
+        self.last_episode_metrics: dict | None = None
+        self.episode_count = 0
+
+    # --- spaces -------------------------------------------------------------------------------------------------
+    @functools.cache  # noqa: B019 - spaces must be the same object on every call
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self._spaces[agent]
+
+    @functools.cache  # noqa: B019
+    def action_space(self, agent: str) -> spaces.Discrete:
+        return spaces.Discrete(self.n_phases)
+
+    @property
+    def phase_names(self) -> list[str]:
+        return list(self.maps[0].phases)
+
+    def observation_spec(self) -> list[dict]:
+        """Feature spec shared by all agents: bounds are the widest over the intersections."""
+        specs = list(self.feature_specs.values())
+        merged = []
+        for i, f in enumerate(specs[0]):
+            merged.append(dict(f, low=min(s[i]["low"] for s in specs), high=max(s[i]["high"] for s in specs)))
+        return merged
+
+    # --- simulation lifecycle ------------------------------------------------------------------------------------
+    def _start(self, seed: int) -> None:
+        for other in list(_ACTIVE):
+            if other is not self and self.backend_name == "libsumo":
+                other.close()
+        self._outdir = Path(tempfile.mkdtemp(prefix="tsc_goda_sumo_"))
+        cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
+               "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
+               "--end", str(self.num_seconds), "--step-length", "1", "--no-step-log", "true",
+               "--no-warnings", "true", "--time-to-teleport", str(self.time_to_teleport),
+               "--vehroute-output", str(self._outdir / "vehroute.xml"), "--vehroute-output.exit-times", "true",
+               "--vehroute-output.write-unfinished", "true",
+               "--tripinfo-output", str(self._outdir / "tripinfo.xml"), "--tripinfo-output.write-unfinished", "true",
+               "--statistic-output", str(self._outdir / "statistics.xml"), "--duration-log.disable", "true"]
+        if self.depart_offset > 0:
+            cmd += ["--random-depart-offset", str(self.depart_offset)]
+        if self.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd += list(self.sumo_args)
+        self._sim = load_backend(self.backend_name)
+        try:
+            self._sim.start(cmd)
+        except Exception as exc:  # noqa: BLE001 - libsumo raises its own error types
+            self._sim = None
+            raise UsageError(f"SUMO could not load scenario '{self.scenario.name}' "
+                             f"({self.scenario.net_file}, {self.scenario.route_file}): {exc}") from exc
+        _ACTIVE.append(self)
+
+    def close(self) -> None:
+        if self._sim is not None:
+            try:
+                self._sim.close()
+            finally:
+                self._sim = None
+                if self in _ACTIVE:
+                    _ACTIVE.remove(self)
+        if self._outdir is not None:
+            shutil.rmtree(self._outdir, ignore_errors=True)
+            self._outdir = None
+
+    def _finish_episode(self) -> dict:
+        sim_time = float(self._sim.simulation.getTime())
+        outdir = self._outdir
+        self._sim.close()
+        self._sim = None
+        _ACTIVE.remove(self)
+        scheduled = int((self._scheduled < self.num_seconds).sum())
+        metrics = episode_metrics(outdir / "vehroute.xml", outdir / "tripinfo.xml", outdir / "statistics.xml",
+                                  sim_time, self._controlled_edges, scheduled)
+        metrics["seed"] = self._episode_seed
+        shutil.rmtree(outdir, ignore_errors=True)
+        self._outdir = None
+        self.last_episode_metrics = metrics
+        return metrics
+
+    # --- PettingZoo API ------------------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        self.close()
+        self._episode_seed = self.seed_value if seed is None else int(seed)
+        self._start(self._episode_seed)
+        self.agents = list(self.possible_agents)
+        self.t = 0
+        self.step_count = 0
+        self.phase = {a: 0 for a in self.agents}
+        self.arrived = 0
+        self.departed = 0
+        self.teleports = 0
+        for m in self.maps:
+            self._sim.trafficlight.setRedYellowGreenState(m.tls_id, m.green_states[0])
+        self._measure()
+        self.episode_count += 1
+        return self._observations(), self._infos()
+
+    def _advance(self, until: int) -> None:
+        sim = self._sim.simulation
+        while self.t < until:
+            self._sim.simulationStep()
+            self.t += 1
+            self.arrived += sim.getArrivedNumber()
+            self.departed += sim.getDepartedNumber()
+            self.teleports += sim.getStartingTeleportNumber()
+
+    def step(self, actions: dict):
+        if not self.agents:
+            raise RuntimeError("step() called after the episode ended; call reset()")
+        tl = self._sim.trafficlight
+        changed = []
+        for a in self.agents:
+            act = int(actions[a])
+            if not 0 <= act < self.n_phases:
+                raise ValueError(f"action {act} for agent {a} is outside the phase set 0..{self.n_phases - 1}")
+            if act != self.phase[a]:
+                changed.append((a, act))
+                if self.yellow_time > 0:
+                    tl.setRedYellowGreenState(a, self.map_of[a].yellow_state(self.phase[a], act))
+                else:
+                    tl.setRedYellowGreenState(a, self.map_of[a].green_states[act])
+        start = self.t
+        if changed and self.yellow_time > 0:
+            self._advance(start + self.yellow_time)
+            for a, act in changed:
+                tl.setRedYellowGreenState(a, self.map_of[a].green_states[act])
+        for a, act in changed:
+            self.phase[a] = act
+        self._advance(start + self.delta_time)
+        self.step_count += 1
+        self._measure()
+        obs, infos = self._observations(), self._infos()
+        rewards = {a: float(self.reward_fn(self.states[a])) for a in self.agents}
+        done = self.t >= self.num_seconds
+        terminations = {a: False for a in self.agents}
+        truncations = {a: done for a in self.agents}
+        if done:
+            metrics = self._finish_episode()
+            for a in self.agents:
+                infos[a]["episode"] = metrics
+            self.agents = []
+        return obs, rewards, terminations, truncations, infos
+
+    # --- measurement ---------------------------------------------------------------------------------------------
+    def _measure(self) -> None:
+        lane = self._sim.lane
+        veh = self._sim.vehicle
+        run_dist = None
+        self.states = {}
+        halting_cache: dict[str, int] = {}
+
+        def halting(ln: str) -> int:
+            if ln not in halting_cache:
+                halting_cache[ln] = lane.getLastStepHaltingNumber(ln)
+            return halting_cache[ln]
+
+        for m in self.maps:
+            vmax = m.speed_limit
+            run_dist = vmax * self.delta_time
+            queue_in = np.zeros(len(MOVEMENTS))
+            queue_out = np.zeros(len(MOVEMENTS))
+            running = np.zeros(len(MOVEMENTS))
+            segments = np.zeros((len(MOVEMENTS), N_SEGMENTS, 3))
+            for i, mv in enumerate(MOVEMENTS):
+                lanes = m.movement_lanes[mv]
+                if not lanes:
+                    continue
+                queue_in[i] = sum(halting(ln) for ln in lanes)
+                outs = m.movement_out_lanes[mv]
+                queue_out[i] = sum(halting(ln) for ln in outs) / len(outs)
+                for ln in lanes:
+                    length = m.lane_length[ln]
+                    for vid in lane.getLastStepVehicleIDs(ln):
+                        dist = length - veh.getLanePosition(vid)
+                        speed = veh.getSpeed(vid)
+                        if speed > 0.1 and dist <= run_dist:
+                            running[i] += 1
+                        seg = int(dist // SEGMENT_LENGTH)
+                        if 0 <= seg < N_SEGMENTS:
+                            ratio = min(speed / vmax, 1.0)
+                            segments[i, seg] += (1.0, 1.0 - ratio, ratio)
+            self.states[m.tls_id] = IntersectionState(self.phase[m.tls_id], queue_in, queue_out, running, segments)
+
+    def _observations(self) -> dict:
+        out = {}
+        for m in self.maps:
+            sp = self._spaces[m.tls_id]
+            out[m.tls_id] = np.clip(self.obs_fn.compute(self.states[m.tls_id], m), sp.low, sp.high)
+        return out
+
+    def _infos(self) -> dict:
+        infos = {}
+        for m in self.maps:
+            st = self.states[m.tls_id]
+            ep = st.efficient_pressure
+            idx = {mv: i for i, mv in enumerate(MOVEMENTS)}
+            phase_mov = [[idx[x] for x in p.split("+")] for p in m.phases]
+            infos[m.tls_id] = {
+                "time": self.t,
+                "phase": st.phase,
+                "queue": float(st.queue_in.sum()),
+                "pressure": float(ep.sum()),
+                "phase_pressure": np.array([ep[ix].sum() for ix in phase_mov]),
+                "phase_running_demand": np.array([st.running[ix].sum() for ix in phase_mov]),
+                "throughput": self.arrived,
+                "departed": self.departed,
+                "teleports": self.teleports,
+            }
+        return infos
+
+    def render(self):
+        return None
+
+    def state(self) -> np.ndarray:
+        return np.concatenate([self._observations()[a] for a in self.possible_agents])
+
+
+def parallel_env(scenario: str | None = "jinan_1", **kwargs) -> TrafficSignalEnv:
+    """`tsc_goda.env.parallel_env(scenario="jinan_1", observation="amp", reward="pressure", delta_time=15,
+    yellow_time=5, num_seconds=3600, phases=8, seed=0, ...)`: see `TrafficSignalEnv`."""
+    return TrafficSignalEnv(scenario, **kwargs)

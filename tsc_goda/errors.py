@@ -1,0 +1,14 @@
+"""User-facing errors: one line, no traceback, exit code 2 (see `tsc_goda.cli.run_main`)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+
+class UsageError(Exception):
+    """A bad value or file given by the user. The message is printed as one line."""
+
+
+def unknown(kind: str, value: str, valid: Iterable[str]) -> UsageError:
+    """The standard 'unknown X' error naming the bad value and the valid ones."""
+    return UsageError(f"unknown {kind} '{value}'; valid: {', '.join(sorted(valid))}")

@@ -1,0 +1,102 @@
+"""Running whole SUMO episodes with a controller, in this process or in worker processes.
+
+libsumo allows one simulation per process, so parallel episodes each get their own process (spawned, so that no
+SUMO state is inherited). Controllers are described by plain dicts so that they can cross process boundaries:
+`{"controller": NAME, "epsilon": E, "params": {...}}` or `{"policy": PATH}` (a learned policy file).
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+
+import numpy as np
+
+
+def build_controller(spec: dict, env, seed: int):
+    if "policy" in spec:
+        from tsc_goda.algos.policy import load_policy
+
+        return load_policy(spec["policy"], env=env)
+    from behavior_policies import make_controller
+
+    return make_controller(spec["controller"], epsilon=spec.get("epsilon", 0.0), seed=seed,
+                           **spec.get("params", {}))
+
+
+def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = True,
+                on_step: Callable[[int, int], None] | None = None, threads: int | None = None) -> dict:
+    """One full episode seeded `seed`. Returns {"metrics": ..., "transitions": {...} or None}."""
+    if threads:
+        try:
+            import torch
+
+            torch.set_num_threads(threads)
+        except ImportError:
+            pass
+    from tsc_goda.env import parallel_env
+
+    env = parallel_env(**env_kwargs)
+    ctrl = build_controller(controller, env, seed)
+    obs, infos = env.reset(seed=seed)
+    ctrl.reset(list(env.agents), env.n_phases, seed)
+    agents = list(env.possible_agents)
+    rows = {k: [] for k in ("obs", "act", "rew", "next")}
+    step = 0
+    while env.agents:
+        actions = ctrl.act(obs, infos)
+        next_obs, rewards, _, _, infos = env.step(actions)
+        if record:
+            rows["obs"].append(np.stack([obs[a] for a in agents]))
+            rows["act"].append([int(actions[a]) for a in agents])
+            rows["rew"].append([rewards[a] for a in agents])
+            rows["next"].append(np.stack([next_obs[a] for a in agents]))
+        obs = next_obs
+        step += 1
+        if on_step is not None:
+            on_step(step, env.t)
+    metrics = env.last_episode_metrics
+    env.close()
+    out = {"metrics": metrics, "transitions": None, "steps": step}
+    if record:
+        n_steps, n_agents = len(rows["act"]), len(agents)
+        # [T, A, ...] -> flat rows ordered by intersection, then time
+        obs_arr = np.stack(rows["obs"]).transpose(1, 0, 2).reshape(n_agents * n_steps, -1)
+        next_arr = np.stack(rows["next"]).transpose(1, 0, 2).reshape(n_agents * n_steps, -1)
+        timesteps = np.tile(np.arange(n_steps, dtype=np.int32), n_agents)
+        out["transitions"] = {
+            "observations": obs_arr.astype(np.float32),
+            "actions": np.array(rows["act"], dtype=np.int64).T.reshape(-1),
+            "rewards": np.array(rows["rew"], dtype=np.float32).T.reshape(-1),
+            "next_observations": next_arr.astype(np.float32),
+            "terminations": np.zeros(n_agents * n_steps, dtype=bool),
+            "truncations": timesteps == n_steps - 1,
+            "timesteps": timesteps,
+            "intersection_ids": np.repeat(np.arange(n_agents, dtype=np.int16), n_steps),
+        }
+    return out
+
+
+def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: int = 1, record: bool = True,
+                 on_done: Callable[[int, dict], None] | None = None,
+                 on_step: Callable[[int, int], None] | None = None) -> list[dict]:
+    """Episodes for `seeds`, in order; `workers` > 1 runs them in spawned processes."""
+    results: list[dict | None] = [None] * len(seeds)
+    if workers <= 1 or len(seeds) == 1:
+        for i, s in enumerate(seeds):
+            results[i] = run_episode(env_kwargs, controller, s, record, on_step)
+            if on_done:
+                on_done(i, results[i])
+        return results
+    threads = max(1, (os.cpu_count() or 1) // workers)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads): i
+                   for i, s in enumerate(seeds)}
+        for fut in as_completed(futures):
+            i = futures[fut]
+            results[i] = fut.result()
+            if on_done:
+                on_done(i, results[i])
+    return results

@@ -1,0 +1,39 @@
+"""`python -m tsc_goda.scenarios list | build [NAME ...] [--out DIR]`."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from tsc_goda import cli
+from tsc_goda.errors import unknown
+from tsc_goda.scenarios import REPO_SCENARIOS, scenario_folder, scenario_names
+
+
+def main(argv=None) -> int:
+    p = cli.parser("python -m tsc_goda.scenarios", "List or (re)generate the embedded SUMO scenarios.")
+    sub = p.add_subparsers(dest="command", required=True)
+    sub.add_parser("list", help="list the scenarios with their size and demand")
+    b = sub.add_parser("build", help="regenerate scenario folders with netconvert (reproducible from seeds)")
+    b.add_argument("names", nargs="*", help="scenario names (default: all)")
+    b.add_argument("--out", default=str(REPO_SCENARIOS), help="root folder for the scenario folders")
+    args = p.parse_args(argv)
+    if args.command == "list":
+        for name in scenario_names():
+            meta = json.loads((scenario_folder(name) / "scenario.json").read_text())
+            d = meta["demand"]
+            print(f"{name:<20} {len(meta['tls_ids']):>3} TLS  {d['vehicles']:>6} vehicles  "
+                  f"{meta['num_seconds']:>5} s  {scenario_folder(name)}")
+        return 0
+    from tsc_goda.scenarios.generator import build_scenario
+
+    for name in args.names or scenario_names():
+        if name not in scenario_names():
+            raise unknown("scenario", name, scenario_names())
+        folder = build_scenario(name, Path(args.out))
+        print(f"built {folder}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))
