@@ -1,0 +1,213 @@
+"""Denoiser networks F(x; c_noise, goal).
+
+`AGCDenoiser` — GODA's adaptive gated conditioning (Huang, Wu & Boulet, TMLR 2025, Sec. 4.4):
+- conditioning vector = noise-level embedding (random Fourier features of c_noise) + goal embedding, where the goal
+  embedding is concat(Linear(RTG), sinusoidal(timestep));
+- gated residual MLP blocks: adaLN (LayerNorm with scale gamma and shift beta regressed from the conditioning,
+  DiT-style), an MLP with SiLU, and the condition-adaptive gated residual x_out = (1 - nu) F(x) + nu x,
+  nu = sigmoid(MLP(cond)) per dimension;
+- U-Net-like adaptive gated long skip connections between shallow and deep blocks:
+  x_out = (1 - omega) x_skip + omega x, omega = sigmoid(MLP(cond)).
+Ablation switches (`conditioning`, `gated_skip`, `gated_residual`, `skip_gate`, `residual_gate`) follow the
+paper's ablations; see `DenoiserConfig`.
+
+`ResidualMLPDenoiser` — SynthER's unconditional residual MLP (Lu et al., NeurIPS 2023): the noise embedding is
+concatenated to the input, then pre-LayerNorm residual MLP blocks.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+CONDITIONINGS = ("agc", "adaln", "in_context", "none")
+
+
+@dataclass
+class DenoiserConfig:
+    data_dim: int
+    width: int = 512
+    """MLP width"""
+    n_blocks: int = 4
+    """gated residual MLP blocks (even: half shallow, half deep for the long skips)"""
+    emb_dim: int = 128
+    """noise and goal embedding size"""
+    conditioning: str = "agc"
+    """agc (adaLN + gates + gated long skips), adaln (adaLN only), in_context (condition appended to the input),
+    none (no goal: noise level only)"""
+    gated_skip: bool = True
+    """use the long skip connections (--no-gated-skip removes them)"""
+    skip_gate: bool = True
+    """gate the long skips (--skip-without-gate: fixed omega = 1/2)"""
+    gated_residual: bool = True
+    """use the residual connection in each block (--no-gated-residual removes it)"""
+    residual_gate: bool = True
+    """gate the residual (--residual-without-gate: plain x + F(x))"""
+    max_timestep: int = 10_000
+    """period scale of the sinusoidal timestep embedding"""
+    architecture: str = "agc"
+    """agc or residual_mlp (SynthER)"""
+
+
+def sinusoidal(t: torch.Tensor, dim: int, max_period: float) -> torch.Tensor:
+    half = dim // 2
+    freqs = torch.exp(-math.log(max_period) * torch.arange(half, device=t.device, dtype=torch.float32) / half)
+    args = t.float().reshape(-1, 1) * freqs
+    return torch.cat([args.cos(), args.sin()], dim=-1)
+
+
+class FourierFeatures(nn.Module):
+    """Random Fourier features of the noise level (fixed random frequencies)."""
+
+    def __init__(self, dim: int, scale: float = 16.0):
+        super().__init__()
+        self.register_buffer("freqs", torch.randn(dim // 2) * scale)
+
+    def forward(self, c_noise: torch.Tensor) -> torch.Tensor:
+        f = 2 * math.pi * c_noise.reshape(-1, 1) * self.freqs
+        return torch.cat([f.cos(), f.sin()], dim=-1)
+
+
+class NoiseEmbedding(nn.Module):
+    def __init__(self, emb_dim: int):
+        super().__init__()
+        self.fourier = FourierFeatures(emb_dim)
+        self.mlp = nn.Sequential(nn.Linear(emb_dim, emb_dim), nn.SiLU(), nn.Linear(emb_dim, emb_dim))
+
+    def forward(self, c_noise):
+        return self.mlp(self.fourier(c_noise))
+
+
+class GoalEmbedding(nn.Module):
+    """concat(Linear(RTG) -> emb/2, sinusoidal(timestep) -> emb/2)."""
+
+    def __init__(self, emb_dim: int, max_timestep: int):
+        super().__init__()
+        self.rtg = nn.Linear(1, emb_dim // 2)
+        self.t_dim = emb_dim - emb_dim // 2
+        self.max_timestep = max_timestep
+        self.out = nn.Sequential(nn.SiLU(), nn.Linear(emb_dim, emb_dim))
+
+    def forward(self, rtg: torch.Tensor, timestep: torch.Tensor) -> torch.Tensor:
+        e = torch.cat([self.rtg(rtg.reshape(-1, 1).float()), sinusoidal(timestep, self.t_dim, self.max_timestep)], -1)
+        return self.out(e)
+
+
+class GatedResidualBlock(nn.Module):
+    def __init__(self, width: int, emb_dim: int, adaln: bool, residual: bool, residual_gate: bool):
+        super().__init__()
+        self.norm = nn.LayerNorm(width, elementwise_affine=not adaln)
+        self.mlp = nn.Sequential(nn.Linear(width, width), nn.SiLU(), nn.Linear(width, width))
+        self.adaln = nn.Linear(emb_dim, 2 * width) if adaln else None
+        self.residual, self.residual_gate = residual, residual_gate
+        self.gate = nn.Linear(emb_dim, width) if residual and residual_gate else None
+        if self.adaln is not None:  # start as plain LayerNorm
+            nn.init.zeros_(self.adaln.weight)
+            nn.init.zeros_(self.adaln.bias)
+
+    def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+        h = self.norm(x)
+        if self.adaln is not None:
+            gamma, beta = self.adaln(cond).chunk(2, dim=-1)
+            h = h * (1 + gamma) + beta
+        f = self.mlp(h)
+        if not self.residual:
+            return f
+        if self.gate is None:
+            return x + f
+        nu = torch.sigmoid(self.gate(cond))
+        return (1 - nu) * f + nu * x
+
+
+class AGCDenoiser(nn.Module):
+    def __init__(self, cfg: DenoiserConfig):
+        super().__init__()
+        if cfg.conditioning not in CONDITIONINGS:
+            raise ValueError(f"unknown conditioning '{cfg.conditioning}'; valid: {', '.join(CONDITIONINGS)}")
+        self.cfg = cfg
+        w, e = cfg.width, cfg.emb_dim
+        self.noise_emb = NoiseEmbedding(e)
+        self.goal_emb = GoalEmbedding(e, cfg.max_timestep) if cfg.conditioning != "none" else None
+        in_context = cfg.conditioning == "in_context"
+        use_adaln = cfg.conditioning in ("agc", "adaln", "none")
+        gates = cfg.conditioning in ("agc", "none")
+        self.inp = nn.Linear(cfg.data_dim + (e if in_context else 0), w)
+        self.blocks = nn.ModuleList([
+            GatedResidualBlock(w, e, use_adaln, residual=cfg.gated_residual or not gates,
+                               residual_gate=gates and cfg.gated_residual and cfg.residual_gate)
+            for _ in range(cfg.n_blocks)])
+        self.use_skips = gates and cfg.gated_skip
+        half = cfg.n_blocks // 2
+        self.skip_gates = nn.ModuleList(
+            [nn.Sequential(nn.Linear(e, e), nn.SiLU(), nn.Linear(e, w)) for _ in range(half)]
+            if self.use_skips and cfg.skip_gate else [])
+        self.out_norm = nn.LayerNorm(w)
+        self.out = nn.Linear(w, cfg.data_dim)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def condition(self, c_noise: torch.Tensor, goal: dict | None) -> torch.Tensor:
+        cond = self.noise_emb(c_noise)
+        if self.goal_emb is not None:
+            if goal is None:
+                raise ValueError("this denoiser is goal-conditioned: pass goal={'rtg': ..., 'timestep': ...}")
+            cond = cond + self.goal_emb(goal["rtg"], goal["timestep"])
+        return cond
+
+    def forward(self, x: torch.Tensor, c_noise: torch.Tensor, goal: dict | None = None) -> torch.Tensor:
+        cond = self.condition(c_noise, goal)
+        if self.cfg.conditioning == "in_context":
+            x = torch.cat([x, cond], dim=-1)
+        h = self.inp(x)
+        half = len(self.blocks) // 2
+        skips = []
+        for i, block in enumerate(self.blocks):
+            if self.use_skips and i >= len(self.blocks) - half:
+                j = len(self.blocks) - 1 - i  # deep block i pairs with shallow block j
+                skip = skips[j]
+                if self.skip_gates:
+                    omega = torch.sigmoid(self.skip_gates[j](cond))
+                    h = (1 - omega) * skip + omega * h
+                else:  # long skip without a gate: fixed omega = 1/2
+                    h = 0.5 * (skip + h)
+            h = block(h, cond)
+            if self.use_skips and i < half:
+                skips.append(h)
+        return self.out(self.out_norm(h))
+
+
+class ResidualMLPDenoiser(nn.Module):
+    """SynthER's unconditional denoiser: [x, noise embedding] -> Linear -> pre-LN residual MLP blocks -> Linear."""
+
+    def __init__(self, cfg: DenoiserConfig):
+        super().__init__()
+        self.cfg = cfg
+        w, e = cfg.width, cfg.emb_dim
+        self.noise_emb = NoiseEmbedding(e)
+        self.inp = nn.Linear(cfg.data_dim + e, w)
+        self.blocks = nn.ModuleList([GatedResidualBlock(w, e, adaln=False, residual=True, residual_gate=False)
+                                     for _ in range(cfg.n_blocks)])
+        self.out_norm = nn.LayerNorm(w)
+        self.out = nn.Linear(w, cfg.data_dim)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, x, c_noise, goal=None):
+        cond = self.noise_emb(c_noise)
+        h = self.inp(torch.cat([x, cond], dim=-1))
+        for block in self.blocks:
+            h = block(h, cond)
+        return self.out(self.out_norm(h))
+
+
+def build_denoiser(cfg: DenoiserConfig) -> nn.Module:
+    if cfg.architecture == "residual_mlp":
+        return ResidualMLPDenoiser(cfg)
+    return AGCDenoiser(cfg)
+
+
+def count_parameters(net: nn.Module) -> int:
+    return sum(p.numel() for p in net.parameters())
