@@ -29,6 +29,7 @@ def parse_args(argv=None):
     p.add_argument("--json", default=None, help="write the metrics (mean over episodes + `episodes`) here")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     cli.add_scenario_args(p)
+    p.set_defaults(observation=None)  # a policy's own observation unless given
     return p.parse_args(argv)
 
 
@@ -57,12 +58,15 @@ def main(argv=None) -> int:
     from tsc_goda.collect import controller_spec
 
     args = parse_args(argv)
-    env_kwargs = cli.env_kwargs(args)
     if args.policy:
-        if not Path(args.policy).is_file():
-            raise UsageError(f"policy file '{args.policy}' does not exist")
+        from tsc_goda.algos.policy import read_policy
+
+        payload = read_policy(args.policy)
+        args.observation = args.observation or payload.get("observation") or "amp"
         controller = {"policy": str(Path(args.policy).resolve())}
-    else:
+    args.observation = args.observation or "amp"
+    env_kwargs = cli.env_kwargs(args)
+    if not args.policy:
         args.controller = args.controller or "max_pressure"
         controller = controller_spec(args)
     if args.json:

@@ -29,6 +29,7 @@ def build_controller(spec: dict, env, seed: int):
 def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = True,
                 on_step: Callable[[int, int], None] | None = None, threads: int | None = None) -> dict:
     """One full episode seeded `seed`. Returns {"metrics": ..., "transitions": {...} or None}."""
+    threads = threads or int(os.environ.get("TSC_GODA_TORCH_THREADS", "0"))
     if threads:
         try:
             import torch

@@ -1,0 +1,88 @@
+import csv
+import json
+
+import pytest
+
+from tests.conftest import ROOT
+from tsc_goda.errors import UsageError
+from tsc_goda.experiment import load_grid, run_grid, validate_grid
+
+
+def _grid(seeds=(0,)):
+    return validate_grid({
+        "scenarios": ["single_intersection"], "controllers": ["fixed_time"], "augmentations": ["none", "goda"],
+        "learners": ["cql"], "seeds": list(seeds),
+        "collect": {"samples": 48, "epsilon": 0.2},
+        "augment": {"profile": "test", "samples": 128, "steps": 100, "top_n": 0.5},
+        "train": {"steps": 100, "log_every": 50},
+        "evaluate": {"episodes": 1},
+    })
+
+
+def _rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def local_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("grid") / "local"
+    stats = run_grid(_grid(), out, "local", workers=2, quiet=True)
+    return out, stats
+
+
+def test_grid_results_have_one_row_per_run(local_run):
+    out, stats = local_run
+    rows = _rows(out / "results.csv")
+    assert len(rows) == 2 and {r["augmentation"] for r in rows} == {"none", "goda"}
+    for r in rows:
+        assert float(r["average_travel_time"]) > 0 and float(r["train_seconds"]) > 0
+        assert r["policy"].endswith("policy.pt")
+    assert stats["computed"] == stats["tasks"] == 7  # behaviour eval, collect, augment, 2 train, 2 evaluate
+    assert len(_rows(out / "behavior.csv")) == 1
+
+
+def test_rerun_is_all_cached_and_extension_computes_only_the_new(local_run, tmp_path):
+    out, _ = local_run
+    before = (out / "results.csv").read_text()
+    again = run_grid(_grid(), out, "local", workers=2, quiet=True)
+    assert again["computed"] == 0 and (out / "results.csv").read_text() == before
+    # a crash after one task: its completion mark is missing, so only it runs again
+    marks = sorted((out / "cache" / "train").glob("*/task.json"))
+    marks[0].unlink()
+    resumed = run_grid(_grid(), out, "local", workers=2, quiet=True)
+    assert resumed["computed"] == 1
+    extended = run_grid(_grid(seeds=(0, 1)), out, "local", workers=2, quiet=True)
+    assert extended["computed"] == 4  # two trainings and two evaluations for seed 1
+    assert len(_rows(out / "results.csv")) == 4
+
+
+def test_ray_executor_gives_the_local_results(local_run, tmp_path):
+    pytest.importorskip("ray")
+    out, _ = local_run
+    ray_out = tmp_path / "ray"
+    run_grid(_grid(), ray_out, "ray", workers=2, quiet=True)
+    local = {(r["augmentation"], r["seed"]): r["average_travel_time"] for r in _rows(out / "results.csv")
+             if r["seed"] == "0"}
+    remote = {(r["augmentation"], r["seed"]): r["average_travel_time"] for r in _rows(ray_out / "results.csv")}
+    assert local == remote
+
+
+def test_grid_files_shipped_are_valid():
+    for name in ("smoke.toml", "paper_tsc.toml"):
+        grid = load_grid(ROOT / "experiments" / name)
+        assert set(grid["augmentations"]) == {"none", "synther", "goda"}
+    paper = load_grid(ROOT / "experiments" / "paper_tsc.toml")
+    assert len(paper["scenarios"]) == 5 and len(paper["seeds"]) == 3 and paper["augment"]["profile"] == "paper"
+
+
+def test_bad_grid_names_the_bad_value(tmp_path):
+    bad = tmp_path / "g.toml"
+    bad.write_text('scenarios = ["x"]\ncontrollers=["fixed_time"]\naugmentations=["none"]\nlearners=["cql"]\n'
+                   'seeds=[0]\n')
+    with pytest.raises(UsageError, match="unknown scenario 'x'"):
+        load_grid(bad)
+    (tmp_path / "h.toml").write_text("scenarios = [")
+    with pytest.raises(UsageError, match="not valid TOML"):
+        load_grid(tmp_path / "h.toml")
+    assert json.dumps(_grid())  # grids are plain data

@@ -1,0 +1,69 @@
+import csv
+
+import numpy as np
+import pytest
+
+from tests.conftest import ROOT
+from tsc_goda.report import make_report
+
+ROWS = [
+    # scenario, controller, augmentation, learner, seed, att
+    ("jinan_1", "fixed_time", "none", "cql", 0, 300.0), ("jinan_1", "fixed_time", "none", "cql", 1, 310.0),
+    ("jinan_1", "fixed_time", "goda", "cql", 0, 280.0), ("jinan_1", "fixed_time", "goda", "cql", 1, 290.0),
+    ("jinan_1", "fixed_time", "synther", "cql", 0, 295.0), ("jinan_1", "fixed_time", "synther", "cql", 1, 305.0),
+    ("jinan_2", "fixed_time", "none", "cql", 0, 250.0), ("jinan_2", "fixed_time", "goda", "cql", 0, 260.0),
+    ("jinan_2", "fixed_time", "synther", "cql", 0, 255.0),
+    ("hangzhou_1", "fixed_time", "none", "cql", 0, 320.0), ("hangzhou_1", "fixed_time", "goda", "cql", 0, 300.0),
+    ("hangzhou_1", "fixed_time", "synther", "cql", 0, 330.0),
+]
+
+
+def write_results(folder):
+    folder.mkdir(parents=True, exist_ok=True)
+    with open(folder / "results.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"])
+        w.writerows(ROWS)
+    with open(folder / "behavior.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "controller", "average_travel_time", "insertion_backlog", "throughput"])
+        w.writerows([("jinan_1", "fixed_time", 442.7, 0, 1), ("jinan_2", "fixed_time", 354.1, 0, 1),
+                     ("hangzhou_1", "fixed_time", 430.4, 0, 1)])
+    return folder
+
+
+def test_table_contents_from_a_hand_made_results_csv(tmp_path):
+    rep = make_report(write_results(tmp_path / "res"), tmp_path / "rep")
+    md = (tmp_path / "rep" / "travel_time.md").read_text()
+    assert "Average travel time" in md
+    lines = {ln.split("|")[1].strip() + "/" + ln.split("|")[2].strip(): ln for ln in md.splitlines()
+             if ln.startswith("| ") and "Traffic" not in ln}
+    j1 = [c.strip() for c in lines["jinan_1/fixed_time"].split("|")[1:-1]]
+    assert j1[2] == "442.70"
+    assert j1[3:] == ["305.00 ± 7.07", "300.00 ± 7.07", "**285.00 ± 7.07**"]  # Original, SynthER, GODA
+    j2 = [c.strip() for c in lines["jinan_2/fixed_time"].split("|")[1:-1]]
+    assert j2[3] == "**250.00 ± 0.00**"
+    avg = [c.strip() for c in lines["Jinan average/"].split("|")[1:-1]]
+    assert avg[2:] == ["398.40", "277.50", "277.50", "**272.50**"]
+    hz = [c.strip() for c in lines["Hangzhou average/"].split("|")[1:-1]]
+    assert hz[5] == "**300.00**"
+    table = np.genfromtxt(tmp_path / "rep" / "travel_time.csv", delimiter=",", names=True, dtype=None,
+                          encoding=None)
+    assert len(table) == 5  # 3 scenario rows + 2 city averages
+    assert len(rep["figures"]) >= 3
+    for fig in rep["figures"]:
+        assert fig.stat().st_size > 5000
+
+
+def test_notebook_executes_on_a_results_folder(tmp_path, monkeypatch):
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    res = write_results(tmp_path / "res")
+    monkeypatch.setenv("TSC_GODA_RESULTS", str(res))
+    monkeypatch.setenv("TSC_GODA_REPORT", str(tmp_path / "nbrep"))
+    nb = nbformat.read(ROOT / "notebooks" / "travel_time_report.ipynb", as_version=4)
+    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3").execute()
+    outputs = "".join(o.get("text", "") + str(o.get("data", {}).get("text/markdown", ""))
+                      for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
+    assert "**285.00 ± 7.07**" in outputs
+    assert any("image/png" in o.get("data", {}) for c in nb.cells for o in c.get("outputs", []))

@@ -1,0 +1,90 @@
+"""DataLight-style learner — after Zhang & Deng, "Data Might be Enough: Bridge Real-World Traffic Signal Control
+Using Offline Reinforcement Learning" (2023), re-implemented from the paper's description (no code copied).
+
+On the `datalight` observation (per movement lane and 50-m segment: count, velocity saturation, unsaturation):
+attention over a lane's 4 segments -> lane embedding; attention over the lanes of each phase -> phase embedding
+(plus a learned flag for the current phase); self-attention across phases; dueling head
+Q(s, p) = V(s) + A(s, p) - mean_p' A(s, p'). Trained like CQL (double-DQN TD + alpha * conservative term):
+
+L = E_D[(Q(s,a) - y)^2] + alpha * E_s~D[ logsumexp_a Q(s,a) - Q(s,a_data) ]
+
+The conservative term is computed per sample and averaged, and it is non-zero (the public code's regulariser was
+always zero and its CQL term summed over the batch).
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from tsc_goda.algos.common import Normalise
+from tsc_goda.algos.cql import CQL
+from tsc_goda.env.network import MOVEMENTS
+from tsc_goda.errors import UsageError
+
+
+def datalight_structure(feature_names: list[str], phase_names: list[str]) -> dict:
+    """Indices of the phase one-hot, of each movement's segment features, and each phase's movements."""
+    pos = {n: i for i, n in enumerate(feature_names)}
+    try:
+        phase_idx = [pos[f"phase_{p}"] for p in phase_names]
+        seg_idx = [[[pos[f"{k}_{m}_seg{s}"] for k in ("count", "saturation", "unsaturation")] for s in range(4)]
+                   for m in MOVEMENTS]
+    except KeyError as exc:
+        raise UsageError(f"the datalight learner needs the 'datalight' observation (missing feature {exc}); "
+                         "collect with --observation datalight") from exc
+    phase_movements = [[MOVEMENTS.index(m) for m in p.split("+")] for p in phase_names]
+    return {"phase_idx": phase_idx, "seg_idx": seg_idx, "phase_movements": phase_movements}
+
+
+class AttentionPool(nn.Module):
+    """Additive attention pooling over dimension -2."""
+
+    def __init__(self, dim: int):
+        super().__init__()
+        self.score = nn.Sequential(nn.Linear(dim, dim), nn.Tanh(), nn.Linear(dim, 1))
+
+    def forward(self, h):
+        w = torch.softmax(self.score(h), dim=-2)
+        return (w * h).sum(-2)
+
+
+class DataLightNet(nn.Module):
+    def __init__(self, obs_dim, n_actions, dim, mean, std, structure):
+        super().__init__()
+        self.norm = Normalise(mean, std)
+        self.register_buffer("phase_idx", torch.tensor(structure["phase_idx"]))
+        self.register_buffer("seg_idx", torch.tensor(structure["seg_idx"]))  # [12, 4, 3]
+        self.register_buffer("phase_movements", torch.tensor(structure["phase_movements"]))  # [P, 2]
+        self.seg_embed = nn.Linear(3, dim)
+        self.seg_pos = nn.Parameter(torch.zeros(4, dim))
+        self.seg_pool = AttentionPool(dim)
+        self.lane_pool = AttentionPool(dim)
+        self.current = nn.Parameter(torch.zeros(dim))
+        self.across = nn.MultiheadAttention(dim, num_heads=2, batch_first=True)
+        self.ln = nn.LayerNorm(dim)
+        self.advantage = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, 1))
+        self.value = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, 1))
+
+    def forward(self, obs):
+        x = self.norm(obs)
+        segs = x[:, self.seg_idx]  # [B, 12, 4, 3]
+        lanes = self.seg_pool(torch.relu(self.seg_embed(segs) + self.seg_pos))  # [B, 12, d]
+        phases = self.lane_pool(lanes[:, self.phase_movements])  # [B, P, d]
+        cur = obs[:, self.phase_idx].unsqueeze(-1)  # raw one-hot
+        phases = phases + cur * self.current
+        att, _ = self.across(phases, phases, phases)
+        phases = self.ln(phases + att)
+        adv = self.advantage(phases).squeeze(-1)  # [B, P]
+        val = self.value(phases.mean(1))  # [B, 1]
+        return val + adv - adv.mean(1, keepdim=True)
+
+
+class DataLight(CQL):
+    name = "datalight"
+
+    @staticmethod
+    def acting_net(obs_dim, n_actions, cfg, obs_mean, obs_std, structure=None):
+        if structure is None:
+            raise UsageError("the datalight learner needs the dataset's observation feature names")
+        return DataLightNet(obs_dim, n_actions, cfg.attention_dim, obs_mean, obs_std, structure)

@@ -1,0 +1,79 @@
+"""Policy files: `policy.pt` holds only tensors and plain config (loaded with `torch.load(..., weights_only=True)`),
+enough to rebuild the acting network without the training code's state."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from tsc_goda.algos.common import LearnerConfig
+from tsc_goda.errors import UsageError
+
+POLICY_FORMAT = 1
+
+
+def policy_payload(algo: str, cfg: LearnerConfig, obs_dim: int, n_actions: int, structure, net, spec_meta: dict):
+    from dataclasses import asdict
+
+    return {"format": POLICY_FORMAT, "algo": algo, "config": asdict(cfg), "obs_dim": obs_dim, "n_actions": n_actions,
+            "structure": structure, "state_dict": net.state_dict(), **spec_meta}
+
+
+class LearnedPolicy:
+    """Greedy controller over a learned Q network (same protocol as the behaviour controllers)."""
+
+    def __init__(self, payload: dict, path: str = ""):
+        from tsc_goda.algos import ALGOS
+
+        self.payload, self.path = payload, path
+        self.name = f"policy:{payload['algo']}"
+        cls = ALGOS[payload["algo"]]
+        cfg = LearnerConfig(**payload["config"])
+        d = payload["obs_dim"]
+        self.net = cls.acting_net(d, payload["n_actions"], cfg, torch.zeros(d), torch.ones(d), payload["structure"])
+        self.net.load_state_dict(payload["state_dict"])
+        self.net.eval()
+
+    def reset(self, agents, n_phases, seed=None):
+        pass
+
+    @torch.no_grad()
+    def greedy(self, obs: np.ndarray) -> np.ndarray:
+        return self.net(torch.as_tensor(obs, dtype=torch.float32)).argmax(1).numpy()
+
+    def act(self, observations: dict, infos: dict) -> dict:
+        agents = list(observations)
+        acts = self.greedy(np.stack([observations[a] for a in agents]))
+        return {a: int(x) for a, x in zip(agents, acts, strict=True)}
+
+    def params(self):
+        return {"policy": self.path, "algo": self.payload["algo"]}
+
+
+def read_policy(path: str | Path) -> dict:
+    path = Path(path)
+    if not path.is_file():
+        raise UsageError(f"policy file '{path}' does not exist")
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # noqa: BLE001
+        raise UsageError(f"policy file '{path}' cannot be loaded safely: {exc}") from exc
+    if not isinstance(payload, dict) or payload.get("format") != POLICY_FORMAT:
+        raise UsageError(f"'{path}' is not a tsc_goda policy file")
+    return payload
+
+
+def load_policy(path: str | Path, env=None) -> LearnedPolicy:
+    """Load a policy; with `env`, refuse it when its observation spec does not match the env's."""
+    payload = read_policy(path)
+    if env is not None:
+        feats = [f["name"] for f in env.observation_spec()]
+        if feats != payload["observation_features"] or env.phase_names != payload["action_phases"]:
+            raise UsageError(
+                f"policy '{path}' was trained on observation '{payload['observation']}' with "
+                f"{len(payload['observation_features'])} features and phases {payload['action_phases']}; "
+                f"the environment gives observation '{env.observation_name}' with {len(feats)} features and phases "
+                f"{env.phase_names}: evaluate with the observation and phase set the policy was trained on")
+    return LearnedPolicy(payload, str(path))

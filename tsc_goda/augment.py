@@ -1,0 +1,248 @@
+"""`python -m tsc_goda.augment`: train GODA (or SynthER) on an offline log and write synthetic transitions.
+
+GODA (Huang, Wu & Boulet, TMLR 2025): an EDM diffusion model over x = [s, one-hot(a), r, s'] conditioned on goals
+(RTG, timestep) through adaptive gated conditioning; new samples are drawn for selected, scaled high-RTG goals.
+SynthER (Lu et al., NeurIPS 2023): the same EDM and data path, unconditional residual MLP.
+
+Choices where the paper is silent (each an option): every dimension standardised (sigma_data = 1); the decoded
+action is the argmax of its one-hot block; generated samples are projected onto the observation spec
+(`--validity project`); `--top-n` defaults to 0.1 of the trajectories for TSC logs (~100 trajectories, where the
+paper's n = 50 would keep half the data); synthetic rows carry intersection_ids = -1, episode_ids = -1, and for
+SynthER (no goal) returns_to_go = 0 and timesteps = -1.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+from dataclasses import asdict, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+
+import tsc_goda
+from tsc_goda import cli, data
+from tsc_goda.diffusion.denoiser import CONDITIONINGS, DenoiserConfig, count_parameters
+from tsc_goda.diffusion.edm import EDMConfig
+from tsc_goda.diffusion.goals import GOAL_SELECTIONS, goal_pool, resolve_top_n, sample_goals, scale_goals
+from tsc_goda.diffusion.model import ModelConfig, TrainConfig, TransitionDiffusion
+from tsc_goda.diffusion.transitions import VALIDITY_MODES, TransitionCodec, make_valid
+from tsc_goda.errors import UsageError
+
+PROFILES = {
+    # seconds, for the tests
+    "test": dict(width=64, n_blocks=2, emb_dim=32, steps=300, batch_size=128, heun_steps=16, ema_decay=0.99,
+                 checkpoint_every=100, samples=512),
+    # ~10 minutes on 2 CPU cores (measured: see README), still shows the goal effect
+    "cpu": dict(width=256, n_blocks=4, emb_dim=128, steps=10_000, batch_size=256, heun_steps=32, ema_decay=0.999,
+                checkpoint_every=1000, samples=20_000),
+    # the paper's settings (GPU recommended)
+    "paper": dict(width=512, n_blocks=4, emb_dim=128, steps=100_000, batch_size=256, heun_steps=128,
+                  ema_decay=0.999, checkpoint_every=5000, samples=20_000),
+}
+
+
+def parse_args(argv=None):
+    p = cli.parser("python -m tsc_goda.augment", __doc__.splitlines()[0])
+    p.add_argument("--dataset", required=True, help="offline log (dataset.npz from tsc_goda.collect)")
+    p.add_argument("--method", default="goda", choices=("goda", "synther"))
+    p.add_argument("--samples", type=int, default=None, help="synthetic transitions (default: the profile's)")
+    p.add_argument("--goal-selection", default="return", help="return (return-prior), rtg (RTG-prior), random")
+    p.add_argument("--top-n", type=float, default=0.1, help="count (>= 1) or fraction (< 1) of trajectories")
+    p.add_argument("--goal-scale", type=float, default=1.2, help="lambda: positive RTG x lambda, negative / lambda")
+    p.add_argument("--profile", default="cpu", choices=tuple(PROFILES))
+    p.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"))
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True)
+    p.add_argument("--overwrite", action="store_true")
+    p.add_argument("--resume", action="store_true", help="continue training from OUT/checkpoint.pt")
+    p.add_argument("--from-model", default=None, help="skip training: sample from this model.pt")
+    p.add_argument("--validity", default="project", choices=VALIDITY_MODES)
+    p.add_argument("--conditioning", default="agc", choices=CONDITIONINGS)
+    p.add_argument("--no-gated-skip", action="store_true", help="ablation: remove the long skip connections")
+    p.add_argument("--no-gated-residual", action="store_true", help="ablation: remove the residual connections")
+    p.add_argument("--skip-without-gate", action="store_true", help="ablation: long skips with fixed omega = 1/2")
+    p.add_argument("--residual-without-gate", action="store_true", help="ablation: plain residual x + F(x)")
+    p.add_argument("--steps", type=int, default=None, help="override the profile's training steps")
+    p.add_argument("--heun-steps", type=int, default=None, help="override the profile's sampler steps")
+    p.add_argument("--width", type=int, default=None)
+    p.add_argument("--blocks", type=int, default=None)
+    p.add_argument("--batch-size", type=int, default=None)
+    p.add_argument("--lr", type=float, default=3e-4)
+    p.add_argument("--sample-batch-size", type=int, default=4096)
+    p.add_argument("--threads", type=int, default=None, help="torch CPU threads (default: torch's choice)")
+    p.add_argument("--no-quality", action="store_true", help="skip quality.json / quality.png")
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
+    p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse_suppress())
+    return p.parse_args(argv)
+
+
+def argparse_suppress():
+    import argparse
+
+    return argparse.SUPPRESS
+
+
+def resolve_device(name: str) -> str:
+    if name == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda" and not torch.cuda.is_available():
+        raise UsageError("--device cuda: no CUDA device is available (use --device cpu or auto)")
+    return name
+
+
+def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int):
+    prof = dict(PROFILES[args.profile])
+    for key, val in (("steps", args.steps), ("heun_steps", args.heun_steps), ("width", args.width),
+                     ("n_blocks", args.blocks), ("batch_size", args.batch_size)):
+        if val is not None:
+            prof[key] = val
+    synther = args.method == "synther"
+    dcfg = DenoiserConfig(data_dim=data_dim, width=prof["width"], n_blocks=prof["n_blocks"], emb_dim=prof["emb_dim"],
+                          conditioning="none" if synther else args.conditioning,
+                          gated_skip=not args.no_gated_skip, skip_gate=not args.skip_without_gate,
+                          gated_residual=not args.no_gated_residual, residual_gate=not args.residual_without_gate,
+                          max_timestep=max(10 * max_t, 1000), architecture="residual_mlp" if synther else "agc")
+    edm = replace(EDMConfig(), num_steps=prof["heun_steps"])
+    mcfg = ModelConfig(args.method, dcfg, edm, float(rtg.mean()), float(max(rtg.std(), 1e-6)), int(max_t))
+    tcfg = TrainConfig(steps=prof["steps"], batch_size=prof["batch_size"], lr=args.lr, ema_decay=prof["ema_decay"],
+                       checkpoint_every=prof["checkpoint_every"], inject_nan_at_step=args.inject_nan_at_step)
+    return mcfg, tcfg, prof
+
+
+def check_goal_args(args, real: dict) -> None:
+    """Validate goal settings before anything is written."""
+    if args.method != "goda":
+        return
+    if args.goal_selection not in GOAL_SELECTIONS:
+        from tsc_goda.errors import unknown
+
+        raise unknown("goal selection", args.goal_selection, GOAL_SELECTIONS)
+    scale_goals(np.zeros(1), args.goal_scale)
+    goal_pool(real, args.goal_selection, args.top_n)
+    if args.goal_selection == "return":
+        resolve_top_n(args.top_n, int(data.trajectory_keys(real).max()) + 1)
+
+
+def synthetic_dataset(valid: dict, rtg: np.ndarray, timesteps: np.ndarray, keep: np.ndarray) -> dict:
+    n = int(keep.sum())
+    return {
+        "observations": valid["observations"].astype(np.float32),
+        "actions": valid["actions"].astype(np.int64),
+        "rewards": valid["rewards"].astype(np.float32),
+        "next_observations": valid["next_observations"].astype(np.float32),
+        "terminations": np.zeros(n, dtype=bool),
+        "truncations": np.zeros(n, dtype=bool),
+        "episode_ids": np.full(n, -1, dtype=np.int32),
+        "timesteps": timesteps[keep].astype(np.int32),
+        "intersection_ids": np.full(n, -1, dtype=np.int16),
+        "returns_to_go": rtg[keep].astype(np.float32),
+        "is_synthetic": np.ones(n, dtype=bool),
+    }
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    real, meta = data.load(args.dataset)
+    n_traj = int(data.trajectory_keys(real).max()) + 1
+    if args.method == "goda" and args.goal_selection == "return" and n_traj < 2:
+        raise UsageError("the dataset holds a single trajectory; return-prior goal selection needs several")
+    check_goal_args(args, real)
+    if args.samples is not None and args.samples < 1:
+        raise UsageError(f"--samples must be positive; got {args.samples}")
+    device = resolve_device(args.device)
+    n_actions = len(meta.get("action_phases") or []) or int(real["actions"].max()) + 1
+    spec = meta.get("observation_spec") or [dict(name=f"obs_{i}", kind="signed", low=-np.inf, high=np.inf)
+                                            for i in range(real["observations"].shape[1])]
+    codec = TransitionCodec.fit(real, n_actions)
+    mcfg, tcfg, prof = build_configs(args, codec.dim, real["returns_to_go"], int(real["timesteps"].max()))
+    n_samples = args.samples or prof["samples"]
+    settings = {"method": args.method, "profile": args.profile, "profile_settings": prof, "samples": n_samples,
+                "goal_selection": args.goal_selection, "top_n": args.top_n, "goal_scale": args.goal_scale,
+                "validity": args.validity, "device": device, "seed": args.seed,
+                "model": mcfg.to_dict(), "train": asdict(tcfg), "from_model": args.from_model}
+    if args.dry_run:
+        print(json.dumps(settings, indent=2, default=str))
+        return 0
+    out = Path(args.out)
+    if args.resume:
+        if not (out / "checkpoint.pt").exists():
+            raise UsageError(f"--resume: no checkpoint at {out / 'checkpoint.pt'}")
+    else:
+        cli.check_out_dir(out, args.overwrite)
+        if out.exists() and args.overwrite:
+            for f in ("dataset.npz", "model.pt", "metadata.json", "quality.json", "quality.png", "checkpoint.pt"):
+                (out / f).unlink(missing_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    timings: dict = {}
+    if args.from_model:
+        model, _ = TransitionDiffusion.load(args.from_model, device)
+        if model.codec.dim != codec.dim:
+            raise UsageError(f"--from-model: the model generates {model.codec.dim}-dim transitions, the dataset "
+                             f"has {codec.dim}")
+        if model.cfg.method != args.method:
+            raise UsageError(f"--from-model: the model was trained with --method {model.cfg.method}")
+        history = []
+        model.save(out / "model.pt", {"source_sha256": _sha256(args.dataset), "from_model": args.from_model})
+    else:
+        model = TransitionDiffusion(mcfg, codec, device, seed=args.seed)
+        result = model.train(real, tcfg, out, seed=args.seed, resume=args.resume, quiet=args.quiet)
+        history = result["history"]
+        timings["train_seconds"] = round(result["train_seconds"], 2)
+        model.save(out / "model.pt", {"source_sha256": _sha256(args.dataset)})
+    # goals
+    if args.method == "goda":
+        rtg, ts, goal_info = sample_goals(real, n_samples, args.goal_selection, args.top_n, args.goal_scale,
+                                          args.seed)
+    else:
+        rtg, ts, goal_info = np.zeros(n_samples, np.float32), np.full(n_samples, -1, np.int32), {"selection": None}
+    ts_model = np.clip(ts, 0, None)
+    ts0 = time.perf_counter()
+    x = model.sample(n_samples, rtg, ts_model, seed=args.seed, num_steps=model.cfg.edm.num_steps,
+                     batch_size=args.sample_batch_size, quiet=args.quiet)
+    timings["sample_seconds"] = round(time.perf_counter() - ts0, 2)
+    timings["samples_per_second"] = round(n_samples / max(timings["sample_seconds"], 1e-9), 1)
+    decoded = model.codec.decode(x)
+    reward_max = 0.0 if meta.get("reward") in ("pressure", "queue") else None
+    valid, vreport = make_valid(decoded, spec, args.validity, reward_max)
+    keep = vreport.pop("keep_mask")
+    syn = synthetic_dataset(valid, rtg, ts, keep)
+    syn_meta = {"package_version": tsc_goda.__version__, "source_dataset": str(Path(args.dataset).resolve()),
+                "source_sha256": _sha256(args.dataset), "settings": settings, "goals": goal_info,
+                "validity": vreport, "timings": timings, "parameters": count_parameters(model.net),
+                "training_history": history,
+                **{k: meta[k] for k in ("scenario", "observation", "observation_features", "observation_spec",
+                                        "action_phases", "reward", "intersections", "delta_time", "num_seconds")
+                   if k in meta}}
+    data.save(out, syn, syn_meta)
+    if not args.no_quality:
+        from tsc_goda.quality import plot_quality, quality_report
+
+        report, points = quality_report(real, meta, {args.method: syn}, args.top_n, args.profile, args.seed)
+        report["validity"] = vreport
+        data.atomic_write_json(out / "quality.json", report)
+        plot_quality(points, out / "quality.png", f"{args.method} on {Path(args.dataset).parent.name}")
+    (out / "checkpoint.pt").unlink(missing_ok=True)  # training finished: model.pt holds the weights
+    timings["total_seconds"] = round(time.perf_counter() - t0, 2)
+    data.atomic_write_json(out / "metadata.json", dict(syn_meta, timings=timings, schema_version=data.SCHEMA_VERSION,
+                                                        counts={"transitions": int(keep.sum())}))
+    print(f"wrote {out / 'dataset.npz'}: {int(keep.sum())} synthetic transitions ({args.method}); mean reward "
+          f"{syn['rewards'].mean():.3f} vs real {real['rewards'].mean():.3f}; "
+          f"{vreport['needed_projection']:.1%} needed projection; {timings}")
+    return 0
+
+
+def _sha256(path) -> str:
+    p = Path(path)
+    p = p / "dataset.npz" if p.is_dir() else p
+    return hashlib.sha256(p.read_bytes()).hexdigest()
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))

@@ -1,0 +1,313 @@
+"""`python -m tsc_goda.experiment GRID.toml --executor {local,ray} --workers N --out DIR`: run an experiment grid.
+
+A grid names scenarios x behaviour controllers x augmentations {none, synther, goda} x learners x seeds and the
+budgets of each stage. Every stage runs as its own process (`python -m tsc_goda.<stage>`, libsumo allows one
+simulation per process) and its output is cached under DIR/cache/<stage>/<hash of its inputs>/, marked complete by
+a `task.json` written last: a re-run after a crash, or of an extended grid, computes only what is missing.
+Results: DIR/results.csv, one row per (scenario, controller, augmentation, learner, seed).
+
+Each worker gets an explicit torch thread budget (cores / workers): on 2 cores, two torch processes with 2 threads
+each were measured 1.4-50x slower than one at a time.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import os
+import subprocess
+import sys
+import time
+import tomllib
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import tsc_goda
+from tsc_goda import cli
+from tsc_goda.data import atomic_write_bytes, atomic_write_json
+from tsc_goda.errors import UsageError, unknown
+
+AUGMENTATIONS = ("none", "synther", "goda")
+RESULT_COLUMNS = ("scenario", "controller", "augmentation", "learner", "seed", "average_travel_time",
+                  "full_trip_travel_time", "insertion_backlog", "throughput", "teleports", "collect_seconds",
+                  "augment_seconds", "train_seconds", "evaluate_seconds", "dataset", "augmented_dataset", "policy",
+                  "evaluation")
+
+
+@dataclass
+class Task:
+    stage: str
+    key: dict
+    args: list[str]
+    deps: list[str] = field(default_factory=list)
+    uses_torch: bool = False
+
+    @property
+    def hash(self) -> str:
+        blob = json.dumps({"stage": self.stage, "key": self.key, "version": tsc_goda.__version__}, sort_keys=True)
+        return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def load_grid(path: str | Path) -> dict:
+    path = Path(path)
+    if not path.is_file():
+        raise UsageError(f"grid file '{path}' does not exist")
+    try:
+        grid = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise UsageError(f"grid file '{path}' is not valid TOML: {exc}") from exc
+    return validate_grid(grid, str(path))
+
+
+def validate_grid(grid: dict, name: str = "grid") -> dict:
+    from behavior_policies import CONTROLLERS
+    from tsc_goda.algos import ALGOS
+    from tsc_goda.scenarios import scenario_names
+
+    for key in ("scenarios", "controllers", "augmentations", "learners", "seeds"):
+        if not grid.get(key):
+            raise UsageError(f"{name}: '{key}' must be a non-empty list")
+    for s in grid["scenarios"]:
+        if s not in scenario_names():
+            raise unknown("scenario", s, scenario_names())
+    for c in grid["controllers"]:
+        if c not in CONTROLLERS:
+            raise unknown("controller", c, CONTROLLERS)
+    for a in grid["augmentations"]:
+        if a not in AUGMENTATIONS:
+            raise unknown("augmentation", a, AUGMENTATIONS)
+    for learner in grid["learners"]:
+        if learner not in ALGOS:
+            raise unknown("learner", learner, ALGOS)
+    for section in ("collect", "augment", "train", "evaluate", "observations"):
+        grid.setdefault(section, {})
+    return grid
+
+
+def observation_for(grid: dict, learner: str) -> str:
+    obs = grid["observations"]
+    return obs.get(learner, "datalight" if learner == "datalight" else obs.get("default", "amp"))
+
+
+def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
+    """Tasks in dependency waves, and the result rows that point at them."""
+    col, aug, trn, ev = grid["collect"], grid["augment"], grid["train"], grid["evaluate"]
+    waves: list[dict[str, Task]] = [{}, {}, {}, {}]
+    rows = []
+
+    def add(wave: int, task: Task) -> Task:
+        waves[wave].setdefault(task.hash, task)
+        return waves[wave][task.hash]
+
+    def out(task: Task) -> Path:
+        return cache / task.stage / task.hash
+
+    episodes = int(ev.get("episodes", 1))
+    for scenario in grid["scenarios"]:
+        for controller in grid["controllers"]:
+            beh = Task("evaluate", {"scenario": scenario, "controller": controller, "episodes": episodes,
+                                    "seed": int(ev.get("seed", 100))}, [])
+            beh.args = ["tsc_goda.evaluate", "--scenario", scenario, "--controller", controller, "--episodes",
+                        str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
+            add(0, beh)
+            for learner in grid["learners"]:
+                obs = observation_for(grid, learner)
+                ck = {"scenario": scenario, "controller": controller, "observation": obs,
+                      "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
+                      "seed": int(col.get("seed", 0))}
+                c = Task("collect", ck, [])
+                c.args = ["tsc_goda.collect", "--scenario", scenario, "--controller", controller, "--observation", obs,
+                          "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed", str(ck["seed"]),
+                          "--workers", str(int(col.get("workers", 1))), "--quiet", "--overwrite",
+                          "--out", str(out(c) / "log")]
+                c = add(0, c)
+                log = out(c) / "log" / "dataset.npz"
+                for augmentation in grid["augmentations"]:
+                    datasets, a = [str(log)], None
+                    if augmentation != "none":
+                        ak = {"dataset": c.hash, "method": augmentation, "profile": aug.get("profile", "cpu"),
+                              "samples": int(aug.get("samples", 20000)),
+                              "goal_scale": float(aug.get("goal_scale", 1.2)),
+                              "top_n": float(aug.get("top_n", 0.1)),
+                              "goal_selection": aug.get("goal_selection", "return"), "seed": int(aug.get("seed", 0)),
+                              "steps": aug.get("steps")}
+                        a = Task("augment", ak, [], [c.hash], uses_torch=True)
+                        a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", augmentation, "--profile",
+                                  ak["profile"], "--samples", str(ak["samples"]), "--goal-scale", str(ak["goal_scale"]),
+                                  "--top-n", str(ak["top_n"]), "--goal-selection", ak["goal_selection"], "--seed",
+                                  str(ak["seed"]), "--quiet", "--out", str(out(a) / "aug")]
+                        if ak["steps"]:
+                            a.args += ["--steps", str(ak["steps"])]
+                        a = add(1, a)
+                        datasets.append(str(out(a) / "aug" / "dataset.npz"))
+                    for seed in grid["seeds"]:
+                        tk = {"algo": learner, "datasets": [c.hash] + ([a.hash] if a else []),
+                              "steps": int(trn.get("steps", 20000)), "seed": int(seed),
+                              "params": {k: v for k, v in trn.items() if k != "steps"}}
+                        t = Task("train", tk, [], [c.hash] + ([a.hash] if a else []), uses_torch=True)
+                        t.args = ["tsc_goda.train", "--algo", learner, "--steps", str(tk["steps"]), "--seed", str(seed),
+                                  "--quiet", "--out", str(out(t) / "run")]
+                        for d in datasets:
+                            t.args += ["--dataset", d]
+                        for k, v in tk["params"].items():
+                            t.args += [f"--{k.replace('_', '-')}", str(v)]
+                        t = add(2, t)
+                        ek = {"policy": t.hash, "scenario": scenario, "episodes": episodes,
+                              "seed": int(ev.get("seed", 100))}
+                        e = Task("evaluate", ek, [], [t.hash], uses_torch=True)
+                        e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"), "--scenario",
+                                  scenario, "--episodes", str(episodes), "--seed", str(ek["seed"]), "--quiet",
+                                  "--json", str(out(e) / "m.json")]
+                        e = add(3, e)
+                        rows.append({"scenario": scenario, "controller": controller, "augmentation": augmentation,
+                                     "learner": learner, "seed": seed, "tasks": {
+                                         "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
+                                         "evaluate": e.hash, "behavior": beh.hash}})
+    return [list(w.values()) for w in waves], rows
+
+
+def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
+    """Run one stage process; on success write task.json (the cache's completion mark)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), MKL_NUM_THREADS=str(threads),
+               TSC_GODA_TORCH_THREADS=str(threads))
+    cmd = [sys.executable, "-m", *args]
+    if args[0] in ("tsc_goda.augment", "tsc_goda.train"):
+        cmd += ["--threads", str(threads)]
+        resumable = (out / ("aug" if args[0] == "tsc_goda.augment" else "run") / "checkpoint.pt").exists()
+        cmd += ["--resume"] if resumable else ["--overwrite"]
+    t0 = time.perf_counter()
+    res = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - t0
+    (out / "stdout.log").write_text(res.stdout + res.stderr)
+    if res.returncode != 0:
+        raise RuntimeError(f"{' '.join(args[:1])} failed ({res.returncode}): {res.stderr.strip()[-2000:]}")
+    info = {"key": key, "args": args, "wall_seconds": round(wall, 2), "threads": threads}
+    atomic_write_json(out / "task.json", info)
+    return info
+
+
+def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, address: str | None = None,
+            quiet: bool = False) -> dict:
+    threads = max(1, (os.cpu_count() or 1) // max(workers, 1))
+    todo = [[t for t in w if not (cache / t.stage / t.hash / "task.json").exists()] for w in waves]
+    total = sum(len(w) for w in todo)
+    stats = {"tasks": sum(len(w) for w in waves), "computed": total, "cached": sum(len(w) for w in waves) - total}
+    bar = cli.progress(total, f"experiment ({executor})", quiet, unit="task")
+    if executor == "ray":
+        try:
+            import ray
+        except ImportError as exc:
+            raise UsageError("--executor ray needs Ray: pip install 'tsc_goda[ray]'") from exc
+        started = not ray.is_initialized()
+        if started:
+            ray.init(address=address, num_cpus=None if address else workers, include_dashboard=False,
+                     log_to_driver=False)
+        remote = ray.remote(num_cpus=1)(run_task)
+        try:
+            for wave in todo:
+                refs = [remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
+                for r in refs:
+                    ray.get(r)
+                    bar.update(1)
+        finally:
+            if started:
+                ray.shutdown()
+    elif executor == "local":
+        with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
+            for wave in todo:
+                futs = [pool.submit(run_task, t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
+                for f in futs:
+                    f.result()
+                    bar.update(1)
+    else:
+        raise unknown("executor", executor, ("local", "ray"))
+    bar.close()
+    return stats
+
+
+def collect_results(rows: list[dict], cache: Path) -> list[dict]:
+    out = []
+    for r in rows:
+        tk = r["tasks"]
+
+        def info(stage, h):
+            p = cache / stage / h / "task.json" if h else None
+            return json.loads(p.read_text()) if p and p.exists() else {}
+
+        m = json.loads((cache / "evaluate" / tk["evaluate"] / "m.json").read_text())
+        out.append({
+            "scenario": r["scenario"], "controller": r["controller"], "augmentation": r["augmentation"],
+            "learner": r["learner"], "seed": r["seed"],
+            **{k: m[k] for k in ("average_travel_time", "full_trip_travel_time", "insertion_backlog", "throughput",
+                                 "teleports")},
+            "collect_seconds": info("collect", tk["collect"]).get("wall_seconds"),
+            "augment_seconds": info("augment", tk["augment"]).get("wall_seconds"),
+            "train_seconds": info("train", tk["train"]).get("wall_seconds"),
+            "evaluate_seconds": info("evaluate", tk["evaluate"]).get("wall_seconds"),
+            "dataset": str(cache / "collect" / tk["collect"] / "log" / "dataset.npz"),
+            "augmented_dataset": str(cache / "augment" / tk["augment"] / "aug" / "dataset.npz")
+            if tk["augment"] else "",
+            "policy": str(cache / "train" / tk["train"] / "run" / "policy.pt"),
+            "evaluation": str(cache / "evaluate" / tk["evaluate"] / "m.json"),
+        })
+    return out
+
+
+def behavior_results(grid: dict, waves, cache: Path) -> list[dict]:
+    rows = []
+    for t in waves[0]:
+        if t.stage == "evaluate" and "controller" in t.key:
+            m = json.loads((cache / "evaluate" / t.hash / "m.json").read_text())
+            rows.append({"scenario": t.key["scenario"], "controller": t.key["controller"],
+                         "average_travel_time": m["average_travel_time"], "insertion_backlog": m["insertion_backlog"],
+                         "throughput": m["throughput"]})
+    return rows
+
+
+def write_csv(path: Path, rows: list[dict], columns) -> None:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(columns))
+    w.writeheader()
+    w.writerows(rows)
+    atomic_write_bytes(path, lambda f: f.write(buf.getvalue().encode()))
+
+
+def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, address: str | None = None,
+             quiet: bool = False) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    cache = out / "cache"
+    waves, rows = plan(grid, cache)
+    t0 = time.perf_counter()
+    stats = execute(waves, cache, executor, workers, address, quiet)
+    results = collect_results(rows, cache)
+    write_csv(out / "results.csv", results, RESULT_COLUMNS)
+    write_csv(out / "behavior.csv", behavior_results(grid, waves, cache),
+              ("scenario", "controller", "average_travel_time", "insertion_backlog", "throughput"))
+    stats["wall_seconds"] = round(time.perf_counter() - t0, 2)
+    atomic_write_json(out / "grid.json", {"grid": grid, "executor": executor, "workers": workers, **stats})
+    return stats
+
+
+def main(argv=None) -> int:
+    p = cli.parser("python -m tsc_goda.experiment", __doc__.splitlines()[0])
+    p.add_argument("grid", help="grid file (TOML), e.g. experiments/smoke.toml")
+    p.add_argument("--executor", default="local", choices=("local", "ray"))
+    p.add_argument("--address", default=None, help="Ray cluster address HOST:PORT (default: a local Ray)")
+    p.add_argument("--workers", type=int, default=2, help="parallel tasks (local) / CPUs of a local Ray")
+    p.add_argument("--out", required=True, help="results folder (re-use it to resume or extend a grid)")
+    p.add_argument("--quiet", action="store_true")
+    args = p.parse_args(argv)
+    grid = load_grid(args.grid)
+    stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet)
+    print(f"{stats['tasks']} tasks: {stats['computed']} computed, {stats['cached']} from cache, "
+          f"{stats['wall_seconds']} s; results in {Path(args.out) / 'results.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))

@@ -1,0 +1,223 @@
+"""`python -m tsc_goda.report RESULTS --out REPORT`: travel-time tables and figures from an experiment folder.
+
+RESULTS is a folder holding `results.csv` (from `tsc_goda.experiment`) or the CSV itself. Writes
+REPORT/travel_time.md and .csv (GODA's table layout: rows scenario x behaviour dataset, columns learner x
+{Original, SynthER, GODA}, mean +- std over seeds, best per learner in bold, averages per city, the behaviour
+controllers' own travel times alongside) and PNG figures.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from tsc_goda import cli
+from tsc_goda.errors import UsageError
+
+AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA"}
+METRIC_NOTE = ("Average travel time (s): per vehicle that entered the network, the time spent on the incoming "
+               "roads of the signalised intersections it crossed (vehicles still in the network counted up to the "
+               "end), averaged over vehicles; lower is better. Cells: mean +- std over seeds.")
+
+
+def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, Path]:
+    path = Path(path)
+    csv_path = path / "results.csv" if path.is_dir() else path
+    if not csv_path.is_file():
+        raise UsageError(f"no results.csv at '{path}'")
+    df = pd.read_csv(csv_path)
+    need = {"scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"}
+    missing = need - set(df.columns)
+    if missing:
+        raise UsageError(f"'{csv_path}' lacks column(s) {', '.join(sorted(missing))}")
+    beh_path = csv_path.with_name("behavior.csv")
+    beh = pd.read_csv(beh_path) if beh_path.exists() else None
+    return df, beh, csv_path.parent
+
+
+def city(scenario: str) -> str:
+    return scenario.split("_")[0].capitalize()
+
+
+def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tuple[pd.DataFrame, str]:
+    """(numeric table with mean/std columns, markdown)."""
+    learners = list(dict.fromkeys(df["learner"]))
+    augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
+    g = df.groupby(["scenario", "controller", "learner", "augmentation"])["average_travel_time"]
+    stats = g.agg(["mean", "std", "count"]).reset_index()
+    stats["std"] = stats["std"].fillna(0.0)
+    keys = list(dict.fromkeys(zip(df["scenario"], df["controller"], strict=True)))
+    records = []
+    for scen, ctrl in keys:
+        rec = {"scenario": scen, "controller": ctrl}
+        if beh is not None:
+            b = beh[(beh["scenario"] == scen) & (beh["controller"] == ctrl)]
+            rec["behavior"] = float(b["average_travel_time"].iloc[0]) if len(b) else np.nan
+        for ln in learners:
+            for a in augs:
+                s = stats[(stats.scenario == scen) & (stats.controller == ctrl) & (stats.learner == ln)
+                          & (stats.augmentation == a)]
+                rec[f"{ln}/{a}/mean"] = float(s["mean"].iloc[0]) if len(s) else np.nan
+                rec[f"{ln}/{a}/std"] = float(s["std"].iloc[0]) if len(s) else np.nan
+        records.append(rec)
+    table = pd.DataFrame(records)
+    # averages per city
+    avg_rows = []
+    for c in dict.fromkeys(city(s) for s in table["scenario"]):
+        sub = table[table["scenario"].map(city) == c]
+        rec = {"scenario": f"{c} average", "controller": ""}
+        for col in table.columns[2:]:
+            rec[col] = float(sub[col].mean()) if col.endswith("/mean") or col == "behavior" else np.nan
+        avg_rows.append(rec)
+    full = pd.concat([table, pd.DataFrame(avg_rows)], ignore_index=True)
+    return full, _markdown(full, learners, augs, beh is not None)
+
+
+def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool) -> str:
+    head = ["Traffic", "Dataset"] + (["Behaviour"] if with_behavior else [])
+    head += [f"{ln.upper()}-{AUG_LABELS[a]}" for ln in learners for a in augs]
+    lines = [METRIC_NOTE, "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, r in t.iterrows():
+        cells = [str(r["scenario"]), str(r["controller"])]
+        if with_behavior:
+            cells.append("" if pd.isna(r.get("behavior")) else f"{r['behavior']:.2f}")
+        for ln in learners:
+            means = [r[f"{ln}/{a}/mean"] for a in augs]
+            best = np.nanmin(means) if not all(pd.isna(means)) else None
+            for a, m in zip(augs, means, strict=True):
+                if pd.isna(m):
+                    cells.append("")
+                    continue
+                sd = r[f"{ln}/{a}/std"]
+                txt = f"{m:.2f}" + ("" if pd.isna(sd) else f" ± {sd:.2f}")
+                cells.append(f"**{txt}**" if best is not None and m == best else txt)
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
+    plt = _plt()
+    paths = []
+    for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
+        learners = list(dict.fromkeys(sub["learner"]))
+        augs = [a for a in AUG_LABELS if a in set(sub["augmentation"])]
+        fig, ax = plt.subplots(figsize=(1.8 + 1.6 * len(learners), 4))
+        width = 0.8 / max(len(augs), 1)
+        for j, a in enumerate(augs):
+            m = [sub[(sub.learner == ln) & (sub.augmentation == a)]["average_travel_time"] for ln in learners]
+            ax.bar(np.arange(len(learners)) + j * width, [x.mean() for x in m], width,
+                   yerr=[x.std(ddof=0) if len(x) > 1 else 0 for x in m], capsize=3, label=AUG_LABELS[a])
+        ax.set_xticks(np.arange(len(learners)) + width * (len(augs) - 1) / 2, [ln.upper() for ln in learners])
+        ax.set_ylabel("average travel time (s)")
+        ax.set_title(f"{scen}, {ctrl} log")
+        ax.legend(title="training data")
+        fig.tight_layout()
+        p = out / f"travel_time_{scen}_{ctrl}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
+    from tsc_goda import data
+
+    plt = _plt()
+    paths = []
+    for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
+        sets = {}
+        real = sub["dataset"].dropna().iloc[0] if "dataset" in sub and sub["dataset"].notna().any() else None
+        if real and Path(real).exists():
+            sets["real"] = data.load(real, metadata=False)[0]["rewards"]
+        for a in ("synther", "goda"):
+            paths_a = sub[(sub.augmentation == a)]["augmented_dataset"].dropna() if "augmented_dataset" in sub \
+                else []
+            paths_a = [p for p in paths_a if isinstance(p, str) and p and Path(p).exists()]
+            if paths_a:
+                sets[AUG_LABELS[a]] = data.load(paths_a[0], metadata=False)[0]["rewards"]
+        if len(sets) < 1:
+            continue
+        fig, ax = plt.subplots(figsize=(6, 4))
+        allr = np.concatenate(list(sets.values()))
+        bins = np.linspace(allr.min(), allr.max() if allr.max() > allr.min() else allr.min() + 1, 40)
+        for name, r in sets.items():
+            ax.hist(r, bins=bins, alpha=0.45, density=True, label=f"{name} (mean {r.mean():.2f})")
+        ax.set_xlabel("reward per transition (negated pressure, vehicles)")
+        ax.set_ylabel("density")
+        ax.set_title(f"Reward distribution: {scen}, {ctrl} log")
+        ax.legend()
+        fig.tight_layout()
+        p = out / f"rewards_{scen}_{ctrl}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
+    plt = _plt()
+    if "policy" not in df:
+        return []
+    paths = []
+    for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
+        learners = list(dict.fromkeys(sub["learner"]))
+        fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
+        for ax, ln in zip(axes[0], learners, strict=True):
+            for a in AUG_LABELS:
+                rows = sub[(sub.learner == ln) & (sub.augmentation == a)]
+                for k, (_, r) in enumerate(rows.iterrows()):
+                    mpath = Path(str(r["policy"])).with_name("metrics.csv")
+                    if not mpath.exists():
+                        continue
+                    m = pd.read_csv(mpath)
+                    ax.plot(m["step"], m["loss"], color=f"C{list(AUG_LABELS).index(a)}", alpha=0.8,
+                            label=AUG_LABELS[a] if k == 0 else None)
+            ax.set_title(ln.upper())
+            ax.set_xlabel("gradient step")
+            ax.set_ylabel("training loss")
+            ax.set_yscale("log")
+            ax.legend(title="training data")
+        fig.suptitle(f"Learning curves: {scen}, {ctrl} log")
+        fig.tight_layout()
+        p = out / f"learning_curves_{scen}_{ctrl}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def make_report(results: str | Path, out: str | Path) -> dict:
+    df, beh, _ = read_results(results)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    table, md = travel_time_table(df, beh)
+    (out / "travel_time.md").write_text("# Travel time\n\n" + md)
+    table.to_csv(out / "travel_time.csv", index=False)
+    figs = plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
+    return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
+
+
+def main(argv=None) -> int:
+    p = cli.parser("python -m tsc_goda.report", __doc__.splitlines()[0])
+    p.add_argument("results", help="experiment folder (with results.csv) or a results.csv")
+    p.add_argument("--out", required=True, help="report folder")
+    args = p.parse_args(argv)
+    rep = make_report(args.results, args.out)
+    print(rep["markdown"])
+    print(f"wrote {rep['table']}, {rep['csv']} and {len(rep['figures'])} figure(s) in {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))

@@ -1,0 +1,177 @@
+"""`python -m tsc_goda.train`: train an offline learner (bc, bcq, cql, datalight) on one or more datasets.
+
+The union of the given datasets is used (real + synthetic mixed, GODA's setting); `--synthetic-weight W` makes a
+fraction W of every batch synthetic, `--synthetic-only` drops the real rows. Writes RUN/policy.pt (weights + config +
+observation spec; loads with weights_only=True), RUN/metrics.csv (losses every --log-every steps), RUN/config.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import torch
+
+import tsc_goda
+from tsc_goda import cli, data
+from tsc_goda.algos import ALGOS
+from tsc_goda.algos.common import LearnerConfig, ReplayData
+from tsc_goda.algos.datalight import datalight_structure
+from tsc_goda.algos.policy import policy_payload
+from tsc_goda.errors import UsageError, unknown
+
+
+def parse_args(argv=None):
+    p = cli.parser("python -m tsc_goda.train", __doc__.splitlines()[0])
+    p.add_argument("--algo", required=True, help="bc, bcq, cql, datalight")
+    p.add_argument("--dataset", action="append", required=True, help="dataset.npz (repeat for a union)")
+    p.add_argument("--steps", type=int, default=20_000)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True)
+    p.add_argument("--overwrite", action="store_true")
+    p.add_argument("--resume", action="store_true", help="continue from RUN/checkpoint.pt")
+    p.add_argument("--synthetic-weight", type=float, default=None, help="fraction of each batch drawn from "
+                   "synthetic rows (default: uniform over the union)")
+    p.add_argument("--synthetic-only", action="store_true", help="train on the synthetic rows alone")
+    p.add_argument("--gamma", type=float, default=0.95)
+    p.add_argument("--lr", type=float, default=3e-4)
+    p.add_argument("--batch-size", type=int, default=256)
+    p.add_argument("--hidden", type=int, default=256)
+    p.add_argument("--alpha", type=float, default=1.0, help="CQL / DataLight conservative weight")
+    p.add_argument("--bcq-threshold", type=float, default=0.3)
+    p.add_argument("--log-every", type=int, default=250)
+    p.add_argument("--checkpoint-every", type=int, default=5000)
+    p.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
+    p.add_argument("--threads", type=int, default=None)
+    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)
+    return p.parse_args(argv)
+
+
+def load_union(paths: list[str], synthetic_only: bool) -> tuple[list[dict], dict]:
+    parts, metas = [], []
+    for pth in paths:
+        d, m = data.load(pth)
+        parts.append(d)
+        metas.append(m)
+    feats = [m.get("observation_features") for m in metas]
+    ref = next((f for f in feats if f), None)
+    for pth, f in zip(paths, feats, strict=True):
+        if f and ref and f != ref:
+            raise UsageError(f"dataset '{pth}' has other observation features than '{paths[0]}'; "
+                             "all datasets must come from the same observation")
+    if synthetic_only:
+        parts = [d for d in parts if "is_synthetic" in d and d["is_synthetic"].all()]
+        if not parts:
+            raise UsageError("--synthetic-only: none of the datasets is synthetic")
+    base = next((m for m in metas if "observation_features" in m), metas[0])
+    return parts, base
+
+
+def train(args) -> dict:
+    if args.algo not in ALGOS:
+        raise unknown("algo", args.algo, ALGOS)
+    if args.steps < 1:
+        raise UsageError(f"--steps must be positive; got {args.steps}")
+    if args.synthetic_weight is not None and not 0 <= args.synthetic_weight <= 1:
+        raise UsageError(f"--synthetic-weight must be in [0, 1]; got {args.synthetic_weight}")
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    parts, meta = load_union(args.dataset, args.synthetic_only)
+    n_actions = len(meta.get("action_phases") or []) or int(max(p["actions"].max() for p in parts)) + 1
+    obs_dim = parts[0]["observations"].shape[1]
+    structure = datalight_structure(meta.get("observation_features") or [], meta.get("action_phases") or []) \
+        if args.algo == "datalight" else None
+    out = Path(args.out)
+    if args.resume:
+        if not (out / "checkpoint.pt").exists():
+            raise UsageError(f"--resume: no checkpoint at {out / 'checkpoint.pt'}")
+    else:
+        cli.check_out_dir(out, args.overwrite)
+    out.mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(args.seed)
+    replay = ReplayData(parts, args.synthetic_weight, args.device)
+    cfg = LearnerConfig(gamma=args.gamma, lr=args.lr, batch_size=args.batch_size, hidden=args.hidden,
+                        alpha=args.alpha, bcq_threshold=args.bcq_threshold)
+    learner = ALGOS[args.algo](obs_dim, n_actions, cfg, replay.obs_mean, replay.obs_std, structure)
+    gen = torch.Generator().manual_seed(args.seed)
+    step, rows = 0, []
+    if args.resume:
+        ck = torch.load(out / "checkpoint.pt", weights_only=True)
+        learner.load(ck["learner"])
+        gen.set_state(ck["generator"])
+        step = int(ck["step"])
+        rows = json.loads(ck["metrics"])
+    config = {"algo": args.algo, "datasets": [str(Path(d).resolve()) for d in args.dataset], "steps": args.steps,
+              "seed": args.seed, "learner": asdict(cfg), "synthetic_weight": args.synthetic_weight,
+              "synthetic_only": args.synthetic_only, "transitions": replay.n, "synthetic_transitions":
+              replay.n_synthetic, "package_version": tsc_goda.__version__}
+    data.atomic_write_json(out / "config.json", config)
+    bar = cli.progress(args.steps, f"train {args.algo}", args.quiet, unit="step")
+    bar.update(step)
+    acc: dict[str, list[float]] = {}
+    t0 = time.perf_counter()
+    while step < args.steps:
+        losses = learner.update(replay.sample(cfg.batch_size, gen))
+        if args.inject_nan_at_step is not None and step == args.inject_nan_at_step:  # testing aid
+            losses["loss"] = float("nan")
+        if not np.isfinite(losses["loss"]):
+            bar.close()
+            raise UsageError(f"training diverged (loss {losses['loss']}) at step {step}; the last checkpoint is "
+                             f"kept in {out / 'checkpoint.pt'}; lower --lr and run again (or --resume)")
+        for k, v in losses.items():
+            acc.setdefault(k, []).append(v)
+        step += 1
+        bar.update(1)
+        if step % args.log_every == 0 or step == args.steps:
+            row = {"step": step, **{k: float(np.mean(v)) for k, v in acc.items()}}
+            rows.append(row)
+            acc = {}
+            bar.set_postfix(loss=f"{row['loss']:.4f}")
+        if step % args.checkpoint_every == 0 or step == args.steps:
+            _save(out / "checkpoint.pt", {"learner": learner.state(), "generator": gen.get_state(), "step": step,
+                                          "metrics": json.dumps(rows)})
+    bar.close()
+    spec_meta = {k: meta.get(k) for k in ("observation", "observation_features", "action_phases", "reward",
+                                          "delta_time", "yellow_time", "phases")}
+    spec_meta["observation_spec"] = meta.get("observation_spec")
+    _save(out / "policy.pt", policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(),
+                                            spec_meta))
+    _write_metrics(out / "metrics.csv", rows)
+    (out / "checkpoint.pt").unlink(missing_ok=True)
+    config["train_seconds"] = round(time.perf_counter() - t0, 2)
+    data.atomic_write_json(out / "config.json", config)
+    return config, learner
+
+
+def _save(path: Path, obj) -> None:
+    buf = io.BytesIO()
+    torch.save(obj, buf)
+    data.atomic_write_bytes(path, lambda f: f.write(buf.getvalue()))
+
+
+def _write_metrics(path: Path, rows: list[dict]) -> None:
+    keys = sorted({k for r in rows for k in r}, key=lambda k: (k != "step", k))
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=keys)
+    w.writeheader()
+    w.writerows(rows)
+    data.atomic_write_bytes(path, lambda f: f.write(buf.getvalue().encode()))
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    cfg, _ = train(args)
+    print(f"wrote {Path(args.out) / 'policy.pt'}: {args.algo}, {cfg['steps']} steps on {cfg['transitions']} "
+          f"transitions ({cfg['synthetic_transitions']} synthetic) in {cfg['train_seconds']} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))
