@@ -140,7 +140,7 @@ def test_return_prior_takes_the_best_trajectories():
 def test_rtg_prior_and_random():
     d = _trajectories()
     rtg, t, info = goal_pool(d, "rtg", 1)
-    assert sorted(zip(t.tolist(), rtg.tolist())) == [(0, -4.0), (1, -3.0), (2, -2.0), (3, -1.0)]
+    assert sorted(zip(t.tolist(), rtg.tolist(), strict=True)) == [(0, -4.0), (1, -3.0), (2, -2.0), (3, -1.0)]
     rtg, t, info = goal_pool(d, "random", 1)
     assert len(rtg) == len(d["rewards"])
 
