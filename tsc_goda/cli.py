@@ -54,6 +54,9 @@ def add_scenario_args(p: argparse.ArgumentParser, env: bool = True) -> None:
     e.add_argument("--tls", default=None, help="comma-separated TLS ids to control (default: all)")
     e.add_argument("--depart-offset", type=float, default=10.0,
                    help="seeded random departure delay in [0, X] s per vehicle (0 = replay the route file exactly)")
+    e.add_argument("--partial-tls", default="reject", choices=("reject", "subset"),
+                   help="a TLS lacking movements of the phase set (3-leg junction): reject it, or control it with "
+                        "the phases that exist")
     e.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"), help="SUMO binding")
     e.add_argument("--gui", action="store_true", help="watch in sumo-gui (uses the TraCI backend)")
 
@@ -72,7 +75,7 @@ def env_kwargs(args: argparse.Namespace) -> dict:
     kw = dict(scenario=args.scenario, net_file=args.net, route_file=args.routes, scenario_dir=args.scenario_dir,
               observation=args.observation, reward=args.reward, delta_time=args.delta_time,
               yellow_time=args.yellow_time, num_seconds=args.num_seconds, phases=args.phases,
-              backend=args.backend, gui=args.gui, depart_offset=args.depart_offset,
+              backend=args.backend, gui=args.gui, depart_offset=args.depart_offset, partial_tls=args.partial_tls,
               tls_ids=args.tls.split(",") if args.tls else None)
     if not (kw["scenario"] or kw["net_file"] or kw["route_file"] or kw["scenario_dir"]):
         kw["scenario"] = "jinan_1"

@@ -43,6 +43,8 @@ class IntersectionMap:
     speed_limit: float
     phases: tuple[str, ...]
     green_states: list[str] = field(default_factory=list)
+    available: list[bool] = field(default_factory=list)
+    """per phase: does at least one of its movements exist here (all True unless partial TLSs are allowed)"""
 
     @property
     def incoming_lanes(self) -> list[str]:
@@ -61,8 +63,20 @@ def _heading_approach(shape: list[tuple[float, float]]) -> str:
     return ("W", "S", "E", "N")[int(((angle + 45) % 360) // 90)]
 
 
-def build_maps(net_file: str | Path, n_phases: int = 8, tls_ids: list[str] | None = None) -> list[IntersectionMap]:
-    """Read the network with sumolib and map every (selected) TLS; reject one that cannot be controlled."""
+PARTIAL_TLS_RULES = ("reject", "subset")
+
+
+def build_maps(net_file: str | Path, n_phases: int = 8, tls_ids: list[str] | None = None,
+               partial_tls: str = "reject") -> list[IntersectionMap]:
+    """Read the network with sumolib and map every (selected) TLS.
+
+    A TLS lacking a movement of the phase set (a 3-leg junction, say) is rejected (`partial_tls="reject"`), or
+    (`"subset"`) controlled with the phases of which at least one movement exists: the others stay in the action
+    space (so that one network serves every intersection) but are unavailable — `infos["action_mask"]` marks them
+    and the environment holds the current phase when one is chosen. A TLS with fewer than two available phases is
+    always rejected."""
+    if partial_tls not in PARTIAL_TLS_RULES:
+        raise UsageError(f"unknown partial-TLS rule '{partial_tls}'; valid: {', '.join(PARTIAL_TLS_RULES)}")
     import sumolib
 
     if n_phases not in PHASE_SETS:
@@ -81,11 +95,11 @@ def build_maps(net_file: str | Path, n_phases: int = 8, tls_ids: list[str] | Non
     phases = PHASE_SETS[n_phases]
     maps = []
     for tid in sorted(tls_ids if tls_ids is not None else all_tls):
-        maps.append(_map_tls(all_tls[tid], phases, str(net_file)))
+        maps.append(_map_tls(all_tls[tid], phases, str(net_file), partial_tls == "subset"))
     return maps
 
 
-def _map_tls(tls, phases: tuple[str, ...], net_file: str) -> IntersectionMap:
+def _map_tls(tls, phases: tuple[str, ...], net_file: str, partial: bool = False) -> IntersectionMap:
     tid = tls.getID()
     conns = tls.getConnections()  # [inLane, outLane, linkIndex]
     n_links = max(c[2] for c in conns) + 1
@@ -124,12 +138,20 @@ def _map_tls(tls, phases: tuple[str, ...], net_file: str) -> IntersectionMap:
                              "only one road per approach can be mapped onto the phase set")
     needed = sorted({m for p in phases for m in phase_movements(p)})
     missing = [m for m in needed if not movement_lanes[m]]
-    if missing:
+    available = [any(movement_lanes[m] for m in phase_movements(p)) for p in phases]
+    if missing and partial and sum(available) >= 2:
+        pass
+    elif missing and partial:
+        raise UsageError(f"TLS '{tid}' in '{net_file}' cannot be controlled: only {sum(available)} phase(s) of "
+                         f"{', '.join(phases)} have an existing movement (missing {', '.join(missing)})")
+    elif missing:
         raise UsageError(
             f"TLS '{tid}' in '{net_file}' cannot be controlled: no incoming lane serves movement(s) "
             f"{', '.join(missing)} needed by the phase set {', '.join(phases)} "
-            f"(approaches found: {', '.join(sorted(edges_per_approach)) or 'none'})")
-    imap = IntersectionMap(tid, n_links, movement_lanes, movement_out, link_movement, lane_length, speed, phases)
+            f"(approaches found: {', '.join(sorted(edges_per_approach)) or 'none'}); "
+            "use --partial-tls subset to control it with the phases that exist, or --tls to leave it alone")
+    imap = IntersectionMap(tid, n_links, movement_lanes, movement_out, link_movement, lane_length, speed, phases,
+                           available=available)
     for p in phases:
         green = set(phase_movements(p))
         state = []

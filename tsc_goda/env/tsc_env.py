@@ -33,7 +33,8 @@ class TrafficSignalEnv(ParallelEnv):
                  scenario_dir: str | None = None, observation: str = "amp", reward: str = "pressure",
                  delta_time: int = 15, yellow_time: int = 5, num_seconds: int | None = None, phases: int = 8,
                  seed: int = 0, backend: str = "libsumo", gui: bool = False, tls_ids: list[str] | None = None,
-                 depart_offset: float = 10.0, time_to_teleport: int = 300, sumo_args: tuple[str, ...] = (),
+                 depart_offset: float = 10.0, time_to_teleport: int = 300, partial_tls: str = "reject",
+                 sumo_args: tuple[str, ...] = (),
                  render_mode: str | None = None):
         if not 0 <= yellow_time < delta_time:
             raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
@@ -51,7 +52,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.depart_offset, self.time_to_teleport = float(depart_offset), int(time_to_teleport)
         self.sumo_args = tuple(sumo_args)
         self.render_mode = render_mode
-        self.maps = build_maps(self.scenario.net_file, self.n_phases, tls_ids)
+        self.maps = build_maps(self.scenario.net_file, self.n_phases, tls_ids, partial_tls)
         self.map_of = {m.tls_id: m for m in self.maps}
         self.possible_agents = [m.tls_id for m in self.maps]
         self.agents: list[str] = []
@@ -62,6 +63,7 @@ class TrafficSignalEnv(ParallelEnv):
             high = np.array([f["high"] for f in spec], dtype=np.float32)
             self._spaces[a] = spaces.Box(low, high, dtype=np.float32)
         self._controlled_edges = {ln.rsplit("_", 1)[0] for m in self.maps for ln in m.incoming_lanes}
+        self._index_lanes()
         self._scheduled = scheduled_departures(self.scenario.route_file)
         self._sim = None
         self._outdir: Path | None = None
@@ -157,7 +159,8 @@ class TrafficSignalEnv(ParallelEnv):
         self.departed = 0
         self.teleports = 0
         for m in self.maps:
-            self._sim.trafficlight.setRedYellowGreenState(m.tls_id, m.green_states[0])
+            self.phase[m.tls_id] = m.available.index(True)
+            self._sim.trafficlight.setRedYellowGreenState(m.tls_id, m.green_states[self.phase[m.tls_id]])
         self._measure()
         self.episode_count += 1
         return self._observations(), self._infos()
@@ -180,6 +183,8 @@ class TrafficSignalEnv(ParallelEnv):
             act = int(actions[a])
             if not 0 <= act < self.n_phases:
                 raise ValueError(f"action {act} for agent {a} is outside the phase set 0..{self.n_phases - 1}")
+            if not self.map_of[a].available[act]:
+                act = self.phase[a]  # an unavailable phase of a partial TLS: hold the current one
             if act != self.phase[a]:
                 changed.append((a, act))
                 if self.yellow_time > 0:
@@ -209,44 +214,69 @@ class TrafficSignalEnv(ParallelEnv):
         return obs, rewards, terminations, truncations, infos
 
     # --- measurement ---------------------------------------------------------------------------------------------
-    def _measure(self) -> None:
-        lane = self._sim.lane
-        veh = self._sim.vehicle
-        run_dist = None
-        self.states = {}
-        halting_cache: dict[str, int] = {}
-
-        def halting(ln: str) -> int:
-            if ln not in halting_cache:
-                halting_cache[ln] = lane.getLastStepHaltingNumber(ln)
-            return halting_cache[ln]
-
+    def _index_lanes(self) -> None:
+        """Incidence matrices movement <- lane, so that each step queries every lane once and sums with numpy."""
+        lanes: dict[str, int] = {}
         for m in self.maps:
-            vmax = m.speed_limit
-            run_dist = vmax * self.delta_time
-            queue_in = np.zeros(len(MOVEMENTS))
-            queue_out = np.zeros(len(MOVEMENTS))
-            running = np.zeros(len(MOVEMENTS))
-            segments = np.zeros((len(MOVEMENTS), N_SEGMENTS, 3))
+            for mv in MOVEMENTS:
+                for ln in m.movement_lanes[mv] + m.movement_out_lanes[mv]:
+                    lanes.setdefault(ln, len(lanes))
+        self._lanes = list(lanes)
+        in_lanes: dict[str, int] = {}
+        for m in self.maps:
+            for ln in m.incoming_lanes:
+                in_lanes.setdefault(ln, len(in_lanes))
+        self._in_lanes = list(in_lanes)
+        self._in_length = np.array([self.map_of_lane(ln).lane_length[ln] for ln in self._in_lanes])
+        self._in_vmax = np.array([self.map_of_lane(ln).speed_limit for ln in self._in_lanes])
+        self._mats = {}
+        for m in self.maps:
+            q_in = np.zeros((len(MOVEMENTS), len(lanes)))
+            q_out = np.zeros((len(MOVEMENTS), len(lanes)))
+            veh = np.zeros((len(MOVEMENTS), len(in_lanes)))
             for i, mv in enumerate(MOVEMENTS):
-                lanes = m.movement_lanes[mv]
-                if not lanes:
-                    continue
-                queue_in[i] = sum(halting(ln) for ln in lanes)
+                for ln in m.movement_lanes[mv]:
+                    q_in[i, lanes[ln]] = 1.0
+                    veh[i, in_lanes[ln]] = 1.0
                 outs = m.movement_out_lanes[mv]
-                queue_out[i] = sum(halting(ln) for ln in outs) / len(outs)
-                for ln in lanes:
-                    length = m.lane_length[ln]
-                    for vid in lane.getLastStepVehicleIDs(ln):
-                        dist = length - veh.getLanePosition(vid)
-                        speed = veh.getSpeed(vid)
-                        if speed > 0.1 and dist <= run_dist:
-                            running[i] += 1
-                        seg = int(dist // SEGMENT_LENGTH)
-                        if 0 <= seg < N_SEGMENTS:
-                            ratio = min(speed / vmax, 1.0)
-                            segments[i, seg] += (1.0, 1.0 - ratio, ratio)
-            self.states[m.tls_id] = IntersectionState(self.phase[m.tls_id], queue_in, queue_out, running, segments)
+                for ln in outs:
+                    q_out[i, lanes[ln]] = 1.0 / len(outs)
+            self._mats[m.tls_id] = (q_in, q_out, veh)
+        idx = {mv: i for i, mv in enumerate(MOVEMENTS)}
+        self._phase_mov = {m.tls_id: [[idx[x] for x in p.split("+")] for p in m.phases] for m in self.maps}
+
+    def map_of_lane(self, lane_id: str):
+        return next(m for m in self.maps if lane_id in m.lane_length)
+
+    def _measure(self) -> None:
+        lane, veh = self._sim.lane, self._sim.vehicle
+        halting = np.array([lane.getLastStepHaltingNumber(ln) for ln in self._lanes], dtype=float)
+        lane_idx, pos, speed = [], [], []
+        for j, ln in enumerate(self._in_lanes):
+            for vid in lane.getLastStepVehicleIDs(ln):
+                lane_idx.append(j)
+                pos.append(veh.getLanePosition(vid))
+                speed.append(veh.getSpeed(vid))
+        n_in = len(self._in_lanes)
+        running = np.zeros(n_in)
+        segs = np.zeros((n_in, N_SEGMENTS, 3))
+        if lane_idx:
+            j = np.array(lane_idx)
+            dist = self._in_length[j] - np.array(pos)
+            v = np.array(speed)
+            moving = (v > 0.1) & (dist <= self._in_vmax[j] * self.delta_time)
+            running = np.bincount(j[moving], minlength=n_in).astype(float)
+            seg = np.floor(dist / SEGMENT_LENGTH).astype(int)
+            ok = (seg >= 0) & (seg < N_SEGMENTS)
+            ratio = np.minimum(v / self._in_vmax[j], 1.0)
+            feats = np.stack([np.ones_like(ratio), 1.0 - ratio, ratio], axis=1)
+            np.add.at(segs, (j[ok], seg[ok]), feats[ok])
+        self.states = {}
+        for m in self.maps:
+            q_in, q_out, vm = self._mats[m.tls_id]
+            self.states[m.tls_id] = IntersectionState(
+                self.phase[m.tls_id], q_in @ halting, q_out @ halting, vm @ running,
+                np.einsum("ml,lsf->msf", vm, segs))
 
     def _observations(self) -> dict:
         out = {}
@@ -260,14 +290,14 @@ class TrafficSignalEnv(ParallelEnv):
         for m in self.maps:
             st = self.states[m.tls_id]
             ep = st.efficient_pressure
-            idx = {mv: i for i, mv in enumerate(MOVEMENTS)}
-            phase_mov = [[idx[x] for x in p.split("+")] for p in m.phases]
+            phase_mov = self._phase_mov[m.tls_id]
             infos[m.tls_id] = {
                 "time": self.t,
                 "phase": st.phase,
                 "queue": float(st.queue_in.sum()),
                 "pressure": float(ep.sum()),
-                "phase_pressure": np.array([ep[ix].sum() for ix in phase_mov]),
+                "phase_pressure": np.where(m.available, [ep[ix].sum() for ix in phase_mov], -np.inf),
+                "action_mask": np.array(m.available),
                 "phase_running_demand": np.array([st.running[ix].sum() for ix in phase_mov]),
                 "throughput": self.arrived,
                 "departed": self.departed,

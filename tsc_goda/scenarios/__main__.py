@@ -17,7 +17,23 @@ def main(argv=None) -> int:
     b = sub.add_parser("build", help="regenerate scenario folders with netconvert (reproducible from seeds)")
     b.add_argument("names", nargs="*", help="scenario names (default: all)")
     b.add_argument("--out", default=str(REPO_SCENARIOS), help="root folder for the scenario folders")
+    c = sub.add_parser("import-cityflow", help="convert a CityFlow roadnet + flow into a SUMO scenario folder")
+    c.add_argument("--roadnet", required=True, help="CityFlow roadnet.json")
+    c.add_argument("--flow", required=True, help="CityFlow flow.json")
+    c.add_argument("--out", required=True, help="scenario folder to write (use it with --scenario-dir)")
+    c.add_argument("--name", default=None, help="scenario name (default: the folder name)")
+    c.add_argument("--num-seconds", type=int, default=None, help="episode length (default: >= 3600 s, covering "
+                   "the last departure + 300 s)")
+    c.add_argument("--overwrite", action="store_true")
     args = p.parse_args(argv)
+    if args.command == "import-cityflow":
+        from tsc_goda.scenarios.cityflow import import_cityflow
+
+        folder, s = import_cityflow(args.roadnet, args.flow, args.out, args.name, args.num_seconds, args.overwrite)
+        print(f"wrote {folder}: {s['intersections']} intersections ({s['signalised']} signalised, {s['virtual']} "
+              f"virtual), {s['roads']} roads, {s['lanes']} lanes, {s['vehicles']} vehicles, departures "
+              f"{s['first_departure']} .. {s['last_departure']} s")
+        return 0
     if args.command == "list":
         for name in scenario_names():
             meta = json.loads((scenario_folder(name) / "scenario.json").read_text())
