@@ -95,8 +95,8 @@ def test_ablation_switches_change_the_network(switch):
     torch.manual_seed(0)
     base = build_denoiser(DenoiserConfig(data_dim=6, width=32, n_blocks=4, emb_dim=16))
     net = build_denoiser(DenoiserConfig(data_dim=6, width=32, n_blocks=4, emb_dim=16, **switch))
-    names = {n for n, _ in net.named_parameters()}
-    base_names = {n for n, _ in base.named_parameters()}
+    names = {(n, tuple(p.shape)) for n, p in net.named_parameters()}
+    base_names = {(n, tuple(p.shape)) for n, p in base.named_parameters()}
     assert (names == base_names) == (switch == {})
     with torch.no_grad():
         for p in net.parameters():  # non-zero output layer so that the conditioning shows

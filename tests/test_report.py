@@ -42,7 +42,7 @@ def test_table_contents_from_a_hand_made_results_csv(tmp_path):
     assert j1[2] == "442.70"
     assert j1[3:] == ["305.00 ± 7.07", "300.00 ± 7.07", "**285.00 ± 7.07**"]  # Original, SynthER, GODA
     j2 = [c.strip() for c in lines["jinan_2/fixed_time"].split("|")[1:-1]]
-    assert j2[3] == "**250.00 ± 0.00**"
+    assert j2[3] == "**250.00**"  # a single seed: no spread
     avg = [c.strip() for c in lines["Jinan average/"].split("|")[1:-1]]
     assert avg[2:] == ["398.40", "277.50", "277.50", "**272.50**"]
     hz = [c.strip() for c in lines["Hangzhou average/"].split("|")[1:-1]]

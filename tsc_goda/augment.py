@@ -169,16 +169,10 @@ def main(argv=None) -> int:
     if args.dry_run:
         print(json.dumps(settings, indent=2, default=str))
         return 0
-    out = Path(args.out)
-    if args.resume:
-        if not (out / "checkpoint.pt").exists():
-            raise UsageError(f"--resume: no checkpoint at {out / 'checkpoint.pt'}")
-    else:
-        cli.check_out_dir(out, args.overwrite)
-        if out.exists() and args.overwrite:
-            for f in ("dataset.npz", "model.pt", "metadata.json", "quality.json", "quality.png", "checkpoint.pt"):
-                (out / f).unlink(missing_ok=True)
-    out.mkdir(parents=True, exist_ok=True)
+    out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
+    if not args.resume:
+        for f in ("dataset.npz", "model.pt", "metadata.json", "quality.json", "quality.png", "checkpoint.pt"):
+            (out / f).unlink(missing_ok=True)
     t0 = time.perf_counter()
     timings: dict = {}
     if args.from_model:

@@ -97,6 +97,19 @@ def check_out_dir(out: str | Path, overwrite: bool) -> Path:
     return out
 
 
+def resumable_out_dir(out: str | Path, resume: bool, overwrite: bool) -> Path:
+    """An output folder that holds `checkpoint.pt` while a stage trains: `--resume` needs the checkpoint, a fresh
+    run needs an empty folder or --overwrite. Created here."""
+    out = Path(out)
+    if resume:
+        if not (out / "checkpoint.pt").exists():
+            raise UsageError(f"--resume: no checkpoint at {out / 'checkpoint.pt'}")
+    else:
+        check_out_dir(out, overwrite)
+    out.mkdir(parents=True, exist_ok=True)
+    return out
+
+
 @contextmanager
 def staged_output(out: Path, overwrite: bool):
     """Yield a temporary folder beside `out`; on success it replaces `out` in one rename, else it is removed."""

@@ -21,7 +21,7 @@ from tsc_goda.report import make_report
 PROFILES = {
     "quick": {  # ~15 minutes on 2 CPU cores
         "learners": ["bcq", "cql", "datalight"], "seeds": [0],
-        "collect": {"samples": 24000, "workers": 2},
+        "collect": {"samples": 24000, "workers": 1},  # the grid already runs two tasks at once
         "augment": {"profile": "cpu", "samples": 10000, "steps": 5000},
         "train": {"steps": 5000},
         "evaluate": {"episodes": 1},

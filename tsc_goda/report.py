@@ -19,7 +19,8 @@ from tsc_goda.errors import UsageError
 AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA"}
 METRIC_NOTE = ("Average travel time (s): per vehicle that entered the network, the time spent on the incoming "
                "roads of the signalised intersections it crossed (vehicles still in the network counted up to the "
-               "end), averaged over vehicles; lower is better. Cells: mean +- std over seeds.")
+               "end), averaged over vehicles; lower is better. Cells: mean +- std over seeds (the mean alone for a "
+               "single seed).")
 
 
 def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, Path]:
@@ -47,7 +48,7 @@ def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tupl
     augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
     g = df.groupby(["scenario", "controller", "learner", "augmentation"])["average_travel_time"]
     stats = g.agg(["mean", "std", "count"]).reset_index()
-    stats["std"] = stats["std"].fillna(0.0)
+    # one seed: no spread to show (std stays NaN and the cell shows the mean alone)
     keys = list(dict.fromkeys(zip(df["scenario"], df["controller"], strict=True)))
     records = []
     for scen, ctrl in keys:

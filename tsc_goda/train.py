@@ -88,13 +88,7 @@ def train(args) -> dict:
     obs_dim = parts[0]["observations"].shape[1]
     structure = datalight_structure(meta.get("observation_features") or [], meta.get("action_phases") or []) \
         if args.algo == "datalight" else None
-    out = Path(args.out)
-    if args.resume:
-        if not (out / "checkpoint.pt").exists():
-            raise UsageError(f"--resume: no checkpoint at {out / 'checkpoint.pt'}")
-    else:
-        cli.check_out_dir(out, args.overwrite)
-    out.mkdir(parents=True, exist_ok=True)
+    out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
     torch.manual_seed(args.seed)
     replay = ReplayData(parts, args.synthetic_weight, args.device)
     cfg = LearnerConfig(gamma=args.gamma, lr=args.lr, batch_size=args.batch_size, hidden=args.hidden,
@@ -135,25 +129,20 @@ def train(args) -> dict:
             acc = {}
             bar.set_postfix(loss=f"{row['loss']:.4f}")
         if step % args.checkpoint_every == 0 or step == args.steps:
-            _save(out / "checkpoint.pt", {"learner": learner.state(), "generator": gen.get_state(), "step": step,
-                                          "metrics": json.dumps(rows)})
+            ckpt = {"learner": learner.state(), "generator": gen.get_state(), "step": step,
+                    "metrics": json.dumps(rows)}
+            data.atomic_torch_save(out / "checkpoint.pt", ckpt)
     bar.close()
     spec_meta = {k: meta.get(k) for k in ("observation", "observation_features", "action_phases", "reward",
                                           "delta_time", "yellow_time", "phases")}
     spec_meta["observation_spec"] = meta.get("observation_spec")
-    _save(out / "policy.pt", policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(),
-                                            spec_meta))
+    payload = policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(), spec_meta)
+    data.atomic_torch_save(out / "policy.pt", payload)
     _write_metrics(out / "metrics.csv", rows)
     (out / "checkpoint.pt").unlink(missing_ok=True)
     config["train_seconds"] = round(time.perf_counter() - t0, 2)
     data.atomic_write_json(out / "config.json", config)
     return config, learner
-
-
-def _save(path: Path, obj) -> None:
-    buf = io.BytesIO()
-    torch.save(obj, buf)
-    data.atomic_write_bytes(path, lambda f: f.write(buf.getvalue()))
 
 
 def _write_metrics(path: Path, rows: list[dict]) -> None:

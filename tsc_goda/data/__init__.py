@@ -110,6 +110,17 @@ def atomic_write_bytes(path: Path, writer) -> None:
         raise
 
 
+def atomic_torch_save(path: Path, obj) -> None:
+    """torch.save through a temporary file and a rename (checkpoints survive a crash mid-write)."""
+    import io
+
+    import torch
+
+    buf = io.BytesIO()
+    torch.save(obj, buf)
+    atomic_write_bytes(path, lambda f: f.write(buf.getvalue()))
+
+
 def atomic_write_json(path: Path, obj) -> None:
     atomic_write_bytes(path, lambda f: f.write((json.dumps(obj, indent=2, default=_json_default) + "\n").encode()))
 

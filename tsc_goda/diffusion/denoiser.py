@@ -21,6 +21,7 @@ import math
 from dataclasses import dataclass
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 CONDITIONINGS = ("agc", "adaln", "in_context", "none")
@@ -97,29 +98,26 @@ class GoalEmbedding(nn.Module):
 
 
 class GatedResidualBlock(nn.Module):
-    def __init__(self, width: int, emb_dim: int, adaln: bool, residual: bool, residual_gate: bool):
+    """LayerNorm (modulated by gamma, beta when adaLN is on) -> MLP -> residual, gated or not.
+
+    The condition-dependent gamma, beta and nu are computed outside (one fused projection for all blocks)."""
+
+    def __init__(self, width: int, adaln: bool, residual: bool, residual_gate: bool):
         super().__init__()
         self.norm = nn.LayerNorm(width, elementwise_affine=not adaln)
         self.mlp = nn.Sequential(nn.Linear(width, width), nn.SiLU(), nn.Linear(width, width))
-        self.adaln = nn.Linear(emb_dim, 2 * width) if adaln else None
-        self.residual, self.residual_gate = residual, residual_gate
-        self.gate = nn.Linear(emb_dim, width) if residual and residual_gate else None
-        if self.adaln is not None:  # start as plain LayerNorm
-            nn.init.zeros_(self.adaln.weight)
-            nn.init.zeros_(self.adaln.bias)
+        self.adaln, self.residual, self.residual_gate = adaln, residual, residual and residual_gate
 
-    def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+    def forward(self, x: torch.Tensor, gamma=None, beta=None, nu=None) -> torch.Tensor:
         h = self.norm(x)
-        if self.adaln is not None:
-            gamma, beta = self.adaln(cond).chunk(2, dim=-1)
-            h = h * (1 + gamma) + beta
+        if self.adaln:
+            h = torch.addcmul(beta, h, 1 + gamma)  # DiT adaLN: h (1 + gamma) + beta
         f = self.mlp(h)
         if not self.residual:
             return f
-        if self.gate is None:
+        if not self.residual_gate:
             return x + f
-        nu = torch.sigmoid(self.gate(cond))
-        return (1 - nu) * f + nu * x
+        return torch.lerp(f, x, torch.sigmoid(nu))  # (1 - nu) F(x) + nu x
 
 
 class AGCDenoiser(nn.Module):
@@ -132,18 +130,27 @@ class AGCDenoiser(nn.Module):
         self.noise_emb = NoiseEmbedding(e)
         self.goal_emb = GoalEmbedding(e, cfg.max_timestep) if cfg.conditioning != "none" else None
         in_context = cfg.conditioning == "in_context"
-        use_adaln = cfg.conditioning in ("agc", "adaln", "none")
+        self.use_adaln = cfg.conditioning in ("agc", "adaln", "none")
         gates = cfg.conditioning in ("agc", "none")
         self.inp = nn.Linear(cfg.data_dim + (e if in_context else 0), w)
+        residual_gate = gates and cfg.gated_residual and cfg.residual_gate
         self.blocks = nn.ModuleList([
-            GatedResidualBlock(w, e, use_adaln, residual=cfg.gated_residual or not gates,
-                               residual_gate=gates and cfg.gated_residual and cfg.residual_gate)
-            for _ in range(cfg.n_blocks)])
+            GatedResidualBlock(w, self.use_adaln, residual=cfg.gated_residual or not gates,
+                               residual_gate=residual_gate) for _ in range(cfg.n_blocks)])
         self.use_skips = gates and cfg.gated_skip
+        self.gate_skips = self.use_skips and cfg.skip_gate
         half = cfg.n_blocks // 2
-        self.skip_gates = nn.ModuleList(
-            [nn.Sequential(nn.Linear(e, e), nn.SiLU(), nn.Linear(e, w)) for _ in range(half)]
-            if self.use_skips and cfg.skip_gate else [])
+        # condition projections of SiLU(cond), one Linear per modulated quantity (contiguous outputs: no slicing)
+        def proj(n):
+            return nn.ModuleList([nn.Linear(e, w) for _ in range(n)])
+
+        self.gamma = proj(cfg.n_blocks if self.use_adaln else 0)
+        self.beta = proj(cfg.n_blocks if self.use_adaln else 0)
+        self.nu = proj(cfg.n_blocks if residual_gate else 0)
+        self.omega = proj(half if self.gate_skips else 0)
+        for lin in [*self.gamma, *self.beta, *self.nu, *self.omega]:  # start: plain LayerNorm, gates at 1/2
+            nn.init.zeros_(lin.weight)
+            nn.init.zeros_(lin.bias)
         self.out_norm = nn.LayerNorm(w)
         self.out = nn.Linear(w, cfg.data_dim)
         nn.init.zeros_(self.out.weight)
@@ -159,21 +166,24 @@ class AGCDenoiser(nn.Module):
 
     def forward(self, x: torch.Tensor, c_noise: torch.Tensor, goal: dict | None = None) -> torch.Tensor:
         cond = self.condition(c_noise, goal)
+        act = F.silu(cond)
         if self.cfg.conditioning == "in_context":
             x = torch.cat([x, cond], dim=-1)
         h = self.inp(x)
-        half = len(self.blocks) // 2
+        n = len(self.blocks)
+        half = n // 2
         skips = []
         for i, block in enumerate(self.blocks):
-            if self.use_skips and i >= len(self.blocks) - half:
-                j = len(self.blocks) - 1 - i  # deep block i pairs with shallow block j
-                skip = skips[j]
-                if self.skip_gates:
-                    omega = torch.sigmoid(self.skip_gates[j](cond))
-                    h = (1 - omega) * skip + omega * h
+            if self.use_skips and i >= n - half:
+                j = n - 1 - i  # deep block i pairs with shallow block j
+                if self.gate_skips:
+                    h = torch.lerp(skips[j], h, torch.sigmoid(self.omega[j](act)))  # (1 - omega) x_skip + omega x
                 else:  # long skip without a gate: fixed omega = 1/2
-                    h = 0.5 * (skip + h)
-            h = block(h, cond)
+                    h = 0.5 * (skips[j] + h)
+            gamma = self.gamma[i](act) if self.use_adaln else None
+            beta = self.beta[i](act) if self.use_adaln else None
+            nu = self.nu[i](act) if block.residual_gate else None
+            h = block(h, gamma, beta, nu)
             if self.use_skips and i < half:
                 skips.append(h)
         return self.out(self.out_norm(h))
@@ -188,7 +198,7 @@ class ResidualMLPDenoiser(nn.Module):
         w, e = cfg.width, cfg.emb_dim
         self.noise_emb = NoiseEmbedding(e)
         self.inp = nn.Linear(cfg.data_dim + e, w)
-        self.blocks = nn.ModuleList([GatedResidualBlock(w, e, adaln=False, residual=True, residual_gate=False)
+        self.blocks = nn.ModuleList([GatedResidualBlock(w, adaln=False, residual=True, residual_gate=False)
                                      for _ in range(cfg.n_blocks)])
         self.out_norm = nn.LayerNorm(w)
         self.out = nn.Linear(w, cfg.data_dim)
@@ -199,7 +209,7 @@ class ResidualMLPDenoiser(nn.Module):
         cond = self.noise_emb(c_noise)
         h = self.inp(torch.cat([x, cond], dim=-1))
         for block in self.blocks:
-            h = block(h, cond)
+            h = block(h)
         return self.out(self.out_norm(h))
 
 

@@ -7,7 +7,6 @@ else cannot run code.
 from __future__ import annotations
 
 import copy
-import io
 import math
 import time
 from dataclasses import asdict, dataclass, field
@@ -16,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from tsc_goda.data import atomic_write_bytes
+from tsc_goda.data import atomic_torch_save
 from tsc_goda.diffusion.denoiser import DenoiserConfig, build_denoiser
 from tsc_goda.diffusion.edm import EDMConfig, heun_sampler, per_sample_noise, training_loss
 from tsc_goda.diffusion.transitions import TransitionCodec
@@ -139,7 +138,7 @@ class TransitionDiffusion:
                 losses = []
             bar.update(1)
             if self.step % tcfg.checkpoint_every == 0 or self.step == tcfg.steps:
-                self._save(ckpt, {"net": self.net.state_dict(), "ema": self.ema.state_dict(),
+                atomic_torch_save(ckpt, {"net": self.net.state_dict(), "ema": self.ema.state_dict(),
                                   "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                                   "generator": gen.get_state(), "step": self.step})
         bar.close()
@@ -168,14 +167,8 @@ class TransitionDiffusion:
         return out
 
     # --- files ---------------------------------------------------------------------------------------------------
-    @staticmethod
-    def _save(path: Path, obj: dict) -> None:
-        buf = io.BytesIO()
-        torch.save(obj, buf)
-        atomic_write_bytes(path, lambda f: f.write(buf.getvalue()))
-
     def save(self, path: Path, extra: dict | None = None) -> None:
-        self._save(Path(path), {"config": self.cfg.to_dict(), "codec": self.codec.state(),
+        atomic_torch_save(Path(path), {"config": self.cfg.to_dict(), "codec": self.codec.state(),
                                 "net": self.net.state_dict(), "ema": self.ema.state_dict(), "step": self.step,
                                 "extra": extra or {}})
 

@@ -1,0 +1,114 @@
+"""Cost of GODA's adaptive gated conditioning (AGC) denoiser vs SynthER's plain residual MLP, side by side.
+
+Training steps/s at batch 256 (same width and depth), sampling throughput at 128 Heun steps, peak memory. Each
+measurement runs in its own process so that peak memory is its own. Usage:
+`python benchmarks/bench_diffusion.py [--device cpu|cuda] [--width 512] [--blocks 4] [--threads N]`.
+Ends with `agc_vs_plain_train_step=<ratio>`, `agc_train_steps_per_s=<x>`, `agc_samples_per_s=<x>`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples: int, heun: int,
+            threads: int | None) -> dict:
+    import torch
+
+    if threads:
+        torch.set_num_threads(threads)
+    from tsc_goda.diffusion.denoiser import DenoiserConfig, build_denoiser, count_parameters
+    from tsc_goda.diffusion.edm import EDMConfig, heun_sampler, per_sample_noise, training_loss
+
+    dim = 73  # an amp transition on the 8-phase set: 2 x 32 observation features + 8 action + 1 reward
+    cfg = DenoiserConfig(data_dim=dim, width=width, n_blocks=blocks, emb_dim=128,
+                         conditioning="agc" if kind == "agc" else "none",
+                         architecture="agc" if kind == "agc" else "residual_mlp")
+    net = build_denoiser(cfg).to(device)
+    opt = torch.optim.Adam(net.parameters(), lr=3e-4)
+    edm = EDMConfig(num_steps=heun)
+    x = torch.randn(256, dim, device=device)
+    goal = {"rtg": torch.randn(256, device=device), "timestep": torch.randint(0, 240, (256,), device=device)} \
+        if kind == "agc" else None
+
+    def sync():
+        if device == "cuda":
+            torch.cuda.synchronize()
+
+    for i in range(steps + 10):
+        if i == 10:
+            sync()
+            t0 = time.perf_counter()
+        loss = training_loss(net, x, goal, edm)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+    sync()
+    train_sps = steps / (time.perf_counter() - t0)
+    noise = per_sample_noise(0, range(samples), (dim,), heun, device=device)
+    g = {"rtg": torch.randn(samples, device=device), "timestep": torch.randint(0, 240, (samples,), device=device)} \
+        if kind == "agc" else None
+    sync()
+    t0 = time.perf_counter()
+    heun_sampler(net.eval(), noise, g, edm, heun)
+    sync()
+    sample_sps = samples / (time.perf_counter() - t0)
+    peak = torch.cuda.max_memory_allocated() / 2**20 if device == "cuda" else \
+        resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return {"params": count_parameters(net), "train_steps_per_s": train_sps, "samples_per_s": sample_sps,
+            "peak_memory_mib": peak}
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
+    p.add_argument("--width", type=int, default=512)
+    p.add_argument("--blocks", type=int, default=4)
+    p.add_argument("--steps", type=int, default=None, help="timed training steps (default 100 cpu, 1000 cuda)")
+    p.add_argument("--samples", type=int, default=None, help="samples for the sampler (default 1024 cpu, 100000 cuda)")
+    p.add_argument("--heun-steps", type=int, default=128)
+    p.add_argument("--threads", type=int, default=None)
+    p.add_argument("--repeats", type=int, default=3, help="alternating runs of each; the best is kept")
+    p.add_argument("--part", default=None, help=argparse.SUPPRESS)
+    a = p.parse_args()
+    steps = a.steps or (100 if a.device == "cpu" else 1000)
+    samples = a.samples or (1024 if a.device == "cpu" else 100_000)
+    if a.part:
+        print(json.dumps(measure(a.part, a.device, a.width, a.blocks, steps, samples, a.heun_steps, a.threads)))
+        return
+    res: dict[str, dict] = {}
+    for _ in range(a.repeats):  # alternate the two, keep each one's best run
+        for kind in ("plain", "agc"):
+            cmd = [sys.executable, __file__, "--part", kind, "--device", a.device, "--width", str(a.width),
+                   "--blocks", str(a.blocks), "--steps", str(steps), "--samples", str(samples), "--heun-steps",
+                   str(a.heun_steps)]
+            if a.threads:
+                cmd += ["--threads", str(a.threads)]
+            out = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=ROOT)
+            r = json.loads(out.stdout.strip().splitlines()[-1])
+            best = res.setdefault(kind, r)
+            for key in ("train_steps_per_s", "samples_per_s"):
+                best[key] = max(best[key], r[key])
+    agc, plain = res["agc"], res["plain"]
+    print(f"device {a.device}, width {a.width}, {a.blocks} blocks, batch 256, {a.heun_steps} Heun steps, "
+          f"best of {a.repeats}")
+    for kind, r in res.items():
+        print(f"{kind:>5}: {r['params'] / 1e6:.2f} M params, {r['train_steps_per_s']:.1f} train steps/s, "
+              f"{r['samples_per_s']:.0f} samples/s, peak memory {r['peak_memory_mib']:.0f} MiB")
+    print(f"agc_vs_plain_train_step={plain['train_steps_per_s'] / agc['train_steps_per_s']:.3f}")
+    print(f"agc_vs_plain_sample={plain['samples_per_s'] / agc['samples_per_s']:.3f}")
+    print(f"agc_train_steps_per_s={agc['train_steps_per_s']:.1f}")
+    print(f"agc_samples_per_s={agc['samples_per_s']:.1f}")
+    print(f"agc_peak_memory_mib={agc['peak_memory_mib']:.0f}")
+
+
+if __name__ == "__main__":
+    main()
