@@ -193,8 +193,8 @@ def write_plain(lookups: dict, flow: list, folder: Path, name: str) -> tuple[Pat
     signalised = sum(1 for it in inters.values() if not it["virtual"])
     summary = {"intersections": len(inters), "signalised": signalised, "virtual": len(inters) - signalised,
                "roads": len(roads), "lanes": sum(len(r["lanes"]) for r in roads.values()),
-               "vehicles": len(vehicles), "first_departure": vehicles[0][0] if vehicles else None,
-               "last_departure": vehicles[-1][0] if vehicles else None}
+               "vehicles": len(vehicles), "first_departure": round(vehicles[0][0], 2) if vehicles else None,
+               "last_departure": round(vehicles[-1][0], 2) if vehicles else None}
     return net, summary
 
 
