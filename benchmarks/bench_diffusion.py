@@ -73,14 +73,14 @@ def main() -> None:
     p.add_argument("--width", type=int, default=512)
     p.add_argument("--blocks", type=int, default=4)
     p.add_argument("--steps", type=int, default=None, help="timed training steps (default 100 cpu, 1000 cuda)")
-    p.add_argument("--samples", type=int, default=None, help="samples for the sampler (default 1024 cpu, 100000 cuda)")
+    p.add_argument("--samples", type=int, default=None, help="samples for the sampler (default 1024 cpu, 20000 cuda)")
     p.add_argument("--heun-steps", type=int, default=128)
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--repeats", type=int, default=3, help="alternating runs of each; the best is kept")
     p.add_argument("--part", default=None, help=argparse.SUPPRESS)
     a = p.parse_args()
     steps = a.steps or (100 if a.device == "cpu" else 1000)
-    samples = a.samples or (1024 if a.device == "cpu" else 100_000)
+    samples = a.samples or (1024 if a.device == "cpu" else 20_000)
     if a.part:
         print(json.dumps(measure(a.part, a.device, a.width, a.blocks, steps, samples, a.heun_steps, a.threads)))
         return

@@ -13,6 +13,7 @@ SynthER (no goal) returns_to_go = 0 and timesteps = -1.
 
 from __future__ import annotations
 
+import argparse
 import hashlib
 import json
 import time
@@ -76,14 +77,8 @@ def parse_args(argv=None):
     p.add_argument("--no-quality", action="store_true", help="skip quality.json / quality.png")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
-    p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse_suppress())
+    p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)  # testing aid
     return p.parse_args(argv)
-
-
-def argparse_suppress():
-    import argparse
-
-    return argparse.SUPPRESS
 
 
 def resolve_device(name: str) -> str:

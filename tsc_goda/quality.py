@@ -81,16 +81,9 @@ def quality_report(real: dict, meta: dict, synthetic: dict[str, dict], top_n: fl
     dyn.fit(ref_sa, ref_y, DYNAMICS_STEPS.get(profile, 2000), seed=seed)
     held_l2 = min_l2(held_sa, ref_sa)
     held_err = dyn.error(held_sa, held_y)
-    pool_rtg, _, info = goal_pool(real, "return", top_n) if data.trajectory_keys(real).max() > 0 else (None, None, {})
     traj = data.trajectory_keys(real)
-    top_rewards = real["rewards"]
-    if info.get("selected_returns") is not None:
-        returns = {}
-        for k in np.unique(traj):
-            m = traj == k
-            returns[k] = real["rewards"][m].sum()
-        top = sorted(returns, key=lambda k: -returns[k])[:info["top_n"]]
-        top_rewards = real["rewards"][np.isin(traj, top)]
+    info = goal_pool(real, "return", top_n)[2] if traj.max() > 0 else {}
+    top_rewards = real["rewards"][np.isin(traj, info["selected_trajectories"])] if info else real["rewards"]
     lo = float(min([real["rewards"].min()] + [s["rewards"].min() for s in synthetic.values()]))
     hi = float(max([real["rewards"].max()] + [s["rewards"].max() for s in synthetic.values()]))
     edges = np.linspace(lo, hi if hi > lo else lo + 1, 31)

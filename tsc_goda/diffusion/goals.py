@@ -49,17 +49,12 @@ def goal_pool(data: dict, selection: str, top_n: float) -> tuple[np.ndarray, np.
             raise UsageError("return-prior goal selection needs several trajectories; the dataset has 1 "
                              "(use --goal-selection rtg or random)")
         n = resolve_top_n(top_n, n_traj)
-        # a trajectory's return is its RTG at its first step
-        returns = np.full(n_traj, -np.inf)
-        first = np.full(n_traj, np.iinfo(np.int64).max)
-        for i in range(len(rtg)):
-            k = traj[i]
-            if t[i] < first[k]:
-                first[k], returns[k] = t[i], rtg[i]
+        returns = np.bincount(traj, weights=data["rewards"].astype(np.float64), minlength=n_traj)
         top = np.argsort(-returns, kind="stable")[:n]
         mask = np.isin(traj, top)
         return rtg[mask], t[mask], {"selection": "return", "top_n": n, "trajectories": n_traj,
-                                    "selected_returns": returns[top].tolist(), "pool": int(mask.sum())}
+                                    "selected_trajectories": top.tolist(), "selected_returns": returns[top].tolist(),
+                                    "pool": int(mask.sum())}
     if selection == "rtg":
         steps = np.unique(t)
         per_step = min(len(np.flatnonzero(t == s)) for s in steps)
