@@ -27,7 +27,7 @@ import tsc_goda
 from tsc_goda import cli, data
 from tsc_goda.diffusion.denoiser import CONDITIONINGS, DenoiserConfig, count_parameters
 from tsc_goda.diffusion.edm import EDMConfig
-from tsc_goda.diffusion.goals import GOAL_SELECTIONS, goal_pool, resolve_top_n, sample_goals, scale_goals
+from tsc_goda.diffusion.goals import GOAL_SELECTIONS, goal_pool, sample_goals, scale_goals
 from tsc_goda.diffusion.model import ModelConfig, TrainConfig, TransitionDiffusion
 from tsc_goda.diffusion.transitions import VALIDITY_MODES, TransitionCodec, make_valid
 from tsc_goda.errors import UsageError
@@ -117,9 +117,7 @@ def check_goal_args(args, real: dict) -> None:
 
         raise unknown("goal selection", args.goal_selection, GOAL_SELECTIONS)
     scale_goals(np.zeros(1), args.goal_scale)
-    goal_pool(real, args.goal_selection, args.top_n)
-    if args.goal_selection == "return":
-        resolve_top_n(args.top_n, int(data.trajectory_keys(real).max()) + 1)
+    goal_pool(real, args.goal_selection, args.top_n)  # checks --top-n against the trajectories / timesteps
 
 
 def synthetic_dataset(valid: dict, rtg: np.ndarray, timesteps: np.ndarray, keep: np.ndarray) -> dict:

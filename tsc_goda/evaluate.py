@@ -61,14 +61,13 @@ def main(argv=None) -> int:
     if args.policy:
         from tsc_goda.algos.policy import read_policy
 
-        payload = read_policy(args.policy)
-        args.observation = args.observation or payload.get("observation") or "amp"
+        args.observation = args.observation or read_policy(args.policy).get("observation") or "amp"
         controller = {"policy": str(Path(args.policy).resolve())}
-    args.observation = args.observation or "amp"
-    env_kwargs = cli.env_kwargs(args)
-    if not args.policy:
+    else:
+        args.observation = args.observation or "amp"
         args.controller = args.controller or "max_pressure"
         controller = controller_spec(args)
+    env_kwargs = cli.env_kwargs(args)
     if args.json:
         cli.check_out_dir(args.json, overwrite=True)
     metrics = evaluate(env_kwargs, controller, args.episodes, args.seed, args.workers, args.quiet)

@@ -57,7 +57,6 @@ def _phase_features(imap: IntersectionMap) -> list[dict]:
 
 class Observation:
     name = ""
-    needs_vehicles = True
 
     def feature_spec(self, imap: IntersectionMap, delta_time: float) -> list[dict]:
         raise NotImplementedError
@@ -120,7 +119,6 @@ class QueueObservation(Observation):
     """Phase one-hot plus halting vehicles on the incoming lanes of each of the 12 movements."""
 
     name = "queue"
-    needs_vehicles = False
 
     def feature_spec(self, imap, delta_time):
         cap_in, _ = _movement_caps(imap)
