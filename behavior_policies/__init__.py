@@ -2,23 +2,55 @@
 
 from __future__ import annotations
 
+import inspect
+
 from behavior_policies.base import Controller, EpsilonGreedy
 from behavior_policies.fixed_time import FixedTime
-from behavior_policies.max_pressure import AdvancedMaxPressure, MaxPressure
+from behavior_policies.max_pressure import AdvancedMaxPressure, EfficientMaxPressure, MaxPressure
 from behavior_policies.random_policy import RandomController
+from behavior_policies.webster import Webster
 
-CONTROLLERS: dict[str, type] = {c.name: c for c in (FixedTime, MaxPressure, AdvancedMaxPressure, RandomController)}
+CONTROLLERS: dict[str, type] = {c.name: c for c in (FixedTime, Webster, MaxPressure, EfficientMaxPressure,
+                                                    AdvancedMaxPressure, RandomController)}
 
 
-def make_controller(name: str, epsilon: float = 0.0, seed: int = 0, **kwargs) -> Controller:
-    """A controller by name, optionally with epsilon-random exploration mixed in."""
+def make_controller(name: str, epsilon: float = 0.0, seed: int = 0, env=None, **kwargs) -> Controller:
+    """A controller by name, optionally with epsilon-random exploration mixed in; `env` binds controllers that plan
+    from the network or its demand (Webster)."""
     from tsc_goda.errors import unknown
 
     if name not in CONTROLLERS:
         raise unknown("controller", name, CONTROLLERS)
     ctrl = CONTROLLERS[name](seed=seed, **kwargs) if name == "random" else CONTROLLERS[name](**kwargs)
+    if env is not None and hasattr(ctrl, "bind"):
+        ctrl.bind(env)
     return EpsilonGreedy(ctrl, epsilon, seed) if epsilon > 0 else ctrl
 
 
-__all__ = ["CONTROLLERS", "AdvancedMaxPressure", "Controller", "EpsilonGreedy", "FixedTime", "MaxPressure",
-           "RandomController", "make_controller"]
+def check_controller(name: str, params: dict, n_phases: int) -> None:
+    """Refuse unknown names, unknown or mistyped parameters and phases outside 0..n_phases-1, as a UsageError
+    (one line, exit 2), before any simulation starts."""
+    from tsc_goda.errors import UsageError, unknown
+
+    if name not in CONTROLLERS:
+        raise unknown("controller", name, CONTROLLERS)
+    if not isinstance(params, dict):
+        raise UsageError(f"--controller-params must be a JSON object; got {type(params).__name__}")
+    cls = CONTROLLERS[name]
+    valid = [n for n, p in inspect.signature(cls.__init__).parameters.items()
+             if n not in ("self", "seed") and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+    for key in params:
+        if key not in valid:
+            raise UsageError(f"unknown parameter '{key}' for controller {name}; valid: "
+                             f"{', '.join(valid) if valid else 'none'}")
+    try:
+        ctrl = cls(**params)
+        ctrl.reset([], n_phases)
+    except (TypeError, ValueError) as exc:
+        raise UsageError(f"--controller-params for {name}: {exc}") from exc
+    except RuntimeError:  # needs bind(env): parameters are valid, the plan is made when the env exists
+        pass
+
+
+__all__ = ["CONTROLLERS", "AdvancedMaxPressure", "Controller", "EfficientMaxPressure", "EpsilonGreedy", "FixedTime",
+           "MaxPressure", "RandomController", "Webster", "check_controller", "make_controller"]

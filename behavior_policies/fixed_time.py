@@ -1,34 +1,67 @@
 """Fixed-time control: a cyclic plan over the four main phases (WT+ET, NT+ST, WL+EL, NL+SL).
 
-Default: one decision step per phase, i.e. 15-s phases and a 60-s cycle as in the Advanced-XLight code base.
+Default: each phase held for two 15-s decision steps, as Advanced-XLight's FixedTime runs it (`FIXED_TIME = [15, 15,
+15, 15]` with 15-s actions and 5-s yellow: its phase clock restarts after the yellow, so each phase shows 5 s of
+yellow for the previous phase's links and then 25 s of green; a 120-s cycle). The old one-step plan (10 s green per
+phase, a 60-s cycle in which a third of the time is yellow) is `--controller-params '{"steps": [1, 1, 1, 1]}'`.
+
+At a partial TLS (`--partial-tls subset`) the phases that do not exist there are skipped in its cycle.
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 
 class FixedTime:
     name = "fixed_time"
 
-    def __init__(self, order: tuple[int, ...] = (0, 1, 2, 3), steps: tuple[int, ...] | None = None,
-                 offset: int = 0):
-        """`order`: phase indices of the cycle; `steps`: decision steps each phase is held (default 1 each)."""
-        self.order = tuple(int(p) for p in order)
-        self.steps = tuple(int(s) for s in (steps or (1,) * len(self.order)))
+    def __init__(self, order: list[int] | tuple[int, ...] = (0, 1, 2, 3),
+                 steps: list[int] | tuple[int, ...] | None = None, offset: int = 0):
+        """`order`: phase indices of the cycle; `steps`: decision steps each phase is held (default 2 each);
+        `offset`: decision steps by which the cycle is shifted."""
+        if isinstance(order, str | int) or (steps is not None and isinstance(steps, str | int)):
+            raise ValueError("fixed_time: `order` and `steps` are lists of integers")
+        self.order = tuple(_as_int(p, "order") for p in order)
+        self.steps = tuple(_as_int(s, "steps") for s in (steps or (2,) * len(self.order)))
+        if not self.order:
+            raise ValueError("fixed_time: `order` needs at least one phase")
         if len(self.steps) != len(self.order) or min(self.steps) < 1:
             raise ValueError("fixed_time: `steps` needs one positive entry per phase in `order`")
-        self.offset = int(offset)
-        self.plan = [p for p, s in zip(self.order, self.steps, strict=True) for _ in range(s)]
+        if min(self.order) < 0:
+            raise ValueError(f"fixed_time: phase {min(self.order)} in `order` is negative")
+        self.offset = _as_int(offset, "offset")
 
     def reset(self, agents, n_phases, seed=None):
         if max(self.order) >= n_phases:
-            raise ValueError(f"fixed_time plan uses phase {max(self.order)} but the env has {n_phases} phases")
-        self.k = self.offset
+            raise ValueError(f"fixed_time plan uses phase {max(self.order)} but the env has {n_phases} phases "
+                             f"(0..{n_phases - 1})")
+        self.k = self.offset - 1
+        self._plans: dict[str, list[int]] = {}
+
+    def _plan(self, agent: str, infos: dict) -> list[int]:
+        if agent not in self._plans:
+            mask = (infos.get(agent) or {}).get("action_mask")
+            pairs = [(p, s) for p, s in zip(self.order, self.steps, strict=True) if mask is None or mask[p]]
+            if not pairs:
+                raise ValueError(f"fixed_time: none of the plan's phases {list(self.order)} exists at TLS '{agent}'")
+            self._plans[agent] = [p for p, s in pairs for _ in range(s)]
+        return self._plans[agent]
 
     def act(self, observations, infos):
-        # the env starts every episode in phase 0; the plan's next entry applies to the coming step
+        # the first decision (at t = 0) takes the plan's first entry
         self.k += 1
-        phase = self.plan[self.k % len(self.plan)]
-        return {a: phase for a in observations}
+        out = {}
+        for a in observations:
+            plan = self._plan(a, infos)
+            out[a] = plan[self.k % len(plan)]
+        return out
 
     def params(self):
         return {"order": list(self.order), "steps": list(self.steps), "offset": self.offset}
+
+
+def _as_int(x, what: str) -> int:
+    if isinstance(x, bool) or not isinstance(x, int | np.integer):
+        raise ValueError(f"fixed_time: `{what}` must hold integers; got {x!r}")
+    return int(x)

@@ -1,8 +1,10 @@
-"""Uniformly random phases, seeded."""
+"""Uniformly random (available) phases, seeded."""
 
 from __future__ import annotations
 
 import numpy as np
+
+from behavior_policies.base import available_phases
 
 
 class RandomController:
@@ -17,7 +19,7 @@ class RandomController:
         self.rng = np.random.default_rng(self.seed if seed is None else seed)
 
     def act(self, observations, infos):
-        return {a: int(self.rng.integers(self.n_phases)) for a in observations}
+        return {a: int(self.rng.choice(available_phases(infos, a, self.n_phases))) for a in observations}
 
     def params(self):
         return {"seed": self.seed}

@@ -6,7 +6,7 @@ import torch
 
 from tests.conftest import run_cli
 from tsc_goda import data
-from tsc_goda.algos.bcq import bcq_mask, masked_q
+from tsc_goda.algos.bcq import bcq_mask, bcq_target, masked_q
 from tsc_goda.algos.common import conservative_penalty, td_target
 from tsc_goda.algos.datalight import datalight_structure
 from tsc_goda.algos.policy import load_policy
@@ -25,7 +25,9 @@ def _datalight_names():
 
 
 def _bandit(folder, observation="amp", n=4000, seed=0):
-    """One-step-ahead best action known: reward 1 for the best phase, 0 otherwise; behaviour picks it 60 %."""
+    """One-step problem with a known best action: reward 0 for the best phase, -4 otherwise. The behaviour prefers a
+    *wrong* phase: 50 % a fixed wrong one, 25 % the best, 25 % uniform (so pi_b(best) = 0.28, pi_b(wrong) = 0.53):
+    imitation alone learns the wrong phase. The amp variant has one feature that is constant in the data."""
     rng = np.random.default_rng(seed)
     if observation == "datalight":
         names = _datalight_names()
@@ -36,11 +38,14 @@ def _bandit(folder, observation="amp", n=4000, seed=0):
         counts = np.stack([obs[:, [st["seg_idx"][m][s][0] for s in range(4)]].sum(1) for m in range(12)], 1)
         best = np.stack([counts[:, ms].sum(1) for ms in st["phase_movements"]], 1).argmax(1)
     else:
-        names = [f"f{i}" for i in range(8)]
-        obs = rng.standard_normal((n, 8)).astype(np.float32)
-        best = obs.argmax(1)
-    actions = np.where(rng.random(n) < 0.6, best, rng.integers(0, 8, n)).astype(np.int64)
-    rewards = (actions == best).astype(np.float32) - 1.0
+        names = [f"f{i}" for i in range(9)]
+        obs = rng.standard_normal((n, 9)).astype(np.float32)
+        obs[:, 8] = 0.0  # constant in training
+        best = obs[:, :8].argmax(1)
+    wrong = (best + 1) % 8
+    u = rng.random(n)
+    actions = np.where(u < 0.5, wrong, np.where(u < 0.75, best, rng.integers(0, 8, n))).astype(np.int64)
+    rewards = 4.0 * ((actions == best).astype(np.float32) - 1.0)
     t = np.tile(np.arange(40), n // 40).astype(np.int32)
     d = {"observations": obs, "actions": actions, "rewards": rewards, "next_observations": obs[rng.permutation(n)],
          "terminations": np.zeros(n, bool), "truncations": t == 39,
@@ -53,23 +58,37 @@ def _bandit(folder, observation="amp", n=4000, seed=0):
 
 
 @pytest.mark.parametrize("algo", ["bc", "bcq", "cql", "datalight"])
-def test_learner_finds_the_known_best_action(algo, tmp_path):
+def test_learner_finds_the_best_action_that_imitation_misses(algo, tmp_path):
     observation = "datalight" if algo == "datalight" else "amp"
     path, obs, best = _bandit(tmp_path / "d", observation)
+    # BCQ's threshold must admit the best phase where its imitation head is still imprecise: 0.1 (at the default
+    # 0.3, which the true ratio 0.28 / 0.53 passes, the 800-step imitation head cuts it off in ~30 % of states)
     args = parse_args(["--algo", algo, "--dataset", str(path), "--steps", "1500" if algo == "datalight" else "800",
-                       "--out", str(tmp_path / "run"), "--quiet", "--gamma", "0.5", "--lr", "1e-3", "--threads", "2"])
+                       "--out", str(tmp_path / "run"), "--quiet", "--gamma", "0.5", "--lr", "1e-3", "--threads", "2",
+                       "--bcq-threshold", "0.1"])
     _, learner = train(args)
     policy = load_policy(tmp_path / "run" / "policy.pt")
     greedy = policy.greedy(obs[:1000])
-    assert (greedy == best[:1000]).mean() > 0.85
+    agreement = (greedy == best[:1000]).mean()
+    if algo == "bc":
+        assert agreement < 0.3, agreement  # imitation follows the behaviour's favourite, the wrong phase
+    else:
+        assert agreement > 0.75, agreement  # measured 0.85-0.90, against BC's 0.20
     # save -> load gives the greedy actions of the trained network
     with torch.no_grad():
         direct = learner.acting()(torch.from_numpy(obs[:1000])).argmax(1).numpy()
     np.testing.assert_array_equal(greedy, direct)
     state = torch.load(tmp_path / "run" / "policy.pt", weights_only=True)
     assert state["algo"] == algo and state["observation_features"]
-    assert (tmp_path / "run" / "metrics.csv").read_text().startswith("step,")
+    metrics = np.genfromtxt(tmp_path / "run" / "metrics.csv", delimiter=",", names=True)
+    if algo in ("cql", "datalight"):
+        assert metrics["cql_penalty"].mean() > 0  # the conservative term is really there
     assert json.loads((tmp_path / "run" / "config.json").read_text())["algo"] == algo
+    if observation == "amp":
+        # a feature constant in training (std 0) moving by one unit at evaluation must not take over the policy
+        moved = obs[:1000].copy()
+        moved[:, 8] = 1.0
+        assert (policy.greedy(moved) == greedy).mean() > 0.7
 
 
 def test_bcq_mask_on_hand_made_values():
@@ -79,6 +98,17 @@ def test_bcq_mask_on_hand_made_values():
     q = torch.tensor([[1.0, 2.0, 9.0, 0.0], [1.0, 2.0, 9.0, 0.0]])
     mq = masked_q(q, mask)
     assert mq.argmax(1).tolist() == [1, 2] and mq[0, 2] == float("-inf")
+
+
+def test_bcq_target_bootstraps_through_the_mask():
+    """Q(s') is largest for phase 2, but the imitation head rules phase 2 out: a* must be phase 1."""
+    next_q = torch.tensor([[1.0, 2.0, 9.0, 0.0]])
+    next_logits = torch.log(torch.tensor([[0.5, 0.2, 0.1, 0.2]]))  # ratios 1, .4, .2, .4: phase 2 below 0.3
+    target_q = torch.tensor([[10.0, 20.0, 90.0, 0.0]])
+    y = bcq_target(torch.tensor([1.0]), next_q, next_logits, target_q, torch.tensor([0.0]), 0.5, 0.3)
+    assert y.item() == pytest.approx(1.0 + 0.5 * 20.0)
+    y_all = bcq_target(torch.tensor([1.0]), next_q, next_logits, target_q, torch.tensor([0.0]), 0.5, 0.1)
+    assert y_all.item() == pytest.approx(1.0 + 0.5 * 90.0)  # a looser threshold admits phase 2
 
 
 def test_cql_term_and_double_q_target_on_hand_made_values():
@@ -106,16 +136,29 @@ def test_train_resume_equals_uninterrupted(tmp_path):
         torch.testing.assert_close(a[k], b[k])
 
 
-def test_learned_policy_runs_in_sumo_and_spec_mismatch_is_refused(single_log, tmp_path):
-    run_cli("tsc_goda.train", "--algo", "bcq", "--dataset", single_log / "dataset.npz", "--steps", "200",
+def test_learned_policy_beats_random_control_in_sumo_and_mismatches_are_refused(tmp_path):
+    log = tmp_path / "log"
+    run_cli("tsc_goda.collect", "--scenario", "single_intersection", "--controller", "efficient_max_pressure",
+            "--epsilon", "0.1", "--samples", "240", "--seed", "3", "--out", log, "--quiet", check=True)
+    run_cli("tsc_goda.train", "--algo", "cql", "--dataset", log / "dataset.npz", "--steps", "300",
             "--out", tmp_path / "run", "--quiet", check=True)
     pol = tmp_path / "run" / "policy.pt"
-    res = run_cli("tsc_goda.evaluate", "--policy", pol, "--scenario", "single_intersection", "--json",
-                  tmp_path / "m.json", "--quiet", check=True)
-    m = json.loads((tmp_path / "m.json").read_text())
-    assert m["inserted"] > 0 and m["average_travel_time"] > 0 and "policy" in m["controller"]
-    res = run_cli("tsc_goda.evaluate", "--policy", pol, "--scenario", "single_intersection", "--observation", "queue")
-    assert res.returncode == 2 and "trained on observation 'amp'" in res.stderr
+    run_cli("tsc_goda.evaluate", "--policy", pol, "--scenario", "single_intersection", "--episodes", "3",
+            "--json", tmp_path / "m.json", "--quiet", check=True)
+    run_cli("tsc_goda.evaluate", "--controller", "random", "--scenario", "single_intersection", "--episodes", "3",
+            "--json", tmp_path / "r.json", "--quiet", check=True)
+    m, r = (json.loads((tmp_path / f).read_text()) for f in ("m.json", "r.json"))
+    assert "policy" in m["controller"] and m["inserted"] == r["inserted"] > 0
+    # the same three seeds: measured 37 s for the learned policy, 68 s for random phases
+    assert m["average_travel_time"] < 0.8 * r["average_travel_time"]
+    for args, msg in ((["--observation", "queue"], "trained with --observation amp"),
+                      (["--delta-time", "10"], "trained with --delta-time 15"),
+                      (["--yellow-time", "3"], "trained with --yellow-time 5"),
+                      (["--phases", "4"], "trained with --phases 8"),
+                      (["--controller-params", "{}"], "--controller-params applies to behaviour controllers"),
+                      (["--epsilon", "0.1"], "--epsilon applies to behaviour controllers")):
+        res = run_cli("tsc_goda.evaluate", "--policy", pol, "--scenario", "single_intersection", *args)
+        assert res.returncode == 2 and msg in res.stderr and "Traceback" not in res.stderr, (args, res.stderr)
 
 
 def test_union_with_synthetic_weight(tmp_path):

@@ -47,7 +47,8 @@ PROFILES = {
 
 def parse_args(argv=None):
     p = cli.parser("python -m tsc_goda.augment", __doc__.splitlines()[0])
-    p.add_argument("--dataset", required=True, help="offline log (dataset.npz from tsc_goda.collect)")
+    p.add_argument("--dataset", default=None, help="offline log (dataset.npz from tsc_goda.collect); default: the "
+                   "most recent log under runs/collect/")
     p.add_argument("--method", default="goda", choices=("goda", "synther"))
     p.add_argument("--samples", type=int, default=None, help="synthetic transitions (default: the profile's)")
     p.add_argument("--goal-selection", default="return", help="return (return-prior), rtg (RTG-prior), random")
@@ -56,7 +57,8 @@ def parse_args(argv=None):
     p.add_argument("--profile", default="cpu", choices=tuple(PROFILES))
     p.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"))
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", required=True)
+    p.add_argument("--out", default=None, help="output folder; default runs/augment/<log>__<method>__seed<S> (a new "
+                   "one if that exists)")
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--resume", action="store_true", help="continue training from OUT/checkpoint.pt")
     p.add_argument("--from-model", default=None, help="skip training: sample from this model.pt")
@@ -141,6 +143,15 @@ def main(argv=None) -> int:
     args = parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
+    if args.dataset is None:
+        args.dataset = str(cli.latest_run_file("collect", "dataset.npz", "--dataset",
+                                               "collect one with `python -m tsc_goda.collect`"))
+        print(f"augmenting the most recent log: {args.dataset}", flush=True)
+    if args.out is None:
+        if args.resume:
+            raise UsageError("--resume needs the --out of the run to continue")
+        args.out = str(cli.default_run_dir("augment", Path(args.dataset).parent.name, args.method,
+                                           f"seed{args.seed}"))
     real, meta = data.load(args.dataset)
     n_traj = int(data.trajectory_keys(real).max()) + 1
     if args.method == "goda" and args.goal_selection == "return" and n_traj < 2:
@@ -163,6 +174,7 @@ def main(argv=None) -> int:
         print(json.dumps(settings, indent=2, default=str))
         return 0
     out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
+    print(f"augmenting into {out}", flush=True)
     if not args.resume:
         for f in ("dataset.npz", "model.pt", "metadata.json", "quality.json", "quality.png", "checkpoint.pt"):
             (out / f).unlink(missing_ok=True)
@@ -205,7 +217,8 @@ def main(argv=None) -> int:
                 "validity": vreport, "timings": timings, "parameters": count_parameters(model.net),
                 "training_history": history,
                 **{k: meta[k] for k in ("scenario", "observation", "observation_features", "observation_spec",
-                                        "action_phases", "reward", "intersections", "delta_time", "num_seconds")
+                                        "action_phases", "reward", "intersections", "delta_time", "yellow_time",
+                                        "phases", "num_seconds")
                    if k in meta}}
     data.save(out, syn, syn_meta)
     if not args.no_quality:

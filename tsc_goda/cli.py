@@ -139,3 +139,43 @@ def progress(total: int | float, desc: str, quiet: bool = False, unit: str = "it
     from tqdm.auto import tqdm
 
     return tqdm(total=total, desc=desc, unit=unit, disable=quiet or not sys.stderr.isatty(), dynamic_ncols=True)
+
+
+# --- default run folders ----------------------------------------------------------------------------------------
+def runs_root() -> Path:
+    """Where stages put their output when no --out is given: `$TSC_GODA_RUNS`, else `./runs`."""
+    import os
+
+    return Path(os.environ.get("TSC_GODA_RUNS", "runs"))
+
+
+def _slug(text: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_.+" else "-" for c in str(text)).strip("-") or "run"
+
+
+def default_run_dir(stage: str, *parts) -> Path:
+    """`runs/<stage>/<part>__<part>...`; if that folder exists (and is not empty) the next free `-2`, `-3`, ...
+    is used instead, so a default folder is never overwritten. Printed by the caller at the start and the end."""
+    base = runs_root() / stage / "__".join(_slug(p) for p in parts)
+    out, k = base, 1
+    while out.exists() and (not out.is_dir() or any(out.iterdir())):
+        k += 1
+        out = base.with_name(f"{base.name}-{k}")
+    return out
+
+
+def latest_run_file(stage: str, filename: str, what: str, hint: str) -> Path:
+    """The most recently written `runs/<stage>/*/filename`, or a UsageError saying how to make one."""
+    root = runs_root() / stage
+    found = sorted(root.glob(f"*/{filename}"), key=lambda p: p.stat().st_mtime) if root.is_dir() else []
+    if not found:
+        raise UsageError(f"no {what} given and none found under {root}/: {hint}")
+    return found[-1]
+
+
+def scenario_label(args: argparse.Namespace) -> str:
+    if getattr(args, "scenario_dir", None):
+        return Path(args.scenario_dir).name
+    if getattr(args, "net", None):
+        return Path(args.net).name.split(".")[0]
+    return getattr(args, "scenario", None) or "jinan_1"

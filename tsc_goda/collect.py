@@ -1,8 +1,9 @@
 """`python -m tsc_goda.collect`: run a behaviour controller in SUMO and write an offline log.
 
-Whole episodes run (episode k seeded `seed + k`) until at least `--samples` intersection-transitions exist; the
-dataset and its metadata are written into a staging folder that replaces `--out` in one rename, so a crash or
-Ctrl-C never leaves a half-written dataset.
+Whole episodes run (episode k seeded `seed + k`) until at least `--samples` intersection-transitions exist. Each
+finished episode is written at once into a staging folder beside `--out` (`episodes/`); the dataset and its metadata
+are assembled there and the folder replaces `--out` in one rename, so a crash or Ctrl-C never leaves a half-written
+dataset (the staging folder is removed).
 """
 
 from __future__ import annotations
@@ -10,28 +11,31 @@ from __future__ import annotations
 import json
 import math
 import platform
+import shutil
 import time
+from pathlib import Path
 
 import numpy as np
 
 import tsc_goda
 from tsc_goda import cli, data
 from tsc_goda._sumo import sumo_version
-from tsc_goda.errors import UsageError, unknown
+from tsc_goda.errors import UsageError
 from tsc_goda.rollout import run_episodes
 
 
 def parse_args(argv=None):
     p = cli.parser("python -m tsc_goda.collect", __doc__.splitlines()[0])
-    p.add_argument("--controller", default="fixed_time", help="fixed_time, max_pressure, advanced_max_pressure, "
-                   "random")
+    p.add_argument("--controller", default="fixed_time", help="fixed_time, webster, max_pressure, "
+                   "efficient_max_pressure, advanced_max_pressure, random")
     p.add_argument("--epsilon", type=float, default=0.0, help="probability of a uniformly random phase per step")
     p.add_argument("--controller-params", default="{}", help="JSON object of controller parameters, e.g. "
                    "'{\"order\": [0, 1, 2, 3], \"steps\": [2, 2, 1, 1]}' for fixed_time")
     p.add_argument("--samples", type=int, default=24000, help="minimum intersection-transitions to collect")
     p.add_argument("--seed", type=int, default=0, help="episode k runs with SUMO seed `seed + k`")
     p.add_argument("--workers", type=int, default=1, help="parallel episode processes")
-    p.add_argument("--out", required=True, help="output folder (dataset.npz + metadata.json)")
+    p.add_argument("--out", default=None, help="output folder (dataset.npz + metadata.json); default "
+                   "runs/collect/<scenario>__<controller>__eps<E>__seed<S> (a new one if that exists)")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
@@ -40,22 +44,23 @@ def parse_args(argv=None):
 
 
 def controller_spec(args) -> dict:
-    from behavior_policies import CONTROLLERS
+    """The controller as a plain dict, its name and parameters checked before any simulation starts."""
+    from behavior_policies import check_controller
 
-    if args.controller not in CONTROLLERS:
-        raise unknown("controller", args.controller, CONTROLLERS)
     try:
         params = json.loads(args.controller_params)
     except json.JSONDecodeError as exc:
         raise UsageError(f"--controller-params is not valid JSON: {exc}") from exc
+    check_controller(args.controller, params, args.phases)
     if not 0.0 <= args.epsilon <= 1.0:
         raise UsageError(f"--epsilon must be in [0, 1]; got {args.epsilon}")
     return {"controller": args.controller, "epsilon": args.epsilon, "params": params}
 
 
 def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers: int = 1,
-            quiet: bool = False) -> tuple[dict, dict]:
-    """Collect episodes; returns (arrays, metadata)."""
+            quiet: bool = False, episode_dir: Path | None = None) -> tuple[dict, dict]:
+    """Collect episodes; returns (arrays, metadata). With `episode_dir`, each episode's transitions are written
+    there (`episode_KKKK.npz`) as soon as it finishes."""
     from tsc_goda.env import parallel_env
 
     probe = parallel_env(**env_kwargs)  # validates the scenario before any worker starts
@@ -70,6 +75,9 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         bar.set_postfix(samples=done_samples[0] + step * n_agents)
 
     def on_done(i, res):
+        if episode_dir is not None:
+            episode_dir.mkdir(parents=True, exist_ok=True)
+            np.savez(episode_dir / f"episode_{i:04d}.npz", **res["transitions"])
         done_samples[0] += res["steps"] * n_agents
         if workers > 1:
             bar.update(probe.num_seconds)
@@ -130,14 +138,22 @@ def main(argv=None) -> int:
     controller = controller_spec(args)
     if args.samples < 1:
         raise UsageError(f"--samples must be positive; got {args.samples}")
+    if args.out is None:
+        parts = [cli.scenario_label(args), args.controller, f"eps{args.epsilon:g}", f"seed{args.seed}"]
+        if args.observation != "amp":
+            parts.append(args.observation)
+        args.out = str(cli.default_run_dir("collect", *parts))
     if args.dry_run:
         print(json.dumps({"env": env_kwargs, "controller": controller, "samples": args.samples,
                           "seed": args.seed, "workers": args.workers, "out": args.out}, indent=2))
         return 0
     out = cli.check_out_dir(args.out, args.overwrite)
-    arrays, meta = collect(env_kwargs, controller, args.samples, args.seed, args.workers, args.quiet)
+    print(f"collecting into {out}", flush=True)
     with cli.staged_output(out, args.overwrite) as stage:
+        arrays, meta = collect(env_kwargs, controller, args.samples, args.seed, args.workers, args.quiet,
+                               episode_dir=stage / "episodes")
         data.save(stage, arrays, meta)
+        shutil.rmtree(stage / "episodes", ignore_errors=True)
     bt = meta["behavior_travel_time"]
     print(f"wrote {out / 'dataset.npz'}: {meta['counts']['transitions']} transitions from "
           f"{meta['counts']['episodes']} episode(s) x {meta['counts']['intersections']} intersection(s); "

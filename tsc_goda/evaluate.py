@@ -1,8 +1,12 @@
 """`python -m tsc_goda.evaluate`: score a behaviour controller or a learned policy on full SUMO episodes.
 
 Metrics (see `tsc_goda.env.metrics`): average_travel_time (time on the incoming roads of the signalised
-intersections crossed, the TSC literature's metric), full_trip_travel_time, inserted, scheduled, arrived,
-insertion_backlog, teleports, mean_waiting_time, throughput. Episode k is seeded `seed + k`.
+intersections crossed, the TSC literature's metric), delay_inclusive_travel_time (the same from each vehicle's
+scheduled departure, never-inserted vehicles included), full_trip_travel_time, inserted, scheduled, arrived,
+insertion_backlog, teleports, collisions, mean_waiting_time, throughput. Episode k is seeded `seed + k`.
+
+A learned policy runs with the observation, phase set, decision step and yellow time it was trained on; asking for
+others is refused, as are options that only apply to behaviour controllers.
 """
 
 from __future__ import annotations
@@ -19,18 +23,43 @@ from tsc_goda.rollout import run_episodes
 def parse_args(argv=None):
     p = cli.parser("python -m tsc_goda.evaluate", __doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--controller", default=None, help="behaviour controller name (default max_pressure)")
-    src.add_argument("--policy", default=None, help="a learned policy file (policy.pt from tsc_goda.train)")
-    p.add_argument("--controller-params", default="{}", help="JSON object of controller parameters")
-    p.add_argument("--epsilon", type=float, default=0.0, help="random-phase probability mixed into the controller")
+    src.add_argument("--controller", default=None, help="behaviour controller name")
+    src.add_argument("--policy", default=None, help="a learned policy file (policy.pt from tsc_goda.train); with "
+                     "neither --policy nor --controller: the most recent policy under runs/train/, else max_pressure")
+    p.add_argument("--controller-params", default=None, help="JSON object of controller parameters")
+    p.add_argument("--epsilon", type=float, default=None, help="random-phase probability mixed into the controller "
+                   "(default 0)")
     p.add_argument("--episodes", type=int, default=1, help="episodes to average over")
     p.add_argument("--seed", type=int, default=0, help="episode k runs with SUMO seed `seed + k`")
     p.add_argument("--workers", type=int, default=1, help="parallel episode processes")
-    p.add_argument("--json", default=None, help="write the metrics (mean over episodes + `episodes`) here")
+    p.add_argument("--json", default=None, help="write the metrics (mean over episodes + `episodes`) here; default "
+                   "runs/evaluate/<scenario>__<controller or policy run>__seed<S>/metrics.json")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     cli.add_scenario_args(p)
-    p.set_defaults(observation=None)  # a policy's own observation unless given
+    # a policy's own settings unless given (and then they must match); a controller's defaults otherwise
+    p.set_defaults(**{k: None for k in POLICY_SETTINGS})
     return p.parse_args(argv)
+
+
+POLICY_SETTINGS = {"observation": ("--observation", "amp"), "delta_time": ("--delta-time", 15),
+                   "yellow_time": ("--yellow-time", 5), "phases": ("--phases", 8)}
+
+
+def apply_policy_settings(args, payload: dict, path: str) -> None:
+    """Fill the env settings from the policy; refuse given ones that differ, and controller-only options."""
+    for opt, given in (("--controller-params", args.controller_params), ("--epsilon", args.epsilon)):
+        if given is not None:
+            raise UsageError(f"{opt} applies to behaviour controllers, not to a learned policy ('{path}')")
+    for key, (opt, _) in POLICY_SETTINGS.items():
+        trained = payload.get(key)
+        given = getattr(args, key)
+        if given is not None and trained is not None and given != trained:
+            raise UsageError(f"policy '{path}' was trained with {opt} {trained}; evaluating it with {opt} {given} "
+                             f"would feed it states it never saw: drop {opt} or train a policy for it")
+        setattr(args, key, given if given is not None else trained)
+    for key, (_, default) in POLICY_SETTINGS.items():
+        if getattr(args, key) is None:
+            setattr(args, key, default)
 
 
 def evaluate(env_kwargs: dict, controller: dict, episodes: int, seed: int, workers: int = 1,
@@ -51,31 +80,46 @@ def evaluate(env_kwargs: dict, controller: dict, episodes: int, seed: int, worke
 
 
 def format_metrics(metrics: dict) -> str:
-    return "\n".join(f"{k:>22}: {metrics[k]:.2f}" for k in METRIC_NAMES)
+    width = max(map(len, METRIC_NAMES))
+    return "\n".join(f"{k:>{width}}: {metrics[k]:.2f}" for k in METRIC_NAMES)
 
 
 def main(argv=None) -> int:
     from tsc_goda.collect import controller_spec
 
     args = parse_args(argv)
+    if not args.policy and not args.controller:
+        root = cli.runs_root() / "train"
+        policies = sorted(root.glob("*/policy.pt"), key=lambda p: p.stat().st_mtime) if root.is_dir() else []
+        if policies:
+            args.policy = str(policies[-1])
+            print(f"evaluating the most recent policy: {args.policy}", flush=True)
+        else:
+            args.controller = "max_pressure"
+            print(f"no --policy or --controller (and no policy under {root}/): evaluating max_pressure", flush=True)
     if args.policy:
         from tsc_goda.algos.policy import read_policy
 
-        args.observation = args.observation or read_policy(args.policy).get("observation") or "amp"
+        apply_policy_settings(args, read_policy(args.policy), args.policy)
         controller = {"policy": str(Path(args.policy).resolve())}
     else:
-        args.observation = args.observation or "amp"
+        for key, (_, default) in POLICY_SETTINGS.items():
+            setattr(args, key, default if getattr(args, key) is None else getattr(args, key))
         args.controller = args.controller or "max_pressure"
+        args.controller_params = args.controller_params or "{}"
+        args.epsilon = args.epsilon or 0.0
         controller = controller_spec(args)
     env_kwargs = cli.env_kwargs(args)
-    if args.json:
-        cli.check_out_dir(args.json, overwrite=True)
+    if args.json is None:
+        label = args.controller or Path(args.policy).resolve().parent.name
+        args.json = str(cli.default_run_dir("evaluate", cli.scenario_label(args), label, f"seed{args.seed}")
+                        / "metrics.json")
+    cli.check_out_dir(args.json, overwrite=True)
     metrics = evaluate(env_kwargs, controller, args.episodes, args.seed, args.workers, args.quiet)
     metrics.update(controller=controller, env=env_kwargs, seed=args.seed)
     print(format_metrics(metrics))
-    if args.json:
-        atomic_write_json(Path(args.json), metrics)
-        print(f"wrote {args.json}")
+    atomic_write_json(Path(args.json), metrics)
+    print(f"wrote {args.json}")
     return 0
 
 

@@ -31,8 +31,10 @@ from tsc_goda.data import atomic_write_bytes, atomic_write_json
 from tsc_goda.errors import UsageError, unknown
 
 AUGMENTATIONS = ("none", "synther", "goda")
-RESULT_COLUMNS = ("scenario", "controller", "augmentation", "learner", "seed", "average_travel_time",
-                  "full_trip_travel_time", "insertion_backlog", "throughput", "teleports", "collect_seconds",
+RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled",
+                  "inserted", "insertion_backlog", "throughput", "teleports", "collisions")
+BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
+RESULT_COLUMNS = ("scenario", "controller", "augmentation", "learner", "seed", *RESULT_METRICS, "collect_seconds",
                   "augment_seconds", "train_seconds", "evaluate_seconds", "dataset", "augmented_dataset", "policy",
                   "evaluation")
 
@@ -243,8 +245,7 @@ def collect_results(rows: list[dict], cache: Path) -> list[dict]:
         out.append({
             "scenario": r["scenario"], "controller": r["controller"], "augmentation": r["augmentation"],
             "learner": r["learner"], "seed": r["seed"],
-            **{k: m[k] for k in ("average_travel_time", "full_trip_travel_time", "insertion_backlog", "throughput",
-                                 "teleports")},
+            **{k: m.get(k) for k in RESULT_METRICS},
             "collect_seconds": info("collect", tk["collect"]).get("wall_seconds"),
             "augment_seconds": info("augment", tk["augment"]).get("wall_seconds"),
             "train_seconds": info("train", tk["train"]).get("wall_seconds"),
@@ -264,8 +265,7 @@ def behavior_results(grid: dict, waves, cache: Path) -> list[dict]:
         if t.stage == "evaluate" and "controller" in t.key:
             m = json.loads((cache / "evaluate" / t.hash / "m.json").read_text())
             rows.append({"scenario": t.key["scenario"], "controller": t.key["controller"],
-                         "average_travel_time": m["average_travel_time"], "insertion_backlog": m["insertion_backlog"],
-                         "throughput": m["throughput"]})
+                         **{k: m.get(k) for k in RESULT_METRICS}})
     return rows
 
 
@@ -286,8 +286,7 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     stats = execute(waves, cache, executor, workers, address, quiet)
     results = collect_results(rows, cache)
     write_csv(out / "results.csv", results, RESULT_COLUMNS)
-    write_csv(out / "behavior.csv", behavior_results(grid, waves, cache),
-              ("scenario", "controller", "average_travel_time", "insertion_backlog", "throughput"))
+    write_csv(out / "behavior.csv", behavior_results(grid, waves, cache), BEHAVIOR_COLUMNS)
     stats["wall_seconds"] = round(time.perf_counter() - t0, 2)
     atomic_write_json(out / "grid.json", {"grid": grid, "executor": executor, "workers": workers, **stats})
     return stats

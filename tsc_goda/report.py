@@ -17,10 +17,15 @@ from tsc_goda import cli
 from tsc_goda.errors import UsageError
 
 AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA"}
-METRIC_NOTE = ("Average travel time (s): per vehicle that entered the network, the time spent on the incoming "
-               "roads of the signalised intersections it crossed (vehicles still in the network counted up to the "
-               "end), averaged over vehicles; lower is better. Cells: mean +- std over seeds (the mean alone for a "
-               "single seed).")
+METRIC_NOTE = ("The table shows **average travel time** (s, the XLight/GODA definition): per vehicle that entered "
+               "the network, the time spent on the incoming roads of the signalised intersections it crossed "
+               "(vehicles still in the network counted up to the end), averaged over vehicles; lower is better. "
+               "Cells: mean +- std over seeds (the mean alone for a single seed).")
+DELAY_NOTE = ("Where the **delay-inclusive travel time** (each vehicle's clock starts at its scheduled departure, so "
+              "the wait to enter counts, and vehicles never inserted count end - scheduled) differs from it by more "
+              "than {tol:.0%}, the cell shows it too, as `[DI x]`: there the average hides vehicles kept out of the "
+              "network.")
+DELAY_TOLERANCE = 0.01
 
 
 def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, Path]:
@@ -42,11 +47,25 @@ def city(scenario: str) -> str:
     return scenario.split("_")[0].capitalize()
 
 
-def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tuple[pd.DataFrame, str]:
-    """(numeric table with mean/std columns, markdown)."""
+def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None,
+                      metric: str = "average_travel_time") -> tuple[pd.DataFrame, str]:
+    """(numeric table with mean/std columns, markdown) for `metric`; the markdown of the average travel time
+    shows the delay-inclusive one beside it where they disagree (see DELAY_NOTE)."""
+    table = _numeric_table(df, beh, metric)
     learners = list(dict.fromkeys(df["learner"]))
     augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
-    g = df.groupby(["scenario", "controller", "learner", "augmentation"])["average_travel_time"]
+    second = None
+    if metric == "average_travel_time" and "delay_inclusive_travel_time" in df.columns \
+            and df["delay_inclusive_travel_time"].notna().any():
+        has_beh = beh is not None and "delay_inclusive_travel_time" in beh.columns
+        second = _numeric_table(df, beh if has_beh else None, "delay_inclusive_travel_time")
+    return table, _markdown(table, learners, augs, beh is not None, second)
+
+
+def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> pd.DataFrame:
+    learners = list(dict.fromkeys(df["learner"]))
+    augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
+    g = df.groupby(["scenario", "controller", "learner", "augmentation"])[metric]
     stats = g.agg(["mean", "std", "count"]).reset_index()
     # one seed: no spread to show (std stays NaN and the cell shows the mean alone)
     keys = list(dict.fromkeys(zip(df["scenario"], df["controller"], strict=True)))
@@ -55,7 +74,7 @@ def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tupl
         rec = {"scenario": scen, "controller": ctrl}
         if beh is not None:
             b = beh[(beh["scenario"] == scen) & (beh["controller"] == ctrl)]
-            rec["behavior"] = float(b["average_travel_time"].iloc[0]) if len(b) else np.nan
+            rec["behavior"] = float(b[metric].iloc[0]) if len(b) and metric in b else np.nan
         for ln in learners:
             for a in augs:
                 s = stats[(stats.scenario == scen) & (stats.controller == ctrl) & (stats.learner == ln)
@@ -72,18 +91,29 @@ def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tupl
         for col in table.columns[2:]:
             rec[col] = float(sub[col].mean()) if col.endswith("/mean") or col == "behavior" else np.nan
         avg_rows.append(rec)
-    full = pd.concat([table, pd.DataFrame(avg_rows)], ignore_index=True)
-    return full, _markdown(full, learners, augs, beh is not None)
+    return pd.concat([table, pd.DataFrame(avg_rows)], ignore_index=True)
 
 
-def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool) -> str:
+def _with_delay(txt: str, value: float, other, col: str, i: int) -> str:
+    """Append the delay-inclusive value where it differs from the headline value by more than the tolerance."""
+    if other is None or col not in other.columns:
+        return txt
+    d = other[col].iloc[i]
+    if pd.isna(d) or pd.isna(value) or abs(d - value) <= DELAY_TOLERANCE * abs(value):
+        return txt
+    return f"{txt} [DI {d:.2f}]"
+
+
+def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool, second: pd.DataFrame | None = None) -> str:
     head = ["Traffic", "Dataset"] + (["Behaviour"] if with_behavior else [])
     head += [f"{ln.upper()}-{AUG_LABELS[a]}" for ln in learners for a in augs]
-    lines = [METRIC_NOTE, "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for _, r in t.iterrows():
+    note = [METRIC_NOTE] + ([DELAY_NOTE.format(tol=DELAY_TOLERANCE)] if second is not None else [])
+    lines = [" ".join(note), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for i, r in t.iterrows():
         cells = [str(r["scenario"]), str(r["controller"])]
         if with_behavior:
-            cells.append("" if pd.isna(r.get("behavior")) else f"{r['behavior']:.2f}")
+            b = r.get("behavior")
+            cells.append("" if pd.isna(b) else _with_delay(f"{b:.2f}", b, second, "behavior", i))
         for ln in learners:
             means = [r[f"{ln}/{a}/mean"] for a in augs]
             best = np.nanmin(means) if not all(pd.isna(means)) else None
@@ -93,7 +123,8 @@ def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool) -> str:
                     continue
                 sd = r[f"{ln}/{a}/std"]
                 txt = f"{m:.2f}" + ("" if pd.isna(sd) else f" ± {sd:.2f}")
-                cells.append(f"**{txt}**" if best is not None and m == best else txt)
+                txt = f"**{txt}**" if best is not None and m == best else txt
+                cells.append(_with_delay(txt, m, second, f"{ln}/{a}/mean", i))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

@@ -22,7 +22,7 @@ def build_controller(spec: dict, env, seed: int):
         return load_policy(spec["policy"], env=env)
     from behavior_policies import make_controller
 
-    return make_controller(spec["controller"], epsilon=spec.get("epsilon", 0.0), seed=seed,
+    return make_controller(spec["controller"], epsilon=spec.get("epsilon", 0.0), seed=seed, env=env,
                            **spec.get("params", {}))
 
 
@@ -51,7 +51,8 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
         next_obs, rewards, _, _, infos = env.step(actions)
         if record:
             rows["obs"].append(np.stack([obs[a] for a in agents]))
-            rows["act"].append([int(actions[a]) for a in agents])
+            # the phase the env executed (a partial TLS holds its phase when an unavailable one is asked for)
+            rows["act"].append([int(infos[a]["phase"]) for a in agents])
             rows["rew"].append([rewards[a] for a in agents])
             rows["next"].append(np.stack([next_obs[a] for a in agents]))
         obs = next_obs

@@ -30,10 +30,12 @@ from tsc_goda.errors import UsageError, unknown
 def parse_args(argv=None):
     p = cli.parser("python -m tsc_goda.train", __doc__.splitlines()[0])
     p.add_argument("--algo", required=True, help="bc, bcq, cql, datalight")
-    p.add_argument("--dataset", action="append", required=True, help="dataset.npz (repeat for a union)")
+    p.add_argument("--dataset", action="append", default=None, help="dataset.npz (repeat for a union); default: "
+                   "the most recent log under runs/collect/")
     p.add_argument("--steps", type=int, default=20_000)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", required=True)
+    p.add_argument("--out", default=None, help="run folder; default runs/train/<dataset>__<algo>__seed<S> (a new "
+                   "one if that exists)")
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--resume", action="store_true", help="continue from RUN/checkpoint.pt")
     p.add_argument("--synthetic-weight", type=float, default=None, help="fraction of each batch drawn from "
@@ -81,14 +83,29 @@ def train(args) -> dict:
         raise UsageError(f"--steps must be positive; got {args.steps}")
     if args.synthetic_weight is not None and not 0 <= args.synthetic_weight <= 1:
         raise UsageError(f"--synthetic-weight must be in [0, 1]; got {args.synthetic_weight}")
+    if args.bcq_threshold is not None and not 0 < args.bcq_threshold <= 1:
+        raise UsageError(f"--bcq-threshold must be in (0, 1]; got {args.bcq_threshold}")
+    if args.alpha < 0:
+        raise UsageError(f"--alpha must be >= 0; got {args.alpha}")
     if args.threads:
         torch.set_num_threads(args.threads)
+    if not args.dataset:
+        args.dataset = [str(cli.latest_run_file("collect", "dataset.npz", "--dataset",
+                                                "collect one with `python -m tsc_goda.collect`"))]
+        print(f"training on the most recent log: {args.dataset[0]}", flush=True)
+    if args.out is None:
+        if args.resume:
+            raise UsageError("--resume needs the --out of the run to continue")
+        args.out = str(cli.default_run_dir("train", Path(args.dataset[-1]).parent.name, args.algo,
+                                           f"seed{args.seed}"))
     parts, meta = load_union(args.dataset, args.synthetic_only)
     n_actions = len(meta.get("action_phases") or []) or int(max(p["actions"].max() for p in parts)) + 1
     obs_dim = parts[0]["observations"].shape[1]
     structure = datalight_structure(meta.get("observation_features") or [], meta.get("action_phases") or []) \
         if args.algo == "datalight" else None
     out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
+    if not args.quiet:
+        print(f"training into {out}", flush=True)
     torch.manual_seed(args.seed)
     replay = ReplayData(parts, args.synthetic_weight, args.device)
     cfg = LearnerConfig(gamma=args.gamma, lr=args.lr, batch_size=args.batch_size, hidden=args.hidden,

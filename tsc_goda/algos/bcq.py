@@ -28,6 +28,12 @@ def masked_q(q: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     return q.masked_fill(~mask, float("-inf"))
 
 
+def bcq_target(rewards, next_q, next_logits, next_q_target, terminations, gamma: float, threshold: float):
+    """y = r + gamma (1 - term) Q_target(s', argmax over allowed(s') of Q(s', .)): the mask decides a*."""
+    a_star = masked_q(next_q, bcq_mask(next_logits, threshold)).argmax(1, keepdim=True)
+    return rewards + gamma * (1 - terminations) * next_q_target.gather(1, a_star).squeeze(1)
+
+
 class BCQNet(nn.Module):
     """Q head and imitation head on a shared input normaliser; forward() gives the masked Q used for acting."""
 
@@ -67,9 +73,9 @@ class BCQ:
         q, logits = self.net.heads(b.obs)
         with torch.no_grad():
             next_q, next_logits = self.net.heads(b.next_obs)
-            a_star = masked_q(next_q, bcq_mask(next_logits, self.cfg.bcq_threshold)).argmax(1, keepdim=True)
             target_q, _ = self.target.heads(b.next_obs)
-            y = b.rewards + self.cfg.gamma * (1 - b.terminations) * target_q.gather(1, a_star).squeeze(1)
+            y = bcq_target(b.rewards, next_q, next_logits, target_q, b.terminations, self.cfg.gamma,
+                           self.cfg.bcq_threshold)
         q_data = q.gather(1, b.actions.unsqueeze(1)).squeeze(1)
         td = F.smooth_l1_loss(q_data, y)
         nll = F.cross_entropy(logits, b.actions)

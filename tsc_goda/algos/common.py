@@ -63,7 +63,9 @@ class ReplayData:
             w = np.where(synth, synthetic_weight / self.n_synthetic, (1 - synthetic_weight) / n_real)
             self.probs = torch.from_numpy(w / w.sum())
         self.obs_mean = self.obs.mean(0)
-        self.obs_std = self.obs.std(0).clamp(min=1e-3)
+        # floor of 1 (one vehicle, the natural unit of every count feature): a feature that is constant, or nearly,
+        # in training must not be multiplied by 1e3 when it moves at evaluation
+        self.obs_std = self.obs.std(0).clamp(min=1.0)
 
     def sample(self, batch_size: int, generator: torch.Generator) -> Batch:
         if self.probs is None:

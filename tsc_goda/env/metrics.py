@@ -1,41 +1,63 @@
-"""Travel-time metrics from SUMO's own outputs (vehroute with exit times, tripinfo, statistics).
+"""Travel-time metrics from SUMO's own outputs (vehroute with exit times, tripinfo with unfinished and undeparted
+vehicles, statistics).
 
-- `average_travel_time` (the TSC literature's metric, as in GODA's tables): per vehicle that entered the network,
-  the time spent on the incoming roads of the signalised intersections it crossed, from entering each such road to
-  leaving it; a vehicle still on such a road at the end counts up to the end. Averaged over vehicles that entered.
+- `average_travel_time` (the TSC literature's metric, as in GODA's tables and the XLight code bases): per vehicle
+  that entered the network, the time spent on the incoming roads of the signalised intersections it crossed, from
+  entering each such road to leaving it; a vehicle still on such a road at the end counts up to the end. Averaged
+  over vehicles that entered. It cannot see vehicles that never entered: a policy that jams the entries of an
+  over-saturated network keeps them out of the average.
+- `delay_inclusive_travel_time`: the same, but each vehicle's clock starts at its *scheduled* departure
+  (SUMO's `depart - departDelay`, which includes the random depart offset), so the wait for insertion counts; every
+  vehicle scheduled before the end but never inserted counts `end - scheduled`. Averaged over scheduled vehicles.
+  Blocking entries scores worse on it, not better.
 - `full_trip_travel_time`: arrival (or end of simulation) minus departure, over all inserted vehicles.
+- `scheduled` / `inserted` / `insertion_backlog`: SUMO's own accounting (tripinfo with
+  `--tripinfo-output.write-undeparted`): a vehicle is scheduled when its departure (after the random offset) is
+  before the end; flows in route files are counted as SUMO expands them.
 """
 
 from __future__ import annotations
 
-import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 
-METRIC_NAMES = ("average_travel_time", "full_trip_travel_time", "inserted", "scheduled", "arrived",
-                "insertion_backlog", "teleports", "collisions", "mean_waiting_time", "throughput")
-_DEPART = re.compile(r'<(?:vehicle|trip)\b[^>]*\bdepart="([0-9.]+)"')
+METRIC_NAMES = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "inserted",
+                "scheduled", "arrived", "insertion_backlog", "teleports", "collisions", "mean_waiting_time",
+                "throughput")
 
 
-def scheduled_departures(route_file: str | Path) -> np.ndarray:
-    """Departure times of all vehicles in a route file (flows are not expanded)."""
-    text = Path(route_file).read_text()
-    return np.array([float(t) for t in _DEPART.findall(text)])
+def _tripinfos(tripinfo: Path, end_time: float) -> tuple[dict[str, dict], list[float]]:
+    """Departed vehicles by id ({depart, delay, waiting}) and the scheduled times of undeparted ones (< end)."""
+    departed, undeparted = {}, []
+    for _, el in ET.iterparse(tripinfo):
+        if el.tag != "tripinfo":
+            continue
+        depart, delay = float(el.get("depart")), float(el.get("departDelay", 0.0))
+        if depart >= 0:
+            departed[el.get("id")] = {"depart": depart, "delay": delay, "waiting": float(el.get("waitingTime"))}
+        else:  # written by write-undeparted: departDelay = end - scheduled
+            scheduled = end_time - delay
+            if scheduled < end_time:
+                undeparted.append(scheduled)
+        el.clear()
+    return departed, undeparted
 
 
-def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: float, controlled_edges: set[str],
-                    scheduled: int) -> dict:
-    per_vehicle_tt, full_tt, arrived = [], [], 0
+def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: float,
+                    controlled_edges: set[str]) -> dict:
+    departed, undeparted = _tripinfos(tripinfo, end_time)
+    per_vehicle_tt, delay_tt, full_tt, arrived = [], [], [], 0
     for _, el in ET.iterparse(vehroute):
         if el.tag != "vehicle":
             continue
-        depart = float(el.get("depart"))
+        trip = departed.get(el.get("id"))
         route = el.find("route")
-        if route is None:  # a vehicle rerouted: its last route element holds the exit times
+        if trip is None or route is None:  # not inserted, or a rerouted vehicle whose last route holds exit times
             el.clear()
             continue
+        depart = float(el.get("depart"))
         edges = route.get("edges").split()
         exits = [float(x) for x in (route.get("exitTimes") or "").split()] or [-1.0] * len(edges)
         arrival = el.get("arrival")
@@ -50,20 +72,23 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
                 break
             entry = ex
         per_vehicle_tt.append(tt)
+        delay_tt.append(tt + trip["delay"])
         full_tt.append((float(arrival) if arrived_here else end_time) - depart)
         el.clear()
-    waiting = [float(el.get("waitingTime")) for _, el in ET.iterparse(tripinfo) if el.tag == "tripinfo"]
+    delay_tt += [end_time - s for s in undeparted]
     stats = ET.parse(statistics).getroot()
     tele = stats.find("teleports")
     safety = stats.find("safety")
     inserted = len(per_vehicle_tt)
+    waiting = [t["waiting"] for t in departed.values()]
     return {
         "average_travel_time": float(np.mean(per_vehicle_tt)) if per_vehicle_tt else 0.0,
+        "delay_inclusive_travel_time": float(np.mean(delay_tt)) if delay_tt else 0.0,
         "full_trip_travel_time": float(np.mean(full_tt)) if full_tt else 0.0,
         "inserted": inserted,
-        "scheduled": int(scheduled),
+        "scheduled": inserted + len(undeparted),
         "arrived": int(arrived),
-        "insertion_backlog": int(scheduled) - inserted,
+        "insertion_backlog": len(undeparted),
         "teleports": int(tele.get("total")) if tele is not None else 0,
         "collisions": int(safety.get("collisions")) if safety is not None else 0,
         "mean_waiting_time": float(np.mean(waiting)) if waiting else 0.0,

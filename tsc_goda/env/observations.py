@@ -33,6 +33,13 @@ class IntersectionState:
     """effective running vehicles per movement: moving (> 0.1 m/s) and within v_max * delta_time of the stop line"""
     segments: np.ndarray
     """[12, 4, 3]: per movement and 50-m segment from the stop line: count, sum(1 - v/vmax), sum(v/vmax)"""
+    queue_out: np.ndarray
+    """halting vehicles on the whole downstream road of each movement (all its lanes)"""
+
+    @property
+    def pressure(self) -> np.ndarray:
+        """Max-pressure weight per movement (Varaiya 2013): incoming queue minus the downstream road's queue."""
+        return self.queue_in - self.queue_out
 
     @property
     def efficient_pressure(self) -> np.ndarray:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 import shutil
 import tempfile
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,7 @@ from pettingzoo import ParallelEnv
 
 from tsc_goda import scenarios
 from tsc_goda._sumo import load_backend, sumo_binary
-from tsc_goda.env.metrics import episode_metrics, scheduled_departures
+from tsc_goda.env.metrics import episode_metrics
 from tsc_goda.env.network import MOVEMENTS, build_maps
 from tsc_goda.env.observations import N_SEGMENTS, SEGMENT_LENGTH, IntersectionState, get_observation, get_reward
 from tsc_goda.errors import UsageError
@@ -34,7 +35,7 @@ class TrafficSignalEnv(ParallelEnv):
                  delta_time: int = 15, yellow_time: int = 5, num_seconds: int | None = None, phases: int = 8,
                  seed: int = 0, backend: str = "libsumo", gui: bool = False, tls_ids: list[str] | None = None,
                  depart_offset: float = 10.0, time_to_teleport: int = 300, partial_tls: str = "reject",
-                 sumo_args: tuple[str, ...] = (),
+                 sumo_args: tuple[str, ...] = (), warnings_log: str | None = None,
                  render_mode: str | None = None):
         if not 0 <= yellow_time < delta_time:
             raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
@@ -51,6 +52,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.gui = gui
         self.depart_offset, self.time_to_teleport = float(depart_offset), int(time_to_teleport)
         self.sumo_args = tuple(sumo_args)
+        self.warnings_log = warnings_log
         self.render_mode = render_mode
         self.maps = build_maps(self.scenario.net_file, self.n_phases, tls_ids, partial_tls)
         self.map_of = {m.tls_id: m for m in self.maps}
@@ -64,7 +66,6 @@ class TrafficSignalEnv(ParallelEnv):
             self._spaces[a] = spaces.Box(low, high, dtype=np.float32)
         self._controlled_edges = {ln.rsplit("_", 1)[0] for m in self.maps for ln in m.incoming_lanes}
         self._index_lanes()
-        self._scheduled = scheduled_departures(self.scenario.route_file)
         self._sim = None
         self._outdir: Path | None = None
         self.last_episode_metrics: dict | None = None
@@ -100,11 +101,14 @@ class TrafficSignalEnv(ParallelEnv):
         cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
                "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
                "--end", str(self.num_seconds), "--step-length", "1", "--no-step-log", "true",
-               "--no-warnings", "true", "--time-to-teleport", str(self.time_to_teleport),
+               "--time-to-teleport", str(self.time_to_teleport), "--collision.check-junctions", "true",
                "--vehroute-output", str(self._outdir / "vehroute.xml"), "--vehroute-output.exit-times", "true",
                "--vehroute-output.write-unfinished", "true",
                "--tripinfo-output", str(self._outdir / "tripinfo.xml"), "--tripinfo-output.write-unfinished", "true",
+               "--tripinfo-output.write-undeparted", "true",
                "--statistic-output", str(self._outdir / "statistics.xml"), "--duration-log.disable", "true"]
+        # warnings are off unless asked for: then they go to `warnings_log` (and stderr) so unsafe greens show
+        cmd += ["--error-log", str(self.warnings_log)] if self.warnings_log else ["--no-warnings", "true"]
         if self.depart_offset > 0:
             cmd += ["--random-depart-offset", str(self.depart_offset)]
         if self.gui:
@@ -137,10 +141,10 @@ class TrafficSignalEnv(ParallelEnv):
         self._sim.close()
         self._sim = None
         _ACTIVE.remove(self)
-        scheduled = int((self._scheduled < self.num_seconds).sum())
         metrics = episode_metrics(outdir / "vehroute.xml", outdir / "tripinfo.xml", outdir / "statistics.xml",
-                                  sim_time, self._controlled_edges, scheduled)
+                                  sim_time, self._controlled_edges)
         metrics["seed"] = self._episode_seed
+        metrics["observations_out_of_bounds"] = self.out_of_bounds
         shutil.rmtree(outdir, ignore_errors=True)
         self._outdir = None
         self.last_episode_metrics = metrics
@@ -158,6 +162,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.arrived = 0
         self.departed = 0
         self.teleports = 0
+        self.out_of_bounds = 0
         for m in self.maps:
             self.phase[m.tls_id] = m.available.index(True)
             self._sim.trafficlight.setRedYellowGreenState(m.tls_id, m.green_states[self.phase[m.tls_id]])
@@ -233,6 +238,7 @@ class TrafficSignalEnv(ParallelEnv):
         for m in self.maps:
             q_in = np.zeros((len(MOVEMENTS), len(lanes)))
             q_out = np.zeros((len(MOVEMENTS), len(lanes)))
+            q_out_sum = np.zeros((len(MOVEMENTS), len(lanes)))
             veh = np.zeros((len(MOVEMENTS), len(in_lanes)))
             for i, mv in enumerate(MOVEMENTS):
                 for ln in m.movement_lanes[mv]:
@@ -241,7 +247,8 @@ class TrafficSignalEnv(ParallelEnv):
                 outs = m.movement_out_lanes[mv]
                 for ln in outs:
                     q_out[i, lanes[ln]] = 1.0 / len(outs)
-            self._mats[m.tls_id] = (q_in, q_out, veh)
+                    q_out_sum[i, lanes[ln]] = 1.0
+            self._mats[m.tls_id] = (q_in, q_out, q_out_sum, veh)
         idx = {mv: i for i, mv in enumerate(MOVEMENTS)}
         self._phase_mov = {m.tls_id: [[idx[x] for x in p.split("+")] for p in m.phases] for m in self.maps}
 
@@ -273,16 +280,29 @@ class TrafficSignalEnv(ParallelEnv):
             np.add.at(segs, (j[ok], seg[ok]), feats[ok])
         self.states = {}
         for m in self.maps:
-            q_in, q_out, vm = self._mats[m.tls_id]
+            q_in, q_out, q_out_sum, vm = self._mats[m.tls_id]
             self.states[m.tls_id] = IntersectionState(
                 self.phase[m.tls_id], q_in @ halting, q_out @ halting, vm @ running,
-                np.einsum("ml,lsf->msf", vm, segs))
+                np.einsum("ml,lsf->msf", vm, segs), q_out_sum @ halting)
 
     def _observations(self) -> dict:
+        """Observations as measured. A value outside the Box is a bug in its bounds: it is reported (a warning on
+        its first occurrence in an episode, and `observations_out_of_bounds` in the episode metrics), never clipped
+        away."""
         out = {}
         for m in self.maps:
             sp = self._spaces[m.tls_id]
-            out[m.tls_id] = np.clip(self.obs_fn.compute(self.states[m.tls_id], m), sp.low, sp.high)
+            o = self.obs_fn.compute(self.states[m.tls_id], m)
+            bad = (o < sp.low) | (o > sp.high)
+            if bad.any():
+                if not self.out_of_bounds:
+                    i = int(np.flatnonzero(bad)[0])
+                    name = self.feature_specs[m.tls_id][i]["name"]
+                    warnings.warn(f"observation '{name}' of TLS '{m.tls_id}' at t={self.t} s is {o[i]:g}, outside its "
+                                  f"bounds [{sp.low[i]:g}, {sp.high[i]:g}]; it is not clipped", RuntimeWarning,
+                                  stacklevel=2)
+                self.out_of_bounds += int(bad.sum())
+            out[m.tls_id] = o
         return out
 
     def _infos(self) -> dict:
@@ -290,6 +310,7 @@ class TrafficSignalEnv(ParallelEnv):
         for m in self.maps:
             st = self.states[m.tls_id]
             ep = st.efficient_pressure
+            vp = st.pressure
             phase_mov = self._phase_mov[m.tls_id]
             infos[m.tls_id] = {
                 "time": self.t,
@@ -297,6 +318,7 @@ class TrafficSignalEnv(ParallelEnv):
                 "queue": float(st.queue_in.sum()),
                 "pressure": float(ep.sum()),
                 "phase_pressure": np.where(m.available, [ep[ix].sum() for ix in phase_mov], -np.inf),
+                "phase_varaiya_pressure": np.where(m.available, [vp[ix].sum() for ix in phase_mov], -np.inf),
                 "action_mask": np.array(m.available),
                 "phase_running_demand": np.array([st.running[ix].sum() for ix in phase_mov]),
                 "throughput": self.arrived,

@@ -22,8 +22,8 @@ def main(argv=None) -> int:
     c.add_argument("--flow", required=True, help="CityFlow flow.json")
     c.add_argument("--out", required=True, help="scenario folder to write (use it with --scenario-dir)")
     c.add_argument("--name", default=None, help="scenario name (default: the folder name)")
-    c.add_argument("--num-seconds", type=int, default=None, help="episode length (default: >= 3600 s, covering "
-                   "the last departure + 300 s)")
+    c.add_argument("--num-seconds", type=int, default=None, help="episode length; open-ended flows (endTime -1) "
+                   "run up to it (default 3600 s, the datasets' and the literature's)")
     c.add_argument("--overwrite", action="store_true")
     args = p.parse_args(argv)
     if args.command == "import-cityflow":

@@ -5,11 +5,13 @@
   unsignalised dead ends.
 - Lanes: CityFlow's lane 0 is the innermost lane, SUMO's lane 0 the outermost, so CityFlow lane i of a road with
   n lanes is SUMO lane n - 1 - i. Every `laneLink` becomes exactly one SUMO connection; no other connection exists.
-- Vehicles: each flow record becomes vehicles departing at startTime, startTime + interval, ... <= endTime, with the
+- Vehicles: each flow record becomes vehicles departing at startTime, startTime + interval, ... <= endTime (an
+  open-ended flow, endTime -1, runs up to the episode's horizon, default 3600 s as in the datasets), with the
   record's length, minGap, maxSpeed, accelerations (maxPosAcc -> accel, usualNegAcc -> decel, maxNegAcc ->
   emergencyDecel) and headwayTime -> tau; deterministic drivers (sigma 0); departLane "best" so that the vehicle
   can make its first turn.
-The input is validated first; on any error nothing is written.
+The input is validated first (numeric fields included); on any error, and for a flow that yields no vehicle before
+the horizon, nothing is written.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from xml.sax.saxutils import quoteattr
 from tsc_goda._sumo import sumo_binary, sumo_version
 from tsc_goda.errors import UsageError
 
+DEFAULT_HORIZON = 3600  # the published datasets' and the literature's episode length
 VEHICLE_DEFAULTS = {"length": 5.0, "minGap": 2.5, "maxSpeed": 11.111, "maxPosAcc": 2.0, "usualNegAcc": 4.5,
                     "maxNegAcc": 4.5, "headwayTime": 2.0}
 
@@ -103,6 +106,10 @@ def validate(roadnet: dict, flow: list) -> dict:
         raise UsageError("flow: expected a non-empty list of flow records")
     for k, rec in enumerate(flow):
         _need(rec, ("vehicle", "route", "interval", "startTime", "endTime"), f"flow record #{k}")
+        _numeric(rec, ("interval", "startTime", "endTime"), f"flow record #{k}")
+        if not isinstance(rec["vehicle"], dict):
+            raise UsageError(f"flow record #{k}: 'vehicle' must be an object")
+        _numeric(rec["vehicle"], tuple(f for f in VEHICLE_DEFAULTS if f in rec["vehicle"]), f"flow record #{k} vehicle")
         route = rec["route"]
         if not route:
             raise UsageError(f"flow record #{k}: empty route")
@@ -117,8 +124,21 @@ def validate(roadnet: dict, flow: list) -> dict:
     return {"intersections": inters, "roads": roads, "links": links}
 
 
-def departures(rec: dict) -> list[float]:
+def _numeric(obj: dict, keys: tuple[str, ...], where: str) -> None:
+    for key in keys:
+        v = obj[key]
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise UsageError(f"{where}: '{key}' must be a number; got {json.dumps(v)}")
+
+
+def departures(rec: dict, horizon: float = DEFAULT_HORIZON) -> list[float]:
+    """startTime, startTime + interval, ... <= endTime; an open-ended flow (endTime -1) runs while t < horizon."""
     start, end, step = float(rec["startTime"]), float(rec["endTime"]), float(rec["interval"])
+    if end == -1:
+        if step <= 0:
+            return [start] if start < horizon else []
+        n = max(0, math.ceil((horizon - start) / step - 1e-9))
+        return [start + i * step for i in range(n)]
     if end < start:
         return []
     if step <= 0:
@@ -131,7 +151,8 @@ def _sumo_lane(n_lanes: int, cityflow_index: int) -> int:
     return n_lanes - 1 - cityflow_index
 
 
-def write_plain(lookups: dict, flow: list, folder: Path, name: str) -> tuple[Path, dict]:
+def write_plain(lookups: dict, flow: list, folder: Path, name: str,
+                horizon: float = DEFAULT_HORIZON) -> tuple[Path, dict]:
     inters, roads, links = lookups["intersections"], lookups["roads"], lookups["links"]
     nod = ["<nodes>"]
     for it in inters.values():
@@ -166,9 +187,12 @@ def write_plain(lookups: dict, flow: list, folder: Path, name: str) -> tuple[Pat
         key = tuple(float(v[f]) for f in ("length", "minGap", "maxSpeed", "maxPosAcc", "usualNegAcc", "maxNegAcc",
                                           "headwayTime"))
         vt = vtypes.setdefault(key, f"cityflow_{len(vtypes)}")
-        for t in departures(rec):
+        for t in departures(rec, horizon):
             vehicles.append((t, k, vt, rec["route"]))
     vehicles.sort(key=lambda x: (x[0], x[1]))
+    if not any(t < horizon for t, *_ in vehicles):
+        raise UsageError(f"the flow file yields no vehicle departing before the horizon ({horizon:g} s): check the "
+                         "records' startTime / endTime / interval (or --num-seconds)")
     rou = ["<routes>"]
     for key, vid in vtypes.items():
         length, min_gap, vmax, acc, dec, emerg, tau = key
@@ -209,10 +233,9 @@ def import_cityflow(roadnet_path: str | Path, flow_path: str | Path, out: str | 
     name = name or out.name
     out.parent.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
+    horizon = int(num_seconds or DEFAULT_HORIZON)
     try:
-        net, summary = write_plain(lookups, flow, stage, name)
-        last = summary["last_departure"] or 0.0
-        horizon = int(num_seconds or max(3600, 300 * math.ceil((last + 300) / 300)))
+        net, summary = write_plain(lookups, flow, stage, name, horizon)
         (stage / f"{name}.sumocfg").write_text(
             f'<configuration>\n  <input>\n    <net-file value="{name}.net.xml"/>\n'
             f'    <route-files value="{name}.rou.xml"/>\n  </input>\n  <time>\n    <begin value="0"/>\n'

@@ -1,0 +1,126 @@
+"""Demand read from a SUMO route file: vehicles per hour on each movement of each controlled intersection, and the
+saturation flow its drivers allow. Used by the Webster controller, which plans from the demand a traffic engineer
+would have counted.
+
+Route files: `<vehicle>` with an inline `<route>` or a `route="id"` reference, and `<flow>` elements (`number`,
+`vehsPerHour`, `period` or `probability` over `begin`..`end`) are counted over the episode [0, horizon). `<trip>`
+elements (origin and destination only, no route) cannot be put on movements: they are counted and reported, and a
+file made only of them is refused (route it with duarouter first).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from tsc_goda.env.network import MOVEMENTS, IntersectionMap
+from tsc_goda.errors import UsageError
+
+# SUMO's defaults for a passenger car when a route file does not define its vType
+_DEFAULT_VTYPE = {"length": 5.0, "minGap": 2.5, "tau": 1.0, "maxSpeed": 55.56}
+
+
+@dataclass
+class Demand:
+    flows: dict[str, np.ndarray]
+    """TLS id -> vehicles per hour on each of the 12 movements"""
+    headway: float
+    """saturation headway in seconds per vehicle and lane: tau + (length + minGap) / speed"""
+    vehicles: float
+    """vehicles counted over the horizon (flows expanded)"""
+    unrouted: int
+    """trips without an explicit route, which could not be counted"""
+
+
+def _float(el, key, default=None):
+    v = el.get(key)
+    if v is None:
+        return default
+    try:
+        return float(v)
+    except ValueError:
+        return default
+
+
+def _flow_count(el, horizon: float) -> float:
+    begin = _float(el, "begin", 0.0)
+    end = _float(el, "end", 86400.0)
+    lo, hi = max(begin, 0.0), min(end, horizon)
+    if hi <= lo or end <= begin:
+        return 0.0
+    overlap = hi - lo
+    if el.get("number") is not None:
+        return _float(el, "number", 0.0) * overlap / (end - begin)
+    if el.get("vehsPerHour") is not None:
+        return _float(el, "vehsPerHour", 0.0) * overlap / 3600.0
+    if el.get("period") is not None:
+        period = el.get("period")
+        if period.startswith("exp(") and period.endswith(")"):  # Poisson with rate
+            return float(period[4:-1]) * overlap
+        return overlap / float(period)
+    if el.get("probability") is not None:
+        return _float(el, "probability", 0.0) * overlap
+    return 0.0
+
+
+def _edge_pairs(imap: IntersectionMap) -> dict[tuple[str, str], int]:
+    pairs = {}
+    for i, m in enumerate(MOVEMENTS):
+        ins = {ln.rsplit("_", 1)[0] for ln in imap.movement_lanes[m]}
+        outs = {ln.rsplit("_", 1)[0] for ln in imap.movement_out_lanes[m]}
+        for a in ins:
+            for b in outs:
+                pairs[(a, b)] = i
+    return pairs
+
+
+def read_demand(route_file: str | Path, maps: list[IntersectionMap], horizon: float) -> Demand:
+    """Movement flows (veh/h) per TLS over [0, horizon) and the saturation headway of the file's main vType."""
+    try:
+        root = ET.parse(route_file).getroot()
+    except (ET.ParseError, OSError) as exc:
+        raise UsageError(f"cannot read route file '{route_file}': {exc}") from exc
+    routes = {r.get("id"): r.get("edges", "").split() for r in root.iter("route") if r.get("id")}
+    vtypes = {t.get("id"): t for t in root.iter("vType")}
+    counts: list[tuple[list[str], float, str | None]] = []  # (edges, vehicles, vType)
+    unrouted = 0
+    for el in root:
+        if el.tag not in ("vehicle", "flow", "trip"):
+            continue
+        child = el.find("route")
+        edges = child.get("edges", "").split() if child is not None else routes.get(el.get("route"), [])
+        if el.tag == "flow":
+            n = _flow_count(el, horizon)
+        else:
+            depart = _float(el, "depart")
+            n = 1.0 if depart is not None and 0 <= depart < horizon else 0.0
+        if n <= 0:
+            continue
+        if not edges:
+            unrouted += 1
+            continue
+        counts.append((edges, n, el.get("type")))
+    if not counts:
+        raise UsageError(f"route file '{route_file}' has no routed vehicles before {horizon:g} s"
+                         + (f" ({unrouted} trips without a route: route them with duarouter first)" if unrouted
+                            else ""))
+    pairs = {m.tls_id: _edge_pairs(m) for m in maps}
+    flows = {m.tls_id: np.zeros(len(MOVEMENTS)) for m in maps}
+    type_use: dict[str | None, float] = {}
+    for edges, n, vtype in counts:
+        type_use[vtype] = type_use.get(vtype, 0.0) + n
+        for a, b in zip(edges, edges[1:], strict=False):
+            for tid, pm in pairs.items():
+                i = pm.get((a, b))
+                if i is not None:
+                    flows[tid][i] += n
+    scale = 3600.0 / horizon
+    flows = {t: f * scale for t, f in flows.items()}
+    main = max(type_use, key=type_use.get)
+    vt = {k: _float(vtypes[main], k, d) if main in vtypes else d for k, d in _DEFAULT_VTYPE.items()}
+    speed = min(vt["maxSpeed"], max(m.speed_limit for m in maps))
+    headway = vt["tau"] + (vt["length"] + vt["minGap"]) / speed
+    return Demand(flows, headway, float(sum(n for _, n, _ in counts)), unrouted)
