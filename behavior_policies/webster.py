@@ -9,10 +9,13 @@ Webster (1958), "Traffic signal settings", Road Research Technical Paper 39:
     C0  = (1.5 L + 5) / (1 - Y),  clamped to [min_cycle, max_cycle]   (max_cycle when Y >= 1)
     g_p = (C0 - L) * y_p / Y                                          (effective green, split by flow ratio)
 
-q_m: vehicles per hour on the movement over the episode, counted from the scenario's own route file
-(`tsc_goda.env.demand`); n_m: lanes serving it (a shared lane counted as a share); s: saturation flow per lane,
-3600 / headway with headway = tau + (length + minGap) / v_max of the route file's drivers (1 346 veh/h for the
-embedded scenarios' tau 2 s, 7.5 m, 11.1 m/s), or `saturation_flow` if given.
+q_m: the movement's flow rate (veh/h) in the intersection's peak 15 minutes (the HCM's analysis period;
+`peak_minutes`, None = the hourly mean), counted from the scenario's own route file (`tsc_goda.env.demand`);
+n_m: lanes serving it (a shared lane counted as a share); s: saturation flow per lane, 3600 / headway with
+headway = tau + (length + minGap) / v_max of the route file's drivers (1 346 veh/h for the embedded scenarios'
+tau 2 s, 7.5 m, 11.1 m/s; a queue discharging in SUMO measured 2.75 s headways, 1 310 veh/h), or
+`saturation_flow` if given. Measured on jinan_1/2, hangzhou_1: peak-15-minute flows beat hourly means on two of
+three (see README).
 
 Decision grid: the env decides every `delta_time` (15 s) seconds, so each phase is held for
 k_p = max(1, round((g_p + l_p) / delta_time)) steps (its first step begins with the previous phase's yellow).
@@ -55,21 +58,24 @@ class Webster(FixedTime):
     name = "webster"
 
     def __init__(self, order: list[int] | tuple[int, ...] = (0, 1, 2, 3), saturation_flow: float | None = None,
-                 min_cycle: float = 40.0, max_cycle: float = 180.0, offset: int = 0):
+                 min_cycle: float = 40.0, max_cycle: float = 180.0, peak_minutes: float | None = 15.0,
+                 offset: int = 0):
         super().__init__(order, None, offset)
-        for key, v in (("saturation_flow", saturation_flow), ("min_cycle", min_cycle), ("max_cycle", max_cycle)):
+        for key, v in (("saturation_flow", saturation_flow), ("min_cycle", min_cycle), ("max_cycle", max_cycle),
+                       ("peak_minutes", peak_minutes)):
             if v is not None and (isinstance(v, bool) or not isinstance(v, int | float) or v <= 0):
                 raise ValueError(f"webster: `{key}` must be a positive number; got {v!r}")
         if min_cycle > max_cycle:
             raise ValueError(f"webster: min_cycle {min_cycle} is above max_cycle {max_cycle}")
         self.saturation_flow = saturation_flow
         self.min_cycle, self.max_cycle = float(min_cycle), float(max_cycle)
+        self.peak_minutes = peak_minutes
         self.plans: dict[str, dict] = {}
 
     def bind(self, env) -> None:
         from tsc_goda.env.demand import read_demand
 
-        demand = read_demand(env.scenario.route_file, env.maps, env.num_seconds)
+        demand = read_demand(env.scenario.route_file, env.maps, env.num_seconds, self.peak_minutes)
         sat = self.saturation_flow or 3600.0 / demand.headway
         self.plans = {}
         for m in env.maps:
@@ -102,4 +108,5 @@ class Webster(FixedTime):
     def params(self):
         return {"order": list(self.order), "saturation_flow": self.saturation_flow,
                 "saturation_flow_used": getattr(self, "saturation_used", None), "min_cycle": self.min_cycle,
-                "max_cycle": self.max_cycle, "offset": self.offset, "plans": self.plans}
+                "max_cycle": self.max_cycle, "peak_minutes": self.peak_minutes, "offset": self.offset,
+                "plans": self.plans}

@@ -114,10 +114,15 @@ def test_pipeline_end_to_end_on_a_converted_network(scen_2x2, tmp_path):
     run_cli("tsc_goda.augment", "--dataset", tmp_path / "log" / "dataset.npz", "--profile", "test", "--top-n", "0.5",
             "--out", tmp_path / "aug", "--quiet", "--no-quality", check=True)
     run_cli("tsc_goda.train", "--algo", "cql", "--dataset", tmp_path / "log" / "dataset.npz", "--dataset",
-            tmp_path / "aug" / "dataset.npz", "--steps", "100", "--out", tmp_path / "run", "--quiet", check=True)
+            tmp_path / "aug" / "dataset.npz", "--steps", "300", "--out", tmp_path / "run", "--quiet", check=True)
     run_cli("tsc_goda.evaluate", "--policy", tmp_path / "run" / "policy.pt", "--scenario-dir", folder,
-            "--num-seconds", "300", "--json", tmp_path / "m.json", "--quiet", check=True)
-    assert json.loads((tmp_path / "m.json").read_text())["inserted"] > 0
+            "--num-seconds", "300", "--episodes", "2", "--json", tmp_path / "m.json", "--quiet", check=True)
+    run_cli("tsc_goda.evaluate", "--controller", "random", "--scenario-dir", folder,
+            "--num-seconds", "300", "--episodes", "2", "--json", tmp_path / "r.json", "--quiet", check=True)
+    m, r = (json.loads((tmp_path / f).read_text()) for f in ("m.json", "r.json"))
+    assert m["inserted"] == r["inserted"] > 0
+    # what a user cares about: the policy learned on the converted network controls it better than random phases
+    assert m["average_travel_time"] < r["average_travel_time"], (m["average_travel_time"], r["average_travel_time"])
 
 
 def _bad(mutate_roadnet=None, mutate_flow=None):
@@ -137,6 +142,10 @@ def _bad(mutate_roadnet=None, mutate_flow=None):
     (lambda rn: next(i for i in rn["intersections"] if not i["virtual"])["roadLinks"].pop(0), None, "no lane link"),
     (None, lambda fl: fl[0].__setitem__("route", ["road_0_1_0", "road_1_1_2"]), "not connected"),
     (None, lambda fl: fl[0].pop("interval"), "missing key"),
+    (None, lambda fl: fl[0].__setitem__("interval", "often"), "flow record #0: 'interval' must be a number"),
+    (None, lambda fl: fl[1]["vehicle"].__setitem__("length", "long"),
+     "flow record #1 vehicle: 'length' must be a number"),
+    (None, lambda fl: [r.update(startTime=4000.0, endTime=5000.0) for r in fl], "no vehicle departing before"),
 ])
 def test_bad_cityflow_input_is_named_and_writes_nothing(tmp_path, mutate_roadnet, mutate_flow, message):
     rn, fl = _bad(mutate_roadnet, mutate_flow)
@@ -147,6 +156,20 @@ def test_bad_cityflow_input_is_named_and_writes_nothing(tmp_path, mutate_roadnet
     res = run_cli("tsc_goda.scenarios", "import-cityflow", "--roadnet", rn_path, "--flow", fl_path, "--out",
                   tmp_path / "out2")
     assert res.returncode == 2 and message in res.stderr and not (tmp_path / "out2").exists()
+
+
+def test_open_ended_flows_run_to_the_horizon(tmp_path):
+    """endTime -1 (CityFlow's open-ended flow) gave 0 vehicles and exit 0; now it runs up to the horizon."""
+    flow = cf.flows(ROUTES_1X1, interval=60.0)
+    for rec in flow:
+        rec["startTime"], rec["endTime"] = 0.0, -1
+    rn, fl = cf.write(tmp_path / "src", cf.grid_roadnet(1, 1), flow)
+    folder, summary = import_cityflow(rn, fl, tmp_path / "scen", num_seconds=600)
+    assert summary["vehicles"] == 4 * 10 and summary["last_departure"] == 540.0  # 0, 60, ..., 540 < 600
+    assert departures(flow[0], 600) == [60.0 * k for k in range(10)]
+    _, default = import_cityflow(rn, fl, tmp_path / "scen3600")
+    assert json.loads((tmp_path / "scen3600" / "scenario.json").read_text())["num_seconds"] == 3600
+    assert default["vehicles"] == 4 * 60
 
 
 def _three_leg(tmp_path):
@@ -186,6 +209,30 @@ def test_three_leg_junction_rejected_or_controlled_with_its_phases(tmp_path):
                   "--partial-tls", "subset", "--num-seconds", "300", "--json", tmp_path / "m.json", check=True)
     m = json.loads((tmp_path / "m.json").read_text())
     assert m["inserted"] == 60 and m["collisions"] == 0
+
+
+def test_partial_tls_log_records_the_executed_phase(tmp_path, monkeypatch):
+    """A controller that asks for an unavailable phase: the env holds the current one, and the log says so."""
+    from tsc_goda import rollout
+
+    class AlwaysNorthSouth:
+        name = "always_1"
+
+        def reset(self, agents, n_phases, seed=None):
+            pass
+
+        def act(self, observations, infos):
+            return {a: 1 for a in observations}  # NT+ST: does not exist at this T junction
+
+    net, routes = _three_leg(tmp_path)
+    monkeypatch.setattr(rollout, "build_controller", lambda spec, env, seed: AlwaysNorthSouth())
+    kw = dict(scenario=None, net_file=str(net), route_file=str(routes), partial_tls="subset", num_seconds=150)
+    res = rollout.run_episode(kw, {"controller": "always_1"}, seed=0)
+    assert res["transitions"]["actions"].tolist() == [0] * 10
+    # and the shipped random controller only ever picks phases that exist
+    monkeypatch.undo()
+    res = rollout.run_episode(kw, {"controller": "random"}, seed=0)
+    assert set(res["transitions"]["actions"].tolist()) <= {0, 2, 3, 4, 5, 6}
 
 
 def test_tls_option_controls_only_some(tmp_path, scen_2x2):

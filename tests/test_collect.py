@@ -46,10 +46,15 @@ def test_parallel_workers_give_the_same_log(tmp_path, single_log):
 
 
 def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
+    """Interrupt once at least one finished episode sits in the staging folder: nothing of it may remain."""
     out = tmp_path / "interrupted"
-    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "jinan_1", "--samples",
-                             "100000", "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE, text=True)
-    time.sleep(6)
+    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "single_intersection",
+                             "--samples", "100000", "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE,
+                            stdout=subprocess.DEVNULL, text=True)
+    deadline = time.time() + 120
+    while not list(tmp_path.glob(".interrupted.partial-*/episodes/episode_*.npz")):
+        assert time.time() < deadline and proc.poll() is None, "no episode was written to the staging folder"
+        time.sleep(0.2)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err

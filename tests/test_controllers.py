@@ -106,10 +106,13 @@ def test_webster_reads_flows_and_flow_elements_from_the_route_file(tmp_path):
   <flow id="g" type="car" begin="0" end="3600" vehsPerHour="120"><route edges="{nin} {nout}"/></flow>
   <vehicle id="v" type="car" depart="10" route="we"/>
 </routes>""")
-    d = read_demand(routes, env.maps, 3600)
+    d = read_demand(routes, env.maps, 3600, peak_minutes=None)  # hourly means
     flows = d.flows[imap.tls_id]
     assert flows[MOVEMENTS.index("WT")] == pytest.approx(301.0)
     assert flows[MOVEMENTS.index("NT")] == pytest.approx(120.0)
+    peak = read_demand(routes, env.maps, 3600).flows[imap.tls_id]  # the busiest 15 minutes (the first), as rates
+    assert peak[MOVEMENTS.index("WT")] == pytest.approx((150 + 1) * 4)
+    assert peak[MOVEMENTS.index("NT")] == pytest.approx(120.0)
     assert d.headway == pytest.approx(2 + 7.5 / 11.111, rel=1e-3)
     env2 = parallel_env(None, net_file=str(folder / "single_intersection.net.xml"), route_file=str(routes))
     w = make_controller("webster", env=env2)

@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, run_cli
 from tsc_goda.errors import UsageError
 from tsc_goda.experiment import load_grid, run_grid, validate_grid
 
@@ -40,6 +40,23 @@ def test_grid_results_have_one_row_per_run(local_run):
         assert r["policy"].endswith("policy.pt")
     assert stats["computed"] == stats["tasks"] == 7  # behaviour eval, collect, augment, 2 train, 2 evaluate
     assert len(_rows(out / "behavior.csv")) == 1
+
+
+def test_grid_reports_what_the_stages_measure_on_its_evaluation_seeds(local_run, tmp_path):
+    """Each row's travel times are those of its policy evaluated by hand on the grid's evaluation seed (100, disjoint
+    from the collection seeds), and the behaviour row is the controller's own."""
+    out, _ = local_run
+    row = next(r for r in _rows(out / "results.csv") if r["augmentation"] == "goda")
+    run_cli("tsc_goda.evaluate", "--policy", row["policy"], "--scenario", "single_intersection", "--seed", "100",
+            "--json", tmp_path / "p.json", "--quiet", check=True)
+    by_hand = json.loads((tmp_path / "p.json").read_text())
+    for k in ("average_travel_time", "delay_inclusive_travel_time", "insertion_backlog", "scheduled"):
+        assert float(row[k]) == pytest.approx(by_hand[k]), k
+    beh = _rows(out / "behavior.csv")[0]
+    run_cli("tsc_goda.evaluate", "--controller", "fixed_time", "--scenario", "single_intersection", "--seed", "100",
+            "--json", tmp_path / "b.json", "--quiet", check=True)
+    assert float(beh["average_travel_time"]) == pytest.approx(json.loads((tmp_path / "b.json").read_text())[
+        "average_travel_time"])
 
 
 def test_rerun_is_all_cached_and_extension_computes_only_the_new(local_run, tmp_path):

@@ -35,7 +35,7 @@ def write_results(folder):
 def test_table_contents_from_a_hand_made_results_csv(tmp_path):
     rep = make_report(write_results(tmp_path / "res"), tmp_path / "rep")
     md = (tmp_path / "rep" / "travel_time.md").read_text()
-    assert "Average travel time" in md
+    assert "average travel time" in md
     lines = {ln.split("|")[1].strip() + "/" + ln.split("|")[2].strip(): ln for ln in md.splitlines()
              if ln.startswith("| ") and "Traffic" not in ln}
     j1 = [c.strip() for c in lines["jinan_1/fixed_time"].split("|")[1:-1]]
@@ -67,3 +67,20 @@ def test_notebook_executes_on_a_results_folder(tmp_path, monkeypatch):
                       for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
     assert "**285.00 ± 7.07**" in outputs
     assert any("image/png" in o.get("data", {}) for c in nb.cells for o in c.get("outputs", []))
+
+
+def test_headline_table_shows_the_delay_inclusive_time_where_it_disagrees(tmp_path):
+    folder = tmp_path / "res"
+    folder.mkdir()
+    with open(folder / "results.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time",
+                    "delay_inclusive_travel_time"])
+        for aug, att, dit in (("none", 300.0, 301.0), ("goda", 280.0, 340.0)):  # GODA keeps vehicles out
+            w.writerow(["hangzhou_2", "fixed_time", aug, "cql", 0, att, dit])
+    md = make_report(folder, tmp_path / "rep")["markdown"]
+    assert "delay-inclusive travel time" in md and "shows **average travel time**" in md
+    row = next(ln for ln in md.splitlines() if ln.startswith("| hangzhou_2"))
+    cells = [c.strip() for c in row.split("|")[1:-1]]
+    assert cells[2] == "300.00"  # within 1 %: one number
+    assert cells[3] == "**280.00** [DI 340.00]"  # the average hides the vehicles kept out

@@ -26,7 +26,8 @@ _DEFAULT_VTYPE = {"length": 5.0, "minGap": 2.5, "tau": 1.0, "maxSpeed": 55.56}
 @dataclass
 class Demand:
     flows: dict[str, np.ndarray]
-    """TLS id -> vehicles per hour on each of the 12 movements"""
+    """TLS id -> vehicles per hour on each of the 12 movements: the rate in that TLS's peak `peak_minutes` window
+    (by departure time; the whole horizon when peak_minutes is None)"""
     headway: float
     """saturation headway in seconds per vehicle and lane: tau + (length + minGap) / speed"""
     vehicles: float
@@ -45,10 +46,11 @@ def _float(el, key, default=None):
         return default
 
 
-def _flow_count(el, horizon: float) -> float:
+def _flow_count(el, lo_t: float, hi_t: float) -> float:
+    """Vehicles of a <flow> departing in [lo_t, hi_t)."""
     begin = _float(el, "begin", 0.0)
     end = _float(el, "end", 86400.0)
-    lo, hi = max(begin, 0.0), min(end, horizon)
+    lo, hi = max(begin, lo_t), min(end, hi_t)
     if hi <= lo or end <= begin:
         return 0.0
     overlap = hi - lo
@@ -77,27 +79,37 @@ def _edge_pairs(imap: IntersectionMap) -> dict[tuple[str, str], int]:
     return pairs
 
 
-def read_demand(route_file: str | Path, maps: list[IntersectionMap], horizon: float) -> Demand:
-    """Movement flows (veh/h) per TLS over [0, horizon) and the saturation headway of the file's main vType."""
+def read_demand(route_file: str | Path, maps: list[IntersectionMap], horizon: float,
+                peak_minutes: float | None = 15.0) -> Demand:
+    """Movement flows (veh/h) per TLS and the saturation headway of the file's main vType.
+
+    With `peak_minutes` (default 15, the HCM's analysis period) each TLS's flows are the rates of its busiest
+    window of that length (windows by departure time, which for these networks is within a few minutes of the
+    arrival at the junction); None gives the mean rate over the whole horizon."""
     try:
         root = ET.parse(route_file).getroot()
     except (ET.ParseError, OSError) as exc:
         raise UsageError(f"cannot read route file '{route_file}': {exc}") from exc
     routes = {r.get("id"): r.get("edges", "").split() for r in root.iter("route") if r.get("id")}
     vtypes = {t.get("id"): t for t in root.iter("vType")}
-    counts: list[tuple[list[str], float, str | None]] = []  # (edges, vehicles, vType)
+    window = horizon if peak_minutes is None else min(float(peak_minutes) * 60.0, horizon)
+    n_win = max(1, int(np.ceil(horizon / window - 1e-9)))
+    bounds = [(k * window, min((k + 1) * window, horizon)) for k in range(n_win)]
+    counts: list[tuple[list[str], np.ndarray, str | None]] = []  # (edges, vehicles per window, vType)
     unrouted = 0
     for el in root:
         if el.tag not in ("vehicle", "flow", "trip"):
             continue
         child = el.find("route")
         edges = child.get("edges", "").split() if child is not None else routes.get(el.get("route"), [])
+        n = np.zeros(n_win)
         if el.tag == "flow":
-            n = _flow_count(el, horizon)
+            n[:] = [_flow_count(el, lo, hi) for lo, hi in bounds]
         else:
             depart = _float(el, "depart")
-            n = 1.0 if depart is not None and 0 <= depart < horizon else 0.0
-        if n <= 0:
+            if depart is not None and 0 <= depart < horizon:
+                n[min(int(depart // window), n_win - 1)] = 1.0
+        if n.sum() <= 0:
             continue
         if not edges:
             unrouted += 1
@@ -108,19 +120,22 @@ def read_demand(route_file: str | Path, maps: list[IntersectionMap], horizon: fl
                          + (f" ({unrouted} trips without a route: route them with duarouter first)" if unrouted
                             else ""))
     pairs = {m.tls_id: _edge_pairs(m) for m in maps}
-    flows = {m.tls_id: np.zeros(len(MOVEMENTS)) for m in maps}
+    per_window = {m.tls_id: np.zeros((n_win, len(MOVEMENTS))) for m in maps}
     type_use: dict[str | None, float] = {}
     for edges, n, vtype in counts:
-        type_use[vtype] = type_use.get(vtype, 0.0) + n
+        type_use[vtype] = type_use.get(vtype, 0.0) + float(n.sum())
         for a, b in zip(edges, edges[1:], strict=False):
             for tid, pm in pairs.items():
                 i = pm.get((a, b))
                 if i is not None:
-                    flows[tid][i] += n
-    scale = 3600.0 / horizon
-    flows = {t: f * scale for t, f in flows.items()}
+                    per_window[tid][:, i] += n
+    widths = np.array([hi - lo for lo, hi in bounds])
+    flows = {}
+    for tid, c in per_window.items():
+        peak = int(np.argmax(c.sum(1) / widths))  # the TLS's busiest window
+        flows[tid] = c[peak] * 3600.0 / widths[peak]
     main = max(type_use, key=type_use.get)
     vt = {k: _float(vtypes[main], k, d) if main in vtypes else d for k, d in _DEFAULT_VTYPE.items()}
     speed = min(vt["maxSpeed"], max(m.speed_limit for m in maps))
     headway = vt["tau"] + (vt["length"] + vt["minGap"]) / speed
-    return Demand(flows, headway, float(sum(n for _, n, _ in counts)), unrouted)
+    return Demand(flows, headway, float(sum(n.sum() for _, n, _ in counts)), unrouted)

@@ -1,0 +1,43 @@
+"""The commands as people type them: default run folders, most recent inputs, never an overwrite."""
+
+import json
+import os
+import subprocess
+import sys
+
+from tests.conftest import ROOT
+
+
+def _run(runs, *args, check=True):
+    env = dict(os.environ, TSC_GODA_RUNS=str(runs))
+    res = subprocess.run([sys.executable, "-m", *map(str, args)], capture_output=True, text=True, cwd=ROOT, env=env,
+                         timeout=600)
+    if check and res.returncode != 0:
+        raise AssertionError(f"{args} failed:\n{res.stdout}\n{res.stderr}")
+    return res
+
+
+def test_stages_without_out_or_inputs_use_default_run_folders(tmp_path):
+    runs = tmp_path / "runs"
+    res = _run(runs, "tsc_goda.augment", check=False)
+    assert res.returncode == 2 and "no --dataset given and none found" in res.stderr
+    first = runs / "collect" / "single_intersection__fixed_time__eps0.2__seed0"
+    common = ("tsc_goda.collect", "--controller", "fixed_time", "--scenario", "single_intersection", "--epsilon",
+              "0.2", "--samples", "48", "--quiet")
+    res = _run(runs, *common)
+    assert (first / "dataset.npz").exists() and str(first) in res.stdout.splitlines()[0]
+    res = _run(runs, *common)  # the same command again: a new folder, the first one untouched
+    second = first.with_name(first.name + "-2")
+    assert (second / "dataset.npz").exists() and str(second) in res.stdout
+    res = _run(runs, "tsc_goda.augment", "--profile", "test", "--steps", "30", "--samples", "64", "--top-n", "0.5",
+               "--no-quality", "--quiet")
+    assert f"most recent log: {second / 'dataset.npz'}" in res.stdout
+    aug = runs / "augment" / f"{second.name}__goda__seed0"
+    assert (aug / "dataset.npz").exists()
+    res = _run(runs, "tsc_goda.train", "--algo", "cql", "--steps", "20", "--quiet")
+    run = runs / "train" / f"{second.name}__cql__seed0"
+    assert f"most recent log: {second / 'dataset.npz'}" in res.stdout and (run / "policy.pt").exists()
+    res = _run(runs, "tsc_goda.evaluate", "--scenario", "single_intersection", "--quiet")
+    assert f"most recent policy: {run / 'policy.pt'}" in res.stdout
+    m = runs / "evaluate" / f"single_intersection__{run.name}__seed0" / "metrics.json"
+    assert json.loads(m.read_text())["inserted"] > 0
