@@ -66,3 +66,15 @@ def test_dry_run_prints_the_resolved_config():
     res = run_cli("tsc_goda.collect", "--scenario", "jinan_2", "--out", "x", "--dry-run", check=True)
     cfg = json.loads(res.stdout)
     assert cfg["env"]["scenario"] == "jinan_2" and cfg["samples"] == 24000
+
+
+def test_reward_is_the_declared_function_of_the_next_observation(single_log):
+    """amp + pressure: r = -|sum of efficient pressures in s'|, exactly, on a real SUMO log."""
+    from tsc_goda.env.observations import reward_from_next
+
+    d, meta = data.load(single_log / "dataset.npz")
+    spec = meta["reward_spec"]
+    assert spec["form"] == "neg_abs_sum" and len(spec["features"]) == 12
+    r_hat = reward_from_next(d["next_observations"], spec, meta["observation_features"])
+    np.testing.assert_allclose(r_hat, d["rewards"], atol=1e-4)
+    assert d["rewards"].min() < 0

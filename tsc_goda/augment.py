@@ -29,7 +29,14 @@ from tsc_goda.diffusion.denoiser import CONDITIONINGS, DenoiserConfig, count_par
 from tsc_goda.diffusion.edm import EDMConfig
 from tsc_goda.diffusion.goals import GOAL_SELECTIONS, goal_pool, sample_goals, scale_goals
 from tsc_goda.diffusion.model import ModelConfig, TrainConfig, TransitionDiffusion
-from tsc_goda.diffusion.transitions import VALIDITY_MODES, TransitionCodec, make_valid
+from tsc_goda.diffusion.transitions import (
+    COUNT_TRANSFORMS,
+    VALIDITY_MODES,
+    TransitionCodec,
+    count_columns,
+    make_valid,
+)
+from tsc_goda.env.observations import dataset_reward_spec
 from tsc_goda.errors import UsageError
 
 PROFILES = {
@@ -45,15 +52,38 @@ PROFILES = {
 }
 
 
+# SynthER as published (Lu et al., NeurIPS 2023): width 2048, 6 blocks, ReLU, no LayerNorm, embedding 128, batch
+# 1024, 100 K steps, 128 Heun steps. In the cpu profile every method trains for the same wall time as GODA's 10 K
+# steps (measured with 2 threads, jinan_1 amp log, 73-dim transitions: GODA 20.8 ms/step, matched SynthER 12.6 ms,
+# published SynthER 850 ms at batch 1024): matched SynthER 16 K steps, published SynthER 250 steps. The published
+# network is badly undertrained at that budget on a CPU: compare against it at the paper profile (GPU).
+SYNTHER_PUBLISHED_CPU_STEPS = 250
+SYNTHER_MATCHED_CPU_STEPS = 16_000
+SYNTHER_PUBLISHED = {
+    "paper": dict(width=2048, n_blocks=6, emb_dim=128, steps=100_000, batch_size=1024, heun_steps=128),
+    "cpu": dict(width=2048, n_blocks=6, emb_dim=128, steps=SYNTHER_PUBLISHED_CPU_STEPS, batch_size=1024,
+                heun_steps=32),
+    "test": dict(width=256, n_blocks=6, emb_dim=32, steps=300, batch_size=128, heun_steps=16),
+}
+SYNTHER_CONFIGS = ("published", "matched")
+
+
 def parse_args(argv=None):
     p = cli.parser("python -m tsc_goda.augment", __doc__.splitlines()[0])
     p.add_argument("--dataset", default=None, help="offline log (dataset.npz from tsc_goda.collect); default: the "
                    "most recent log under runs/collect/")
     p.add_argument("--method", default="goda", choices=("goda", "synther"))
+    p.add_argument("--synther-config", default=None, choices=SYNTHER_CONFIGS,
+                   help="SynthER's denoiser: as published (width 2048, 6 ReLU blocks without LayerNorm, batch 1024; "
+                        "the default with --profile paper) or matched to GODA's width and depth (the default "
+                        "otherwise: the published network costs 850 ms a step and far longer to sample on a CPU)")
     p.add_argument("--samples", type=int, default=None, help="synthetic transitions (default: the profile's)")
-    p.add_argument("--goal-selection", default="return", help="return (return-prior), rtg (RTG-prior), random")
-    p.add_argument("--top-n", type=float, default=0.1, help="count (>= 1) or fraction (< 1) of trajectories")
-    p.add_argument("--goal-scale", type=float, default=1.2, help="lambda: positive RTG x lambda, negative / lambda")
+    p.add_argument("--goal-selection", default=None, help="return (return-prior), rtg (RTG-prior), random "
+                   "(default return; GODA only)")
+    p.add_argument("--top-n", type=parse_top_n, default=None, help="trajectories whose goals are used: a whole count "
+                   "(e.g. 11), a fraction strictly between 0 and 1 (0.1) or a percentage (10%%); default 0.1")
+    p.add_argument("--goal-scale", type=float, default=None, help="lambda: positive RTG x lambda, negative / lambda "
+                   "(default 1.2)")
     p.add_argument("--profile", default="cpu", choices=tuple(PROFILES))
     p.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"))
     p.add_argument("--seed", type=int, default=0)
@@ -62,8 +92,15 @@ def parse_args(argv=None):
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--resume", action="store_true", help="continue training from OUT/checkpoint.pt")
     p.add_argument("--from-model", default=None, help="skip training: sample from this model.pt")
-    p.add_argument("--validity", default="project", choices=VALIDITY_MODES)
-    p.add_argument("--conditioning", default="agc", choices=CONDITIONINGS)
+    p.add_argument("--validity", default="project", choices=VALIDITY_MODES,
+                   help="project: counts rounded and clipped, one-hots made one-hot, and r := r_hat(s') where the "
+                        "reward is a function of s'; filter: drop samples that would need it; none: keep as sampled")
+    p.add_argument("--reward-tolerance", type=float, default=0.5, help="filter: largest |r - r_hat(s')| kept "
+                   "(vehicles)")
+    p.add_argument("--count-transform", default=None, choices=COUNT_TRANSFORMS,
+                   help="transform of count-like features before standardising (inverted after sampling)")
+    p.add_argument("--conditioning", default=None, choices=CONDITIONINGS, help="GODA's denoiser conditioning "
+                   "(default agc); the four ablation flags below apply to agc only")
     p.add_argument("--no-gated-skip", action="store_true", help="ablation: remove the long skip connections")
     p.add_argument("--no-gated-residual", action="store_true", help="ablation: remove the residual connections")
     p.add_argument("--skip-without-gate", action="store_true", help="ablation: long skips with fixed omega = 1/2")
@@ -73,7 +110,7 @@ def parse_args(argv=None):
     p.add_argument("--width", type=int, default=None)
     p.add_argument("--blocks", type=int, default=None)
     p.add_argument("--batch-size", type=int, default=None)
-    p.add_argument("--lr", type=float, default=3e-4)
+    p.add_argument("--lr", type=float, default=None, help="Adam learning rate (default 3e-4)")
     p.add_argument("--sample-batch-size", type=int, default=4096)
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads (default: torch's choice)")
     p.add_argument("--no-quality", action="store_true", help="skip quality.json / quality.png")
@@ -81,6 +118,68 @@ def parse_args(argv=None):
     p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
     p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)  # testing aid
     return p.parse_args(argv)
+
+
+GOAL_DEFAULTS = {"goal_selection": "return", "top_n": 0.1, "goal_scale": 1.2}
+TRAIN_OPTIONS = {"steps": "--steps", "width": "--width", "blocks": "--blocks", "batch_size": "--batch-size",
+                 "lr": "--lr", "conditioning": "--conditioning", "count_transform": "--count-transform"}
+ABLATION_FLAGS = {"no_gated_skip": "--no-gated-skip", "no_gated_residual": "--no-gated-residual",
+                  "skip_without_gate": "--skip-without-gate", "residual_without_gate": "--residual-without-gate"}
+
+
+def parse_top_n(text: str) -> int | float:
+    """`11` (a count), `0.1` (a fraction strictly in (0, 1)) or `10%`; `1.0` is refused as ambiguous."""
+    text = str(text).strip()
+    try:
+        if text.endswith("%"):
+            pct = float(text[:-1])
+            if not 0 < pct < 100:
+                raise ValueError
+            return pct / 100
+        if text.lstrip("+").isdigit():
+            n = int(text)
+            if n < 1:
+                raise ValueError
+            return n
+        frac = float(text)
+        if not 0 < frac < 1:
+            raise ValueError
+        return frac
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is neither a whole count (>= 1), a fraction strictly between 0 "
+                                         "and 1, nor a percentage such as 10%") from None
+
+
+def check_option_scope(args) -> None:
+    """Refuse options that cannot apply to this run instead of ignoring them; then fill in the defaults."""
+    goal_given = [f"--{k.replace('_', '-')}" for k in GOAL_DEFAULTS if getattr(args, k) is not None]
+    ablations = [flag for k, flag in ABLATION_FLAGS.items() if getattr(args, k)]
+    if args.method == "synther":
+        if goal_given:
+            raise UsageError(f"{goal_given[0]} applies to --method goda; SynthER samples without goals")
+        if args.conditioning is not None or ablations:
+            raise UsageError(f"{args.conditioning and '--conditioning' or ablations[0]} applies to GODA's denoiser "
+                             "(--method goda), not to SynthER's")
+    elif ablations and (args.conditioning or "agc") != "agc":
+        raise UsageError(f"{ablations[0]} applies to --conditioning agc only (got --conditioning {args.conditioning})")
+    if args.from_model:
+        given = [flag for k, flag in TRAIN_OPTIONS.items() if getattr(args, k) is not None] + ablations
+        if args.resume:
+            given.append("--resume")
+        if given:
+            raise UsageError(f"{given[0]} is a training option; --from-model only samples (with the loaded model's "
+                             "settings)")
+    if args.synther_config is not None and args.method != "synther":
+        raise UsageError("--synther-config applies to --method synther")
+    args.synther_config = args.synther_config or ("published" if args.profile == "paper" else "matched")
+    if args.method == "synther" and args.synther_config == "published" and (args.width or args.blocks):
+        raise UsageError("--width / --blocks set the matched SynthER; --synther-config published fixes its own")
+    for k, v in GOAL_DEFAULTS.items():
+        if getattr(args, k) is None:
+            setattr(args, k, v)
+    args.conditioning = args.conditioning or "agc"
+    args.count_transform = args.count_transform or "sqrt"
+    args.lr = 3e-4 if args.lr is None else args.lr
 
 
 def resolve_device(name: str) -> str:
@@ -93,6 +192,11 @@ def resolve_device(name: str) -> str:
 
 def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int):
     prof = dict(PROFILES[args.profile])
+    published = args.method == "synther" and args.synther_config == "published"
+    if published:
+        prof.update(SYNTHER_PUBLISHED[args.profile])
+    elif args.method == "synther" and args.profile == "cpu":
+        prof["steps"] = SYNTHER_MATCHED_CPU_STEPS
     for key, val in (("steps", args.steps), ("heun_steps", args.heun_steps), ("width", args.width),
                      ("n_blocks", args.blocks), ("batch_size", args.batch_size)):
         if val is not None:
@@ -102,7 +206,9 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int):
                           conditioning="none" if synther else args.conditioning,
                           gated_skip=not args.no_gated_skip, skip_gate=not args.skip_without_gate,
                           gated_residual=not args.no_gated_residual, residual_gate=not args.residual_without_gate,
-                          max_timestep=max(10 * max_t, 1000), architecture="residual_mlp" if synther else "agc")
+                          max_timestep=max(10 * max_t, 1000), architecture="residual_mlp" if synther else "agc",
+                          activation="relu" if published else "silu", layer_norm=not published,
+                          block_linears=1 if published else 2)
     edm = replace(EDMConfig(), num_steps=prof["heun_steps"])
     mcfg = ModelConfig(args.method, dcfg, edm, float(rtg.mean()), float(max(rtg.std(), 1e-6)), int(max_t))
     tcfg = TrainConfig(steps=prof["steps"], batch_size=prof["batch_size"], lr=args.lr, ema_decay=prof["ema_decay"],
@@ -122,8 +228,12 @@ def check_goal_args(args, real: dict) -> None:
     goal_pool(real, args.goal_selection, args.top_n)  # checks --top-n against the trajectories / timesteps
 
 
-def synthetic_dataset(valid: dict, rtg: np.ndarray, timesteps: np.ndarray, keep: np.ndarray) -> dict:
+def synthetic_dataset(valid: dict, rtg: np.ndarray | None, timesteps: np.ndarray | None, keep: np.ndarray) -> dict:
+    """Synthetic rows: no episode, intersection, timestep or return-to-go of their own (-1 / 0); a GODA row carries
+    the goal it was conditioned on as `goal_returns_to_go` / `goal_timesteps`."""
     n = int(keep.sum())
+    goal = {} if rtg is None else {"goal_returns_to_go": rtg[keep].astype(np.float32),
+                                   "goal_timesteps": timesteps[keep].astype(np.int32)}
     return {
         "observations": valid["observations"].astype(np.float32),
         "actions": valid["actions"].astype(np.int64),
@@ -132,15 +242,17 @@ def synthetic_dataset(valid: dict, rtg: np.ndarray, timesteps: np.ndarray, keep:
         "terminations": np.zeros(n, dtype=bool),
         "truncations": np.zeros(n, dtype=bool),
         "episode_ids": np.full(n, -1, dtype=np.int32),
-        "timesteps": timesteps[keep].astype(np.int32),
+        "timesteps": np.full(n, -1, dtype=np.int32),
         "intersection_ids": np.full(n, -1, dtype=np.int16),
-        "returns_to_go": rtg[keep].astype(np.float32),
+        "returns_to_go": np.zeros(n, dtype=np.float32),
         "is_synthetic": np.ones(n, dtype=bool),
+        **goal,
     }
 
 
 def main(argv=None) -> int:
     args = parse_args(argv)
+    check_option_scope(args)
     if args.threads:
         torch.set_num_threads(args.threads)
     if args.dataset is None:
@@ -163,12 +275,17 @@ def main(argv=None) -> int:
     n_actions = len(meta.get("action_phases") or []) or int(real["actions"].max()) + 1
     spec = meta.get("observation_spec") or [dict(name=f"obs_{i}", kind="signed", low=-np.inf, high=np.inf)
                                             for i in range(real["observations"].shape[1])]
-    codec = TransitionCodec.fit(real, n_actions)
+    codec = TransitionCodec.fit(real, n_actions, args.count_transform, count_columns(spec))
+    rspec = dataset_reward_spec(meta)
     mcfg, tcfg, prof = build_configs(args, codec.dim, real["returns_to_go"], int(real["timesteps"].max()))
     n_samples = args.samples or prof["samples"]
-    settings = {"method": args.method, "profile": args.profile, "profile_settings": prof, "samples": n_samples,
-                "goal_selection": args.goal_selection, "top_n": args.top_n, "goal_scale": args.goal_scale,
-                "validity": args.validity, "device": device, "seed": args.seed,
+    goda = args.method == "goda"
+    settings = {"method": args.method, "synther_config": None if goda else args.synther_config,
+                "profile": args.profile, "profile_settings": prof, "samples": n_samples,
+                "goal_selection": args.goal_selection if goda else None, "top_n": args.top_n if goda else None,
+                "goal_scale": args.goal_scale if goda else None,
+                "validity": args.validity, "reward_tolerance": args.reward_tolerance,
+                "count_transform": args.count_transform, "reward_spec": rspec, "device": device, "seed": args.seed,
                 "model": mcfg.to_dict(), "train": asdict(tcfg), "from_model": args.from_model}
     if args.dry_run:
         print(json.dumps(settings, indent=2, default=str))
@@ -187,6 +304,10 @@ def main(argv=None) -> int:
                              f"has {codec.dim}")
         if model.cfg.method != args.method:
             raise UsageError(f"--from-model: the model was trained with --method {model.cfg.method}")
+        # sample with the loaded model's settings (and --heun-steps if given), and record those
+        settings.update(model=model.cfg.to_dict(), train=None, profile_settings=None,
+                        count_transform=model.codec.transform,
+                        synther_config=None if args.method == "goda" else settings["synther_config"])
         history = []
         model.save(out / "model.pt", {"source_sha256": _sha256(args.dataset), "from_model": args.from_model})
     else:
@@ -203,15 +324,17 @@ def main(argv=None) -> int:
         rtg, ts, goal_info = np.zeros(n_samples, np.float32), np.full(n_samples, -1, np.int32), {"selection": None}
     ts_model = np.clip(ts, 0, None)
     ts0 = time.perf_counter()
-    x = model.sample(n_samples, rtg, ts_model, seed=args.seed, num_steps=model.cfg.edm.num_steps,
+    heun_steps = args.heun_steps or model.cfg.edm.num_steps
+    settings["heun_steps_used"] = heun_steps
+    x = model.sample(n_samples, rtg, ts_model, seed=args.seed, num_steps=heun_steps,
                      batch_size=args.sample_batch_size, quiet=args.quiet)
     timings["sample_seconds"] = round(time.perf_counter() - ts0, 2)
     timings["samples_per_second"] = round(n_samples / max(timings["sample_seconds"], 1e-9), 1)
     decoded = model.codec.decode(x)
     reward_max = 0.0 if meta.get("reward") in ("pressure", "queue") else None
-    valid, vreport = make_valid(decoded, spec, args.validity, reward_max)
+    valid, vreport = make_valid(decoded, spec, args.validity, reward_max, rspec, args.reward_tolerance)
     keep = vreport.pop("keep_mask")
-    syn = synthetic_dataset(valid, rtg, ts, keep)
+    syn = synthetic_dataset(valid, rtg if goda else None, ts if goda else None, keep)
     syn_meta = {"package_version": tsc_goda.__version__, "source_dataset": str(Path(args.dataset).resolve()),
                 "source_sha256": _sha256(args.dataset), "settings": settings, "goals": goal_info,
                 "validity": vreport, "timings": timings, "parameters": count_parameters(model.net),
@@ -224,7 +347,10 @@ def main(argv=None) -> int:
     if not args.no_quality:
         from tsc_goda.quality import plot_quality, quality_report
 
-        report, points = quality_report(real, meta, {args.method: syn}, args.top_n, args.profile, args.seed)
+        raw = {args.method: {k: decoded[k][keep] for k in ("observations", "actions", "rewards",
+                                                             "next_observations")}}
+        report, points = quality_report(real, meta, {args.method: syn}, args.top_n, args.profile, args.seed,
+                                        raw=raw)
         report["validity"] = vreport
         data.atomic_write_json(out / "quality.json", report)
         plot_quality(points, out / "quality.png", f"{args.method} on {Path(args.dataset).parent.name}")
@@ -232,9 +358,12 @@ def main(argv=None) -> int:
     timings["total_seconds"] = round(time.perf_counter() - t0, 2)
     data.atomic_write_json(out / "metadata.json", dict(syn_meta, timings=timings, schema_version=data.SCHEMA_VERSION,
                                                         counts={"transitions": int(keep.sum())}))
+    rhat = f"; r_hat(s') {vreport['mean_rhat']:.3f} (model r {vreport['mean_model_reward']:.3f})" \
+        if "mean_rhat" in vreport else ""
     print(f"wrote {out / 'dataset.npz'}: {int(keep.sum())} synthetic transitions ({args.method}); mean reward "
-          f"{syn['rewards'].mean():.3f} vs real {real['rewards'].mean():.3f}; "
-          f"{vreport['needed_projection']:.1%} needed projection; {timings}")
+          f"{syn['rewards'].mean():.3f} vs real {real['rewards'].mean():.3f}{rhat}; "
+          f"{vreport['needed_projection']:.1%} needed projection, {vreport['count_changed_by_more_than_half']:.1%} "
+          f"had a count moved by > 0.5; {timings}")
     return 0
 
 

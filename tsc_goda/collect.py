@@ -20,6 +20,7 @@ import numpy as np
 import tsc_goda
 from tsc_goda import cli, data
 from tsc_goda._sumo import sumo_version
+from tsc_goda.env.observations import reward_spec
 from tsc_goda.errors import UsageError
 from tsc_goda.rollout import run_episodes
 
@@ -121,6 +122,7 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         "action_phases": probe.phase_names,
         "reward": probe.reward_name,
         "reward_doc": (probe.reward_fn.__doc__ or "").strip(),
+        "reward_spec": reward_spec(probe.observation_name, probe.reward_name, [f["name"] for f in spec]),
         "counts": {"episodes": n_episodes, "intersections": n_agents, "steps_per_episode": steps,
                    "transitions": int(len(arrays["actions"]))},
         "behavior_travel_time": {

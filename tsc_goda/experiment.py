@@ -133,14 +133,23 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                         ak = {"dataset": c.hash, "method": augmentation, "profile": aug.get("profile", "cpu"),
                               "samples": int(aug.get("samples", 20000)),
                               "goal_scale": float(aug.get("goal_scale", 1.2)),
-                              "top_n": float(aug.get("top_n", 0.1)),
+                              "top_n": aug.get("top_n", 0.1),
                               "goal_selection": aug.get("goal_selection", "return"), "seed": int(aug.get("seed", 0)),
                               "steps": aug.get("steps")}
+                        if augmentation == "synther":  # no goals; its own denoiser configuration
+                            for k in ("goal_scale", "top_n", "goal_selection"):
+                                ak.pop(k)
+                            ak["synther_config"] = aug.get("synther_config",
+                                                           "published" if ak["profile"] == "paper" else "matched")
                         a = Task("augment", ak, [], [c.hash], uses_torch=True)
                         a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", augmentation, "--profile",
-                                  ak["profile"], "--samples", str(ak["samples"]), "--goal-scale", str(ak["goal_scale"]),
-                                  "--top-n", str(ak["top_n"]), "--goal-selection", ak["goal_selection"], "--seed",
-                                  str(ak["seed"]), "--quiet", "--out", str(out(a) / "aug")]
+                                  ak["profile"], "--samples", str(ak["samples"]), "--seed", str(ak["seed"]), "--quiet",
+                                  "--out", str(out(a) / "aug")]
+                        if augmentation == "goda":
+                            a.args += ["--goal-scale", str(ak["goal_scale"]), "--top-n", str(ak["top_n"]),
+                                       "--goal-selection", ak["goal_selection"]]
+                        else:
+                            a.args += ["--synther-config", ak["synther_config"]]
                         if ak["steps"]:
                             a.args += ["--steps", str(ak["steps"])]
                         a = add(1, a)

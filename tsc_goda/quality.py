@@ -1,8 +1,15 @@
 """`python -m tsc_goda.quality`: data-quality measures of synthetic transitions (GODA Sec. 6, adapted to SUMO).
 
 - Min L2 distance (diversity): mean distance from each synthetic (s, a) to its nearest real (s, a) in normalised
-  space, next to the same figure for held-out real samples.
-- Rewards: mean and distribution of synthetic vs real samples, and of the top-n real trajectories.
+  space, next to the same figure for held-out real data. The held-out part is 10 % of the *trajectories* (episode,
+  intersection), not of the rows: a row split leaves each held-out row's neighbours in time in the reference, which
+  flatters min-L2 and dynamics error.
+- Rewards: mean and distribution of synthetic vs real samples, and of the top-n real trajectories. Where the reward
+  is a function of s' (the dataset's `reward_spec`), the synthetic reward is reported as r_hat(s') (`mean_rhat`),
+  the model's own r column beside it (`mean_model_reward`): a generated r that its own s' contradicts says nothing
+  about control.
+- Before and after projection: every metric of a synthetic set is given for the samples as generated
+  (`before_projection`) and as written, with the mean change the projection made per feature in standard units.
 - Dynamics error (validity): SUMO cannot be reset to a generated state, so a small ensemble is trained on real
   (s, a) -> (s', r) and its error on the synthetic transitions is reported next to its error on held-out real data
   (DiffStitch's approach); plus exact consistency checks.
@@ -20,6 +27,7 @@ from torch import nn
 from tsc_goda import cli, data
 from tsc_goda.diffusion.goals import goal_pool
 from tsc_goda.diffusion.transitions import TransitionCodec, check_consistency
+from tsc_goda.env.observations import dataset_reward_spec, reward_from_next
 
 DYNAMICS_STEPS = {"test": 200, "cpu": 2000, "paper": 5000}
 
@@ -64,16 +72,31 @@ def _split(codec: TransitionCodec, d: dict) -> tuple[np.ndarray, np.ndarray]:
     return x[:, :sa], x[:, sa:]  # (s, a) and (r, s')
 
 
+def heldout_split(real: dict, seed: int, share: float = 0.1) -> tuple[dict, dict]:
+    """(held-out, reference): `share` of the trajectories held out whole (at least one)."""
+    traj = data.trajectory_keys(real)
+    n_traj = int(traj.max()) + 1
+    rng = np.random.default_rng(seed)
+    if n_traj < 2:  # a single trajectory: fall back to its last rows
+        cut = max(1, len(traj) // 10)
+        mask = np.zeros(len(traj), bool)
+        mask[-cut:] = True
+    else:
+        held_traj = rng.permutation(n_traj)[:max(1, round(share * n_traj))]
+        mask = np.isin(traj, held_traj)
+    return {k: v[mask] for k, v in real.items()}, {k: v[~mask] for k, v in real.items()}
+
+
 def quality_report(real: dict, meta: dict, synthetic: dict[str, dict], top_n: float = 0.1, profile: str = "cpu",
-                   seed: int = 0, max_points: int = 5000) -> tuple[dict, dict]:
-    """(report, per-sample points for plotting) comparing each synthetic set with the real data."""
+                   seed: int = 0, max_points: int = 5000, raw: dict[str, dict] | None = None) -> tuple[dict, dict]:
+    """(report, per-sample points for plotting) comparing each synthetic set with the real data; `raw` holds the
+    sets as generated, before projection, for the before/after figures."""
     n_actions = len(meta.get("action_phases") or []) or int(real["actions"].max()) + 1
     spec = meta.get("observation_spec") or []
+    names = [f["name"] for f in spec]
+    rspec = dataset_reward_spec(meta)
     rng = np.random.default_rng(seed)
-    perm = rng.permutation(len(real["actions"]))
-    n_hold = max(1, len(perm) // 10)
-    held = {k: v[perm[:n_hold]] for k, v in real.items()}
-    ref = {k: v[perm[n_hold:]] for k, v in real.items()}
+    held, ref = heldout_split(real, seed)
     codec = TransitionCodec.fit(ref, n_actions)
     ref_sa, ref_y = _split(codec, ref)
     held_sa, held_y = _split(codec, held)
@@ -93,22 +116,44 @@ def quality_report(real: dict, meta: dict, synthetic: dict[str, dict], top_n: fl
                  "reward_histogram": np.histogram(real["rewards"], edges)[0].tolist(),
                  "top_trajectories_mean_reward": float(top_rewards.mean()), "top_n": info.get("top_n"),
                  "heldout_min_l2": float(held_l2.mean()), "heldout_dynamics_error": float(held_err.mean()),
-                 "consistency": check_consistency(real, spec, n_actions)},
+                 "consistency": check_consistency(real, spec, n_actions, reward_spec=rspec)},
         "reward_histogram_edges": edges.tolist(),
     }
     points = {"real (held-out)": (held_l2[:max_points], held_err[:max_points], real["rewards"])}
-    for name, syn in synthetic.items():
-        sel = rng.permutation(len(syn["actions"]))[:max_points]
-        sub = {k: v[sel] for k, v in syn.items()}
+    def measures(d: dict, sel: np.ndarray) -> tuple[dict, np.ndarray, np.ndarray]:
+        sub = {k: d[k][sel] for k in ("observations", "actions", "rewards", "next_observations")}
         sa, y = _split(codec, sub)
         l2, err = min_l2(sa, ref_sa), dyn.error(sa, y)
-        report[name] = {"samples": int(len(syn["actions"])), "mean_reward": float(syn["rewards"].mean()),
-                        "std_reward": float(syn["rewards"].std()),
-                        "reward_histogram": np.histogram(syn["rewards"], edges)[0].tolist(),
-                        "min_l2": float(l2.mean()), "dynamics_error": float(err.mean()),
-                        "dynamics_error_vs_real": float(err.mean() / max(held_err.mean(), 1e-12)),
-                        "consistency": check_consistency(syn, spec, n_actions)}
-        points[name] = (l2, err, syn["rewards"])
+        out = {"mean_model_reward": float(d["rewards"].mean()), "min_l2": float(l2.mean()),
+               "dynamics_error": float(err.mean()),
+               "dynamics_error_vs_real": float(err.mean() / max(held_err.mean(), 1e-12))}
+        if rspec is not None:
+            r_hat = reward_from_next(d["next_observations"], rspec, names)
+            out.update(mean_rhat=float(r_hat.mean()),
+                       mean_abs_r_minus_rhat=float(np.abs(d["rewards"] - r_hat).mean()))
+        return out, l2, err
+
+    for name, syn in synthetic.items():
+        sel = rng.permutation(len(syn["actions"]))[:max_points]
+        m, l2, err = measures(syn, sel)
+        shown = reward_from_next(syn["next_observations"], rspec, names) if rspec is not None else syn["rewards"]
+        report[name] = {"samples": int(len(syn["actions"])), "mean_reward": float(shown.mean()),
+                        "mean_reward_is": "r_hat(s')" if rspec is not None else "the model's r",
+                        "std_reward": float(shown.std()),
+                        "reward_histogram": np.histogram(shown, edges)[0].tolist(), **m,
+                        "consistency": check_consistency(syn, spec, n_actions, reward_spec=rspec)}
+        if raw and name in raw and len(raw[name]["actions"]) == len(syn["actions"]):
+            before, _, _ = measures(raw[name], sel)
+            report[name]["before_projection"] = before
+            o = codec.obs_dim
+            std_s, std_next = np.maximum(codec.std[:o], 1e-6), np.maximum(codec.std[-o:], 1e-6)
+            per_feature = 0.5 * (np.abs(raw[name]["observations"] - syn["observations"]).mean(0) / std_s
+                                 + np.abs(raw[name]["next_observations"] - syn["next_observations"]).mean(0) / std_next)
+            fnames = names or [f"obs_{i}" for i in range(o)]
+            order = np.argsort(-per_feature)
+            report[name]["projection_change_std_units"] = {fnames[i]: round(float(per_feature[i]), 4)
+                                                           for i in order}
+        points[name] = (l2, err, shown)
     return report, points
 
 

@@ -27,7 +27,8 @@ SCHEMA: dict[str, tuple[str, int]] = {
     "intersection_ids": ("int16", 1),
     "returns_to_go": ("float32", 1),
 }
-OPTIONAL: dict[str, tuple[str, int]] = {"is_synthetic": ("bool", 1)}
+OPTIONAL: dict[str, tuple[str, int]] = {"is_synthetic": ("bool", 1), "goal_returns_to_go": ("float32", 1),
+                                         "goal_timesteps": ("int32", 1)}
 
 
 def returns_to_go(rewards: np.ndarray, episode_ids: np.ndarray, intersection_ids: np.ndarray,

@@ -12,7 +12,11 @@ Ablation switches (`conditioning`, `gated_skip`, `gated_residual`, `skip_gate`, 
 paper's ablations; see `DenoiserConfig`.
 
 `ResidualMLPDenoiser` — SynthER's unconditional residual MLP (Lu et al., NeurIPS 2023): the noise embedding is
-concatenated to the input, then pre-LayerNorm residual MLP blocks.
+concatenated to the input, then residual MLP blocks. Two configurations (`--synther-config`):
+- `published`: SynthER's own — width 2048, 6 blocks x + Linear(ReLU(x)), no LayerNorm, noise embedding 128 from
+  random Fourier features, batch 1024, 100 K steps, 128 Heun steps;
+- `matched`: width, depth and embedding matched to GODA's denoiser (pre-LayerNorm blocks with a two-layer SiLU MLP),
+  so that the goal conditioning is the only difference.
 """
 
 from __future__ import annotations
@@ -51,6 +55,12 @@ class DenoiserConfig:
     """period scale of the sinusoidal timestep embedding"""
     architecture: str = "agc"
     """agc or residual_mlp (SynthER)"""
+    activation: str = "silu"
+    """residual_mlp: silu (matched) or relu (SynthER published)"""
+    layer_norm: bool = True
+    """residual_mlp: pre-LayerNorm in each block and before the output (matched) or none (published)"""
+    block_linears: int = 2
+    """residual_mlp: linear layers per block: 2 (matched: Linear-act-Linear) or 1 (published: x + Linear(act(x)))"""
 
 
 def sinusoidal(t: torch.Tensor, dim: int, max_period: float) -> torch.Tensor:
@@ -102,10 +112,11 @@ class GatedResidualBlock(nn.Module):
 
     The condition-dependent gamma, beta and nu are computed outside (one fused projection for all blocks)."""
 
-    def __init__(self, width: int, adaln: bool, residual: bool, residual_gate: bool):
+    def __init__(self, width: int, adaln: bool, residual: bool, residual_gate: bool, layer_norm: bool = True,
+                 act: type[nn.Module] = nn.SiLU):
         super().__init__()
-        self.norm = nn.LayerNorm(width, elementwise_affine=not adaln)
-        self.mlp = nn.Sequential(nn.Linear(width, width), nn.SiLU(), nn.Linear(width, width))
+        self.norm = nn.LayerNorm(width, elementwise_affine=not adaln) if layer_norm else nn.Identity()
+        self.mlp = nn.Sequential(nn.Linear(width, width), act(), nn.Linear(width, width))
         self.adaln, self.residual, self.residual_gate = adaln, residual, residual and residual_gate
 
     def forward(self, x: torch.Tensor, gamma=None, beta=None, nu=None) -> torch.Tensor:
@@ -189,18 +200,35 @@ class AGCDenoiser(nn.Module):
         return self.out(self.out_norm(h))
 
 
+class PlainResidualBlock(nn.Module):
+    """x + Linear(act(x)) (SynthER's published block, no normalisation)."""
+
+    def __init__(self, width: int, act: type[nn.Module]):
+        super().__init__()
+        self.act, self.linear = act(), nn.Linear(width, width)
+
+    def forward(self, x):
+        return x + self.linear(self.act(x))
+
+
 class ResidualMLPDenoiser(nn.Module):
-    """SynthER's unconditional denoiser: [x, noise embedding] -> Linear -> pre-LN residual MLP blocks -> Linear."""
+    """SynthER's unconditional denoiser: [x, noise embedding] -> Linear -> residual MLP blocks -> Linear."""
 
     def __init__(self, cfg: DenoiserConfig):
         super().__init__()
         self.cfg = cfg
         w, e = cfg.width, cfg.emb_dim
+        act = {"silu": nn.SiLU, "relu": nn.ReLU}[cfg.activation]
         self.noise_emb = NoiseEmbedding(e)
         self.inp = nn.Linear(cfg.data_dim + e, w)
-        self.blocks = nn.ModuleList([GatedResidualBlock(w, adaln=False, residual=True, residual_gate=False)
-                                     for _ in range(cfg.n_blocks)])
-        self.out_norm = nn.LayerNorm(w)
+        if cfg.block_linears == 1:
+            self.blocks = nn.ModuleList([PlainResidualBlock(w, act) for _ in range(cfg.n_blocks)])
+        else:
+            self.blocks = nn.ModuleList([GatedResidualBlock(w, adaln=False, residual=True, residual_gate=False,
+                                                            layer_norm=cfg.layer_norm, act=act)
+                                         for _ in range(cfg.n_blocks)])
+        self.out_norm = nn.LayerNorm(w) if cfg.layer_norm else nn.Identity()
+        self.out_act = nn.Identity() if cfg.layer_norm else act()
         self.out = nn.Linear(w, cfg.data_dim)
         nn.init.zeros_(self.out.weight)
         nn.init.zeros_(self.out.bias)
@@ -210,7 +238,7 @@ class ResidualMLPDenoiser(nn.Module):
         h = self.inp(torch.cat([x, cond], dim=-1))
         for block in self.blocks:
             h = block(h)
-        return self.out(self.out_norm(h))
+        return self.out(self.out_act(self.out_norm(h)))
 
 
 def build_denoiser(cfg: DenoiserConfig) -> nn.Module:

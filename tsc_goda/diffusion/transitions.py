@@ -1,9 +1,16 @@
 """Transition vectors x = [s, one-hot(a), r, s'] and their projection onto physically valid values.
 
 Every dimension is standardised (mean/std stored with the model, so sigma_data = 1); the action block is decoded by
-argmax. Validity (beyond the GODA paper): the observation spec says which features are one-hots, counts (integers,
-bounded by lane capacity), non-negative or signed bounded reals; rewards here are negated pressures/queues, so
-r <= 0; and the phase one-hot of s' must equal the chosen action (the env shows the chosen phase after the step).
+argmax. Count-like features (kind `count` or `nonneg` in the observation spec) are zero-inflated (a running-vehicle
+count is 0 most of the time): Gaussian diffusion puts mass below 0 where the data has a spike at 0. With
+`count_transform` "sqrt" (default) or "log1p" they are transformed before standardising and inverted after
+sampling (sign(y) y^2, expm1(y)), so a sample slightly below 0 in transformed space is a count slightly below 0,
+not a vehicle below it.
+
+Validity (beyond the GODA paper): the observation spec says which features are one-hots, counts (integers, bounded
+by lane capacity), non-negative or signed bounded reals; rewards here are negated pressures/queues, so r <= 0; the
+phase one-hot of s' must equal the chosen action (the env shows the chosen phase after the step); and where the
+dataset's `reward_spec` says the reward is a function of s' (amp + pressure, queue + queue), r must equal r_hat(s').
 """
 
 from __future__ import annotations
@@ -11,22 +18,55 @@ from __future__ import annotations
 import numpy as np
 
 VALIDITY_MODES = ("project", "filter", "none")
+COUNT_TRANSFORMS = ("sqrt", "log1p", "none")
+COUNT_KINDS = ("count", "nonneg")
+
+
+def count_columns(spec: list[dict] | None) -> np.ndarray:
+    """Boolean mask over observation features: the count-like ones."""
+    return np.array([f.get("kind") in COUNT_KINDS for f in (spec or [])], dtype=bool)
 
 
 class TransitionCodec:
-    def __init__(self, obs_dim: int, n_actions: int, mean: np.ndarray, std: np.ndarray):
+    def __init__(self, obs_dim: int, n_actions: int, mean: np.ndarray, std: np.ndarray,
+                 transform: str = "none", counts: np.ndarray | None = None):
         self.obs_dim, self.n_actions = int(obs_dim), int(n_actions)
         self.mean, self.std = np.asarray(mean, np.float32), np.asarray(std, np.float32)
+        if transform not in COUNT_TRANSFORMS:
+            raise ValueError(f"unknown count transform '{transform}'; valid: {', '.join(COUNT_TRANSFORMS)}")
+        self.transform = transform
+        obs_counts = np.zeros(self.obs_dim, bool) if counts is None or not len(counts) else np.asarray(counts, bool)
+        # mask over x = [s, a, r, s']
+        self.count_mask = np.concatenate([obs_counts, np.zeros(self.n_actions + 1, bool), obs_counts])
 
     @property
     def dim(self) -> int:
         return 2 * self.obs_dim + self.n_actions + 1
 
     @classmethod
-    def fit(cls, data: dict, n_actions: int) -> TransitionCodec:
-        raw = cls._raw(data, data["observations"].shape[1], n_actions)
+    def fit(cls, data: dict, n_actions: int, transform: str = "none",
+            counts: np.ndarray | None = None) -> TransitionCodec:
+        obs_dim = data["observations"].shape[1]
+        probe = cls(obs_dim, n_actions, np.zeros(1), np.ones(1), transform, counts)
+        raw = probe._forward(cls._raw(data, obs_dim, n_actions))
         std = raw.std(axis=0)
-        return cls(data["observations"].shape[1], n_actions, raw.mean(axis=0), np.where(std < 1e-6, 1.0, std))
+        return cls(obs_dim, n_actions, raw.mean(axis=0), np.where(std < 1e-6, 1.0, std), transform, counts)
+
+    def _forward(self, raw: np.ndarray) -> np.ndarray:
+        if self.transform == "none" or not self.count_mask.any():
+            return raw
+        out = raw.copy()
+        c = np.maximum(out[:, self.count_mask], 0.0)
+        out[:, self.count_mask] = np.sqrt(c) if self.transform == "sqrt" else np.log1p(c)
+        return out
+
+    def _inverse(self, y: np.ndarray) -> np.ndarray:
+        if self.transform == "none" or not self.count_mask.any():
+            return y
+        out = y.copy()
+        c = out[:, self.count_mask]
+        out[:, self.count_mask] = np.sign(c) * c**2 if self.transform == "sqrt" else np.expm1(c)
+        return out
 
     @staticmethod
     def _raw(data: dict, obs_dim: int, n_actions: int) -> np.ndarray:
@@ -35,10 +75,10 @@ class TransitionCodec:
                               axis=1).astype(np.float32)
 
     def encode(self, data: dict) -> np.ndarray:
-        return (self._raw(data, self.obs_dim, self.n_actions) - self.mean) / self.std
+        return (self._forward(self._raw(data, self.obs_dim, self.n_actions)) - self.mean) / self.std
 
     def decode(self, x: np.ndarray) -> dict:
-        raw = x * self.std + self.mean
+        raw = self._inverse(x * self.std + self.mean)
         o, a = self.obs_dim, self.n_actions
         return {"observations": raw[:, :o], "action_scores": raw[:, o:o + a], "actions": raw[:, o:o + a].argmax(1),
                 "rewards": raw[:, o + a], "next_observations": raw[:, o + a + 1:]}
@@ -47,11 +87,14 @@ class TransitionCodec:
         import torch
 
         return {"obs_dim": self.obs_dim, "n_actions": self.n_actions, "mean": torch.from_numpy(self.mean),
-                "std": torch.from_numpy(self.std)}
+                "std": torch.from_numpy(self.std), "transform": self.transform,
+                "counts": torch.from_numpy(self.count_mask[:self.obs_dim].copy())}
 
     @classmethod
     def from_state(cls, s: dict) -> TransitionCodec:
-        return cls(s["obs_dim"], s["n_actions"], s["mean"].numpy(), s["std"].numpy())
+        counts = s["counts"].numpy() if "counts" in s else None
+        return cls(s["obs_dim"], s["n_actions"], s["mean"].numpy(), s["std"].numpy(), s.get("transform", "none"),
+                   counts)
 
 
 def _project_obs(obs: np.ndarray, spec: list[dict]) -> tuple[np.ndarray, np.ndarray]:
@@ -83,9 +126,10 @@ def phase_columns(spec: list[dict]) -> list[int]:
     return [i for i, f in enumerate(spec) if f["kind"] == "onehot" and f.get("group", "phase") == "phase"]
 
 
-def check_consistency(data: dict, spec: list[dict], n_actions: int, reward_max: float | None = 0.0) -> dict:
+def check_consistency(data: dict, spec: list[dict], n_actions: int, reward_max: float | None = 0.0,
+                      reward_spec: dict | None = None) -> dict:
     """Exact checks of a dataset: fractions of rows with a valid action index, next phase one-hot equal to the
-    action, non-negative counts, and rewards within their bound."""
+    action, non-negative counts, rewards within their bound and (with a reward_spec) equal to r_hat(s')."""
     counts = [i for i, f in enumerate(spec) if f["kind"] in ("count", "nonneg")]
     ph = phase_columns(spec)
     out = {"valid_action": float(np.mean((data["actions"] >= 0) & (data["actions"] < n_actions))),
@@ -98,14 +142,32 @@ def check_consistency(data: dict, spec: list[dict], n_actions: int, reward_max: 
         out["phase_matches_action"] = float(ok.mean())
     if reward_max is not None:
         out["reward_within_bound"] = float(np.mean(data["rewards"] <= reward_max + 1e-6))
+    if reward_spec is not None:
+        from tsc_goda.env.observations import reward_from_next
+
+        r_hat = reward_from_next(data["next_observations"], reward_spec, [f["name"] for f in spec])
+        out["reward_matches_next_observation"] = float(np.mean(np.abs(data["rewards"] - r_hat) < 1e-3))
     return out
 
 
-def make_valid(decoded: dict, spec: list[dict], mode: str, reward_max: float | None = 0.0) -> tuple[dict, dict]:
-    """Project (or filter) decoded samples onto the observation spec; returns (arrays, report)."""
+def make_valid(decoded: dict, spec: list[dict], mode: str, reward_max: float | None = 0.0,
+               reward_spec: dict | None = None, reward_tolerance: float = 0.5) -> tuple[dict, dict]:
+    """Project (or filter) decoded samples onto the observation spec; returns (arrays, report).
+
+    With a `reward_spec` (the reward is a function of s'): `project` sets r := r_hat(projected s'), `filter` drops
+    samples with |r - r_hat(projected s')| > `reward_tolerance`; the report gives the mismatch before projection
+    (model r vs r_hat of the model's own s') and after it."""
+    from tsc_goda.env.observations import reward_from_next
+
     n = len(decoded["actions"])
     obs, inv_o = _project_obs(decoded["observations"], spec)
     nxt, inv_n = _project_obs(decoded["next_observations"], spec)
+    names = [f["name"] for f in spec]
+    counts = count_columns(spec)
+    changed = np.zeros(n, bool)
+    if counts.any():
+        for raw_o, proj_o in ((decoded["observations"], obs), (decoded["next_observations"], nxt)):
+            changed |= (np.abs(raw_o[:, counts] - proj_o[:, counts]) > 0.5).any(1)
     actions = decoded["actions"].astype(np.int64)
     scores = decoded["action_scores"]
     sorted_scores = np.sort(scores, axis=1)
@@ -120,8 +182,25 @@ def make_valid(decoded: dict, spec: list[dict], mode: str, reward_max: float | N
     if reward_max is not None:
         inv_r = rewards > reward_max + 1e-3 * max(float(np.abs(rewards).mean()), 1.0)
         rewards = np.minimum(rewards, reward_max)
-    invalid = inv_o | inv_n | inv_a | inv_phase | inv_r
+    consistency = {}
+    inv_c = np.zeros(n, dtype=bool)
+    if reward_spec is not None:
+        r_model = decoded["rewards"].astype(np.float32)
+        r_hat_raw = reward_from_next(decoded["next_observations"], reward_spec, names)
+        r_hat = reward_from_next(nxt, reward_spec, names)
+        gap_raw, gap = np.abs(r_model - r_hat_raw), np.abs(r_model - r_hat)
+        inv_c = gap > reward_tolerance
+        consistency = {"reward_from_next_observation": reward_spec["form"],
+                       "mean_abs_r_minus_rhat_before_projection": float(gap_raw.mean()),
+                       "share_off_by_more_than_one_before_projection": float((gap_raw > 1.0).mean()),
+                       "mean_abs_r_minus_rhat_after_projection": float(gap.mean()),
+                       "share_off_by_more_than_tolerance": float(inv_c.mean()), "tolerance": reward_tolerance,
+                       "mean_model_reward": float(r_model.mean()), "mean_rhat": float(r_hat.mean())}
+        if mode == "project":
+            rewards = r_hat
+    invalid = inv_o | inv_n | inv_a | inv_phase | inv_r | (inv_c if mode == "filter" else False)
     report = {"mode": mode, "samples": n, "needed_projection": float(invalid.mean()),
+              "count_changed_by_more_than_half": float(changed.mean()), **consistency,
               "invalid_observation": float(inv_o.mean()), "invalid_next_observation": float(inv_n.mean()),
               "unclear_action": float(inv_a.mean()), "phase_contradicts_action": float(inv_phase.mean()),
               "reward_out_of_bound": float(inv_r.mean())}

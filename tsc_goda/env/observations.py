@@ -164,3 +164,40 @@ def get_reward(name: str):
     if name not in REWARDS:
         raise unknown("reward", name, REWARDS)
     return REWARDS[name]
+
+
+# --- rewards as functions of the next observation ---------------------------------------------------------------
+# For some observation/reward pairs the reward is exactly a function of s' (the env computes both from the same
+# measurement after the step): amp + pressure gives r = -|sum of the efficient pressures in s'|, queue + queue gives
+# r = -(sum of the queues in s'). Datasets carry this as `reward_spec` in their metadata, so that generated samples
+# can be checked, and made consistent, against their own s'.
+REWARD_FORMS = ("neg_abs_sum", "neg_sum")
+_REWARD_FROM_NEXT = {("amp", "pressure"): ("neg_abs_sum", "efficient_pressure_"),
+                     ("queue", "queue"): ("neg_sum", "queue_")}
+
+
+def reward_spec(observation: str | None, reward: str | None, feature_names: list[str]) -> dict | None:
+    """How r follows from s' for this pair ({"form", "features"}), or None where it does not."""
+    rule = _REWARD_FROM_NEXT.get((observation, reward))
+    if rule is None:
+        return None
+    form, prefix = rule
+    feats = [n for n in feature_names if n.startswith(prefix)]
+    return {"form": form, "features": feats, "doc": f"r = {'-|sum|' if form == 'neg_abs_sum' else '-sum'} of "
+            f"the {len(feats)} '{prefix}*' features of the next observation"} if feats else None
+
+
+def reward_from_next(next_obs: np.ndarray, spec: dict, feature_names: list[str]) -> np.ndarray:
+    """r_hat(s') for every row of `next_obs` under a `reward_spec`."""
+    if spec["form"] not in REWARD_FORMS:
+        raise ValueError(f"unknown reward form '{spec['form']}'; valid: {', '.join(REWARD_FORMS)}")
+    pos = {n: i for i, n in enumerate(feature_names)}
+    total = next_obs[:, [pos[n] for n in spec["features"]]].astype(np.float64).sum(1)
+    return (-np.abs(total) if spec["form"] == "neg_abs_sum" else -total).astype(np.float32)
+
+
+def dataset_reward_spec(meta: dict) -> dict | None:
+    """A dataset's reward_spec: stored in its metadata, or derived from its observation and reward names."""
+    if "reward_spec" in meta:
+        return meta["reward_spec"]
+    return reward_spec(meta.get("observation"), meta.get("reward"), meta.get("observation_features") or [])
