@@ -1,6 +1,8 @@
 """Cost of GODA's adaptive gated conditioning (AGC) denoiser vs SynthER's plain residual MLP, side by side.
 
-Training steps/s at batch 256 (same width and depth), sampling throughput at 128 Heun steps, peak memory. Each
+Training steps/s at batch 256 (same width and depth) of the real trainer's step (`TransitionDiffusion.train_step`:
+EDM loss, NaN check, gradient clipping, Adam, cosine schedule, EMA), sampling throughput of `TransitionDiffusion.
+sample` at augment's batch size (4096) with per-sample noise and 128 Heun steps, peak memory. Each
 measurement runs in its own process so that peak memory is its own. Usage:
 `python benchmarks/bench_diffusion.py [--device cpu|cuda] [--width 512] [--blocks 4] [--threads N]`.
 Ends with `agc_vs_plain_train_step=<ratio>`, `agc_train_steps_per_s=<x>`, `agc_samples_per_s=<x>`.
@@ -25,18 +27,27 @@ def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples
 
     if threads:
         torch.set_num_threads(threads)
-    from tsc_goda.diffusion.denoiser import DenoiserConfig, build_denoiser, count_parameters
-    from tsc_goda.diffusion.edm import EDMConfig, heun_sampler, per_sample_noise, training_loss
+    import numpy as np
 
-    dim = 73  # an amp transition on the 8-phase set: 2 x 32 observation features + 8 action + 1 reward
+    from tsc_goda.diffusion.denoiser import DenoiserConfig, count_parameters
+    from tsc_goda.diffusion.edm import EDMConfig
+    from tsc_goda.diffusion.model import ModelConfig, TrainConfig, TransitionDiffusion
+    from tsc_goda.diffusion.transitions import TransitionCodec
+
+    obs_dim, n_actions = 32, 8  # an amp transition on the 8-phase set: 2 x 32 + 8 + 1 = 73
+    codec = TransitionCodec(obs_dim, n_actions, np.zeros(2 * obs_dim + n_actions + 1), np.ones(2 * obs_dim + 9))
+    dim = codec.dim
+    method = "goda" if kind == "agc" else "synther"
     cfg = DenoiserConfig(data_dim=dim, width=width, n_blocks=blocks, emb_dim=128,
                          conditioning="agc" if kind == "agc" else "none",
                          architecture="agc" if kind == "agc" else "residual_mlp")
-    net = build_denoiser(cfg).to(device)
-    opt = torch.optim.Adam(net.parameters(), lr=3e-4)
-    edm = EDMConfig(num_steps=heun)
+    model = TransitionDiffusion(ModelConfig(method, cfg, EDMConfig(num_steps=heun)), codec, device)
+    net = model.net
+    tcfg = TrainConfig(steps=steps + 10, batch_size=256)
+    opt, sched = model.optimiser(tcfg)
+    gen = torch.Generator().manual_seed(0)
     x = torch.randn(256, dim, device=device)
-    goal = {"rtg": torch.randn(256, device=device), "timestep": torch.randint(0, 240, (256,), device=device)} \
+    goal = model.goal(np.random.default_rng(0).normal(size=256), np.random.default_rng(1).integers(0, 240, 256)) \
         if kind == "agc" else None
 
     def sync():
@@ -47,18 +58,14 @@ def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples
         if i == 10:
             sync()
             t0 = time.perf_counter()
-        loss = training_loss(net, x, goal, edm)
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
+        model.train_step(x, goal, opt, sched, tcfg, gen)
     sync()
     train_sps = steps / (time.perf_counter() - t0)
-    noise = per_sample_noise(0, range(samples), (dim,), heun, device=device)
-    g = {"rtg": torch.randn(samples, device=device), "timestep": torch.randint(0, 240, (samples,), device=device)} \
-        if kind == "agc" else None
+    rtg = np.random.default_rng(2).normal(size=samples).astype(np.float32)
+    ts = np.random.default_rng(3).integers(0, 240, samples)
     sync()
     t0 = time.perf_counter()
-    heun_sampler(net.eval(), noise, g, edm, heun)
+    model.sample(samples, rtg, ts, seed=0, num_steps=heun, batch_size=4096, quiet=True)
     sync()
     sample_sps = samples / (time.perf_counter() - t0)
     peak = torch.cuda.max_memory_allocated() / 2**20 if device == "cuda" else \

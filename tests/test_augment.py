@@ -34,6 +34,90 @@ def toy(tmp_path_factory):
     return _toy_log(tmp_path_factory.mktemp("toy"))
 
 
+def _pressure_log(folder, n_ep=8, n_int=4, T=24, seed=0):
+    """An amp-like log whose reward is a function of s', as in SUMO: r = -|efficient_pressure(s')|. Trajectory
+    quality q sets the pressure level (good control: low pressure); `running` is a zero-inflated count (0 in ~70 %
+    of rows); the phase one-hot of s' is the action."""
+    rng = np.random.default_rng(seed)
+    n_traj = n_ep * n_int
+    rows = n_traj * (T + 1)
+    q = np.repeat(rng.random(n_traj), T + 1)
+    pressure = (8 * (1 - q) + 0.7 * rng.standard_normal(rows)).astype(np.float32)
+    running = np.where(rng.random(rows) < 0.7, 0, rng.poisson(2, rows) + 1).astype(np.float32)
+    actions_all = rng.integers(0, 2, rows)
+    phase = np.eye(2, dtype=np.float32)[np.roll(actions_all, 1)]  # the phase shown is the previous action
+    states = np.concatenate([phase, pressure[:, None], running[:, None]], 1).reshape(n_traj, T + 1, 4)
+    obs, nxt = states[:, :-1].reshape(-1, 4), states[:, 1:].reshape(-1, 4)
+    actions = actions_all.reshape(n_traj, T + 1)[:, :-1].reshape(-1)
+    nxt[:, :2] = np.eye(2, dtype=np.float32)[actions]
+    rew = -np.abs(nxt[:, 2])
+    traj = np.repeat(np.arange(n_traj), T)
+    ep, inter = (traj // n_int).astype(np.int32), (traj % n_int).astype(np.int16)
+    t = np.tile(np.arange(T), n_traj).astype(np.int32)
+    d = {"observations": obs, "actions": actions.astype(np.int64), "rewards": rew.astype(np.float32),
+         "next_observations": nxt, "terminations": np.zeros(len(t), bool), "truncations": t == T - 1,
+         "episode_ids": ep, "timesteps": t, "intersection_ids": inter}
+    d["returns_to_go"] = data.returns_to_go(d["rewards"], ep, inter, t)
+    names = ["phase_A", "phase_B", "efficient_pressure_NT", "running_NT"]
+    spec = [dict(name="phase_A", kind="onehot", group="phase", low=0.0, high=1.0),
+            dict(name="phase_B", kind="onehot", group="phase", low=0.0, high=1.0),
+            dict(name="efficient_pressure_NT", kind="signed", low=-10.0, high=20.0),
+            dict(name="running_NT", kind="count", low=0.0, high=20.0)]
+    data.save(folder, d, {"observation": "amp", "reward": "pressure", "observation_spec": spec,
+                          "observation_features": names, "action_phases": ["A", "B"]})
+    return folder / "dataset.npz"
+
+
+@pytest.fixture(scope="module")
+def pressure_log(tmp_path_factory):
+    return _pressure_log(tmp_path_factory.mktemp("plog"))
+
+
+def _rhat(d):
+    from tsc_goda.env.observations import reward_from_next
+
+    spec = {"form": "neg_abs_sum", "features": ["efficient_pressure_NT"]}
+    return reward_from_next(d["next_observations"], spec, ["phase_A", "phase_B", "efficient_pressure_NT",
+                                                            "running_NT"])
+
+
+def test_synthetic_rewards_agree_with_their_next_state(pressure_log, tmp_path):
+    common = ["--dataset", pressure_log, "--profile", "test", "--samples", "400", "--top-n", "0.25", "--quiet"]
+    run_cli("tsc_goda.augment", *common, "--out", tmp_path / "p", check=True)
+    syn, meta = data.load(tmp_path / "p")
+    np.testing.assert_allclose(syn["rewards"], _rhat(syn), atol=1e-5)  # r := r_hat(projected s')
+    v = meta["validity"]
+    assert v["reward_from_next_observation"] == "neg_abs_sum" and v["mean_abs_r_minus_rhat_before_projection"] > 0
+    q = json.loads((tmp_path / "p" / "quality.json").read_text())
+    assert q["goda"]["consistency"]["reward_matches_next_observation"] == 1.0
+    assert q["real"]["consistency"]["reward_matches_next_observation"] == 1.0
+    assert q["goda"]["mean_reward_is"] == "r_hat(s')" and "before_projection" in q["goda"]
+    assert "running_NT" in q["goda"]["projection_change_std_units"]
+    assert {"goal_returns_to_go", "goal_timesteps"} <= set(syn) and (syn["returns_to_go"] == 0).all()
+    # switched off, the model's own r stays, and disagrees with its s'
+    run_cli("tsc_goda.augment", *common, "--validity", "none", "--no-quality", "--out", tmp_path / "n", check=True)
+    raw, _ = data.load(tmp_path / "n")
+    assert np.abs(raw["rewards"] - _rhat(raw)).mean() > 0.05
+    # filter: only samples within the tolerance are kept
+    run_cli("tsc_goda.augment", *common, "--validity", "filter", "--reward-tolerance", "0.5", "--no-quality",
+            "--out", tmp_path / "f", check=True)
+    kept, _ = data.load(tmp_path / "f")
+    assert len(kept["actions"]) < 400 and (np.abs(kept["rewards"] - _rhat(kept)) <= 0.5 + 1e-5).all()
+
+
+def test_count_transform_lets_the_model_represent_zero_counts(pressure_log, tmp_path):
+    """Gaussian diffusion on a zero-inflated count: without the transform many generated counts sit a vehicle or
+    more below zero and the projection has to move them."""
+    moved = {}
+    for tr in ("none", "sqrt"):
+        run_cli("tsc_goda.augment", "--dataset", pressure_log, "--method", "synther", "--profile", "test",
+                "--samples", "1000", "--count-transform", tr, "--no-quality", "--quiet", "--out", tmp_path / tr,
+                check=True)
+        moved[tr] = json.loads((tmp_path / tr / "metadata.json").read_text())["validity"][
+            "count_changed_by_more_than_half"]
+    assert moved["sqrt"] < 0.7 * moved["none"], moved  # measured 0.18 vs 0.38
+
+
 def test_augment_writes_every_output(toy, tmp_path):
     out = tmp_path / "aug"
     run_cli("tsc_goda.augment", "--dataset", toy, "--profile", "test", "--samples", "300", "--out", out, "--quiet",
@@ -102,22 +186,83 @@ def test_bad_datasets(tmp_path):
     assert res.returncode == 2 and "returns_to_go" in res.stderr and not (tmp_path / "o2").exists()
 
 
-def test_goal_effect_on_a_small_dataset(toy, tmp_path):
-    """GODA's mean reward beats SynthER's and the real data's, and grows with the goal scale 1.0 -> 1.2."""
-    common = ["--dataset", toy, "--profile", "test", "--steps", "1500", "--width", "128", "--samples", "2000",
-              "--top-n", "0.25", "--quiet", "--no-quality", "--seed", "1"]
-    run_cli("tsc_goda.augment", *common, "--method", "synther", "--out", tmp_path / "synther", check=True)
-    run_cli("tsc_goda.augment", *common, "--goal-scale", "1.0", "--out", tmp_path / "g10", check=True)
+def test_goal_effect_on_a_small_dataset(pressure_log, tmp_path):
+    """GODA's synthetic reward r_hat(s') beats SynthER's and the real data's, and grows with the goal scale."""
+    common = ["--dataset", pressure_log, "--profile", "test", "--steps", "1500", "--width", "128", "--samples", "2000",
+              "--quiet", "--no-quality", "--seed", "1"]
+    run_cli("tsc_goda.augment", *common, "--method", "synther", "--synther-config", "matched",
+            "--out", tmp_path / "synther", check=True)
+    run_cli("tsc_goda.augment", *common, "--top-n", "0.25", "--goal-scale", "1.0", "--out", tmp_path / "g10",
+            check=True)
     means = {}
     for lam in ("1.0", "1.1", "1.2"):
         out = tmp_path / f"l{lam}"
         if lam != "1.0":
-            run_cli("tsc_goda.augment", *common, "--goal-scale", lam, "--from-model", tmp_path / "g10" / "model.pt",
-                    "--out", out, check=True)
+            run_cli("tsc_goda.augment", "--dataset", pressure_log, "--samples", "2000", "--quiet", "--no-quality",
+                    "--seed", "1", "--top-n", "0.25", "--goal-scale", lam, "--from-model",
+                    tmp_path / "g10" / "model.pt", "--out", out, check=True)
         else:
             out = tmp_path / "g10"
-        means[lam] = data.load(out)[0]["rewards"].mean()
-    real = data.load(toy)[0]["rewards"].mean()
-    synther = data.load(tmp_path / "synther")[0]["rewards"].mean()
-    assert means["1.0"] > synther and means["1.0"] > real
-    assert means["1.0"] < means["1.1"] < means["1.2"]
+        means[lam] = _rhat(data.load(out)[0]).mean()
+    real = data.load(pressure_log)[0]["rewards"].mean()
+    synther = _rhat(data.load(tmp_path / "synther")[0]).mean()
+    assert means["1.0"] > synther and means["1.0"] > real, (means, synther, real)
+    assert means["1.0"] < means["1.1"] < means["1.2"], means
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--method", "synther", "--top-n", "0.2"], "--top-n applies to --method goda"),
+    (["--method", "synther", "--goal-scale", "1.5"], "--goal-scale applies to --method goda"),
+    (["--method", "synther", "--conditioning", "adaln"], "--conditioning applies to GODA's denoiser"),
+    (["--conditioning", "adaln", "--no-gated-skip"], "--no-gated-skip applies to --conditioning agc only"),
+    (["--synther-config", "published"], "--synther-config applies to --method synther"),
+    (["--top-n", "1.0"], "neither a whole count"),
+    (["--top-n", "0"], "neither a whole count"),
+])
+def test_options_that_cannot_apply_are_refused(toy, tmp_path, extra, message):
+    res = run_cli("tsc_goda.augment", "--dataset", toy, "--profile", "test", "--out", tmp_path / "o", *extra)
+    assert res.returncode == 2 and message in res.stderr and not (tmp_path / "o").exists(), res.stderr
+
+
+def test_top_n_accepts_counts_fractions_and_percentages():
+    from tsc_goda.augment import parse_top_n
+
+    assert parse_top_n("11") == 11 and isinstance(parse_top_n("11"), int)
+    assert parse_top_n("0.1") == pytest.approx(0.1) and parse_top_n("10%") == pytest.approx(0.1)
+
+
+def test_from_model_samples_with_the_loaded_settings(pressure_log, tmp_path):
+    run_cli("tsc_goda.augment", "--dataset", pressure_log, "--profile", "test", "--samples", "64", "--quiet",
+            "--no-quality", "--count-transform", "log1p", "--out", tmp_path / "m", check=True)
+    res = run_cli("tsc_goda.augment", "--dataset", pressure_log, "--from-model", tmp_path / "m" / "model.pt",
+                  "--steps", "10", "--out", tmp_path / "bad")
+    assert res.returncode == 2 and "--steps is a training option" in res.stderr
+    run_cli("tsc_goda.augment", "--dataset", pressure_log, "--from-model", tmp_path / "m" / "model.pt", "--samples",
+            "64", "--heun-steps", "4", "--quiet", "--no-quality", "--profile", "paper", "--out", tmp_path / "s",
+            check=True)
+    meta = json.loads((tmp_path / "s" / "metadata.json").read_text())
+    trained = json.loads((tmp_path / "m" / "metadata.json").read_text())["settings"]["model"]
+    st = meta["settings"]
+    assert st["heun_steps_used"] == 4 and st["model"] == trained and st["count_transform"] == "log1p"
+    assert st["train"] is None  # nothing was trained
+
+
+@pytest.mark.parametrize("ranking", ["within", "relative"])
+def test_goal_rankings_end_to_end(pressure_log, tmp_path, ranking):
+    run_cli("tsc_goda.augment", "--dataset", pressure_log, "--profile", "test", "--samples", "300", "--top-n", "2",
+            "--goal-ranking", ranking, "--quiet", "--out", tmp_path / "a", check=True)
+    meta = json.loads((tmp_path / "a" / "metadata.json").read_text())
+    assert meta["goals"]["ranking"] == ranking and meta["settings"]["goal_ranking"] == ranking
+    pairs = meta["goals"]["selected_pairs"]
+    assert all(len(p) == 2 for p in pairs) and len(pairs) == (8 if ranking == "within" else 2)
+    if ranking == "within":
+        assert sorted({p[1] for p in pairs}) == [0, 1, 2, 3]  # two per intersection
+    model = torch.load(tmp_path / "a" / "model.pt", weights_only=True)
+    assert model["config"]["goal_ranking"] == ranking
+    assert model["config"]["denoiser"]["goal_inputs"] == (2 if ranking == "relative" else 1)
+    q = json.loads((tmp_path / "a" / "quality.json").read_text())["goda"]["per_intersection"]
+    assert sum(v["synthetic_share"] for v in q.values()) == pytest.approx(1.0)
+    assert sum(v["real_share"] for v in q.values()) == pytest.approx(1.0)
+    # a relative model samples again from its own file with its own ranking
+    run_cli("tsc_goda.augment", "--dataset", pressure_log, "--from-model", tmp_path / "a" / "model.pt", "--samples",
+            "50", "--top-n", "2", "--quiet", "--no-quality", "--out", tmp_path / "b", check=True)

@@ -54,11 +54,27 @@ def _gmm_denoiser(means, stds, weights):
     return d
 
 
+def _as_network(d, sigma_data):
+    """The analytic D as the network F that `denoise()` preconditions: F(c_in x; c_noise) = (D(x) - c_skip x) / c_out,
+    with sigma recovered from c_noise = ln(sigma) / 4 and x from c_in x. A swapped c_in, c_skip or c_out in
+    `denoise()` no longer gives back D."""
+
+    def net(x_in, c_noise, cond):
+        sigma = torch.exp(4 * c_noise.double())
+        c_skip, c_out, c_in, _ = preconditioning(sigma, sigma_data)
+        x = x_in.double() / c_in[:, None]
+        return ((d(x, sigma[:1], cond) - c_skip[:, None] * x) / c_out[:, None]).float()
+
+    return net
+
+
 def test_sampler_matches_a_gaussian_mixture():
     means, stds, weights = [[-2.0, 0.0], [2.0, 1.0]], [0.5, 0.3], [0.3, 0.7]
     n = 4000
     noise = per_sample_noise(0, range(n), (2,), 64)
-    x = heun_sampler(None, noise, None, EDMConfig(), 64, denoiser=_gmm_denoiser(means, stds, weights)).double()
+    cfg = EDMConfig(sigma_data=1.5)  # != 1, so that the preconditioning is exercised in full
+    net = _as_network(_gmm_denoiser(means, stds, weights), cfg.sigma_data)
+    x = heun_sampler(net, noise, None, cfg, 64).double()  # through denoise(): D = c_skip x + c_out F(c_in x)
     right = x[:, 0] > 0
     assert right.double().mean().item() == pytest.approx(0.7, abs=0.03)
     expect_mean = 0.3 * np.array(means[0]) + 0.7 * np.array(means[1])
@@ -66,6 +82,56 @@ def test_sampler_matches_a_gaussian_mixture():
     np.testing.assert_allclose(x[right].std(0).numpy(), [0.3, 0.3], atol=0.04)
     np.testing.assert_allclose(x[~right].std(0).numpy(), [0.5, 0.5], atol=0.05)
     np.testing.assert_allclose(x[right].mean(0).numpy(), means[1], atol=0.04)
+
+
+def test_training_loss_is_the_weighted_denoising_error():
+    """training_loss = mean of lambda(sigma) (D(x + n; sigma) - x)^2 with ln sigma ~ N(P_mean, P_std^2): checked
+    against a hand computation with the same draws and a network whose D is known (F = 0: D = c_skip (x + n))."""
+    from tsc_goda.diffusion.edm import training_loss
+
+    cfg = EDMConfig(sigma_data=0.7)
+    x = torch.randn(512, 3, generator=torch.Generator().manual_seed(1))
+    loss = training_loss(lambda xi, cn, c: torch.zeros_like(xi), x, None, cfg, torch.Generator().manual_seed(5))
+    g = torch.Generator().manual_seed(5)
+    sigma = (torch.randn(512, generator=g) * cfg.p_std + cfg.p_mean).exp()
+    n = torch.randn(x.shape, generator=g) * sigma[:, None]
+    c_skip = cfg.sigma_data**2 / (sigma**2 + cfg.sigma_data**2)
+    lam = (sigma**2 + cfg.sigma_data**2) / (sigma * cfg.sigma_data) ** 2
+    expect = (lam[:, None] * (c_skip[:, None] * (x + n) - x) ** 2).mean()
+    torch.testing.assert_close(loss, expect)
+    # and the ideal denoiser of a point mass at 0 has (near) zero loss, far below F = 0
+    at_zero = torch.zeros(512, 3)
+    ideal = _as_network(lambda xx, s, c: torch.zeros_like(xx), cfg.sigma_data)
+    assert training_loss(ideal, at_zero, None, cfg, torch.Generator().manual_seed(5)).item() < 1e-8
+
+
+def test_train_then_sample_recovers_a_two_dimensional_distribution():
+    """End to end on a known 2-D distribution: two well-separated Gaussians, 25 % / 75 %."""
+    from tsc_goda.diffusion.edm import training_loss
+
+    torch.manual_seed(0)
+    g = torch.Generator().manual_seed(0)
+    n = 4096
+    left = torch.rand(n, generator=g) < 0.25
+    data = torch.where(left[:, None], torch.tensor([-1.5, 0.0]), torch.tensor([1.5, 0.5]))
+    data = data + 0.2 * torch.randn(n, 2, generator=g)
+    cfg = EDMConfig(sigma_data=float(data.std()))
+    net = build_denoiser(DenoiserConfig(data_dim=2, width=128, n_blocks=2, emb_dim=32, conditioning="none",
+                                        architecture="residual_mlp"))
+    opt = torch.optim.Adam(net.parameters(), lr=2e-3)
+    for _ in range(1500):
+        idx = torch.randint(0, n, (256,), generator=g)
+        loss = training_loss(net, data[idx], None, cfg, g)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    net.eval()
+    x = heun_sampler(net, per_sample_noise(1, range(2000), (2,), 32), None, cfg, 32)
+    is_left = x[:, 0] < 0
+    assert is_left.float().mean().item() == pytest.approx(0.25, abs=0.06)
+    assert x[is_left].mean(0).tolist() == pytest.approx([-1.5, 0.0], abs=0.15)
+    assert x[~is_left].mean(0).tolist() == pytest.approx([1.5, 0.5], abs=0.15)
+    assert x[~is_left].std(0).tolist() == pytest.approx([0.2, 0.2], abs=0.1)
 
 
 def _toy_model(method="goda", conditioning="agc"):
@@ -176,3 +242,58 @@ def test_projection_onto_the_observation_spec():
     assert rep["needed_projection"] == 0.5 and rep["kept"] == 2
     out, rep = make_valid(decoded, spec, "filter", reward_max=0.0)
     assert rep["kept"] == 1 and out["observations"].shape == (1, 4)
+
+
+def _two_intersections():
+    """Intersection 0 is busy (reward -10 per step), intersection 1 quiet (-1 per step); 4 episodes; in episode 2
+    intersection 0 is controlled better (-8 per step), in episode 3 intersection 1 slightly better (-0.9)."""
+    rows = []
+    for ep in range(4):
+        for i, base in ((0, -10.0), (1, -1.0)):
+            r = base
+            if (ep, i) == (2, 0):
+                r = -8.0
+            if (ep, i) == (3, 1):
+                r = -0.9
+            rows += [(ep, i, t, r) for t in range(10)]
+    ep, inter, t, r = (np.array(c) for c in zip(*rows, strict=True))
+    d = {"episode_ids": ep.astype(np.int32), "intersection_ids": inter.astype(np.int16),
+         "timesteps": t.astype(np.int32), "rewards": r.astype(np.float32)}
+    from tsc_goda.data import returns_to_go
+
+    d["returns_to_go"] = returns_to_go(d["rewards"], d["episode_ids"], d["intersection_ids"], d["timesteps"])
+    return d
+
+
+def test_goal_rankings_on_a_log_with_known_answers():
+    d = _two_intersections()
+    # global: the quiet intersection's trajectories win, whatever the control was
+    _, _, g = goal_pool(d, "return", 1, "global")
+    assert g["selected_pairs"] == [[3, 1]]
+    # within: each intersection's own best episode
+    _, _, w = goal_pool(d, "return", 1, "within")
+    assert sorted(w["selected_pairs"]) == [[2, 0], [3, 1]]
+    # relative: the better-controlled busy hour stands out most against its own intersection's mean (+15 vs +0.75)
+    rel, _, r = goal_pool(d, "return", 1, "relative")
+    assert r["selected_pairs"] == [[2, 0]]
+    assert r["selected_relative_returns"][0] == pytest.approx(-80 - (-95.0))
+    assert rel[0] == pytest.approx(15.0)  # the relative RTG at t = 0 is the relative return
+
+
+def test_within_ranking_draws_goals_per_intersection_share():
+    d = _two_intersections()
+    rtg, t, info = sample_goals(d, 4000, "return", 1, 1.2, seed=0, ranking="within")
+    assert info["goal_intersections"][0] == pytest.approx(2000, abs=150)  # equal shares of the log
+    assert set(np.round(rtg / 1.0, 3)) <= set(np.round(d["returns_to_go"] / 1.2, 3))  # scaled negative goals
+
+
+def test_relative_goals_scale_only_the_relative_part_and_carry_the_baseline():
+    from tsc_goda.diffusion.goals import rtg_baseline
+
+    d = _two_intersections()
+    b = rtg_baseline(d)
+    row = np.flatnonzero((d["intersection_ids"] == 0) & (d["timesteps"] == 0))[0]
+    assert b[row] == pytest.approx(-95.0)  # mean of -100, -100, -80, -100
+    rtg, t, info = sample_goals(d, 500, "return", 1, 1.2, seed=0, ranking="relative")
+    assert (info["baseline"] <= -9.0).all()  # goals stay on the busy intersection's demand level
+    np.testing.assert_allclose(rtg[t == 0], 15.0 * 1.2, rtol=1e-5)  # positive relative part x lambda

@@ -27,7 +27,7 @@ import tsc_goda
 from tsc_goda import cli, data
 from tsc_goda.diffusion.denoiser import CONDITIONINGS, DenoiserConfig, count_parameters
 from tsc_goda.diffusion.edm import EDMConfig
-from tsc_goda.diffusion.goals import GOAL_SELECTIONS, goal_pool, sample_goals, scale_goals
+from tsc_goda.diffusion.goals import GOAL_RANKINGS, GOAL_SELECTIONS, goal_pool, rtg_baseline, sample_goals, scale_goals
 from tsc_goda.diffusion.model import ModelConfig, TrainConfig, TransitionDiffusion
 from tsc_goda.diffusion.transitions import (
     COUNT_TRANSFORMS,
@@ -82,6 +82,10 @@ def parse_args(argv=None):
                    "(default return; GODA only)")
     p.add_argument("--top-n", type=parse_top_n, default=None, help="trajectories whose goals are used: a whole count "
                    "(e.g. 11), a fraction strictly between 0 and 1 (0.1) or a percentage (10%%); default 0.1")
+    p.add_argument("--goal-ranking", default=None, choices=GOAL_RANKINGS,
+                   help="how trajectories are ranked for goals: global (the paper's), within (each intersection's "
+                        "own top-n), relative (return minus the intersection's mean; conditioned on the relative RTG "
+                        "and its baseline, lambda scales the relative part); default global")
     p.add_argument("--goal-scale", type=float, default=None, help="lambda: positive RTG x lambda, negative / lambda "
                    "(default 1.2)")
     p.add_argument("--profile", default="cpu", choices=tuple(PROFILES))
@@ -120,7 +124,7 @@ def parse_args(argv=None):
     return p.parse_args(argv)
 
 
-GOAL_DEFAULTS = {"goal_selection": "return", "top_n": 0.1, "goal_scale": 1.2}
+GOAL_DEFAULTS = {"goal_selection": "return", "top_n": 0.1, "goal_scale": 1.2, "goal_ranking": "global"}
 TRAIN_OPTIONS = {"steps": "--steps", "width": "--width", "blocks": "--blocks", "batch_size": "--batch-size",
                  "lr": "--lr", "conditioning": "--conditioning", "count_transform": "--count-transform"}
 ABLATION_FLAGS = {"no_gated_skip": "--no-gated-skip", "no_gated_residual": "--no-gated-residual",
@@ -153,6 +157,7 @@ def parse_top_n(text: str) -> int | float:
 def check_option_scope(args) -> None:
     """Refuse options that cannot apply to this run instead of ignoring them; then fill in the defaults."""
     goal_given = [f"--{k.replace('_', '-')}" for k in GOAL_DEFAULTS if getattr(args, k) is not None]
+    args.goal_ranking_given = args.goal_ranking is not None
     ablations = [flag for k, flag in ABLATION_FLAGS.items() if getattr(args, k)]
     if args.method == "synther":
         if goal_given:
@@ -190,7 +195,7 @@ def resolve_device(name: str) -> str:
     return name
 
 
-def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int):
+def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np.ndarray | None = None):
     prof = dict(PROFILES[args.profile])
     published = args.method == "synther" and args.synther_config == "published"
     if published:
@@ -208,9 +213,14 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int):
                           gated_residual=not args.no_gated_residual, residual_gate=not args.residual_without_gate,
                           max_timestep=max(10 * max_t, 1000), architecture="residual_mlp" if synther else "agc",
                           activation="relu" if published else "silu", layer_norm=not published,
-                          block_linears=1 if published else 2)
+                          block_linears=1 if published else 2, goal_inputs=2 if baseline is not None else 1)
     edm = replace(EDMConfig(), num_steps=prof["heun_steps"])
     mcfg = ModelConfig(args.method, dcfg, edm, float(rtg.mean()), float(max(rtg.std(), 1e-6)), int(max_t))
+    if baseline is not None:
+        mcfg.goal_ranking = "relative"
+        mcfg.baseline_mean, mcfg.baseline_std = float(baseline.mean()), float(max(baseline.std(), 1e-6))
+    elif args.method == "goda":
+        mcfg.goal_ranking = args.goal_ranking
     tcfg = TrainConfig(steps=prof["steps"], batch_size=prof["batch_size"], lr=args.lr, ema_decay=prof["ema_decay"],
                        checkpoint_every=prof["checkpoint_every"], inject_nan_at_step=args.inject_nan_at_step)
     return mcfg, tcfg, prof
@@ -225,7 +235,7 @@ def check_goal_args(args, real: dict) -> None:
 
         raise unknown("goal selection", args.goal_selection, GOAL_SELECTIONS)
     scale_goals(np.zeros(1), args.goal_scale)
-    goal_pool(real, args.goal_selection, args.top_n)  # checks --top-n against the trajectories / timesteps
+    goal_pool(real, args.goal_selection, args.top_n, args.goal_ranking)  # checks --top-n against the trajectories
 
 
 def synthetic_dataset(valid: dict, rtg: np.ndarray | None, timesteps: np.ndarray | None, keep: np.ndarray) -> dict:
@@ -277,13 +287,19 @@ def main(argv=None) -> int:
                                             for i in range(real["observations"].shape[1])]
     codec = TransitionCodec.fit(real, n_actions, args.count_transform, count_columns(spec))
     rspec = dataset_reward_spec(meta)
-    mcfg, tcfg, prof = build_configs(args, codec.dim, real["returns_to_go"], int(real["timesteps"].max()))
+    relative = args.method == "goda" and args.goal_ranking == "relative"
+    train_data = real
+    if relative:  # condition on (RTG - b(i, t), b(i, t))
+        base = rtg_baseline(real)
+        train_data = dict(real, returns_to_go=(real["returns_to_go"] - base).astype(np.float32), goal_baseline=base)
+    mcfg, tcfg, prof = build_configs(args, codec.dim, train_data["returns_to_go"], int(real["timesteps"].max()),
+                                     train_data.get("goal_baseline"))
     n_samples = args.samples or prof["samples"]
     goda = args.method == "goda"
     settings = {"method": args.method, "synther_config": None if goda else args.synther_config,
                 "profile": args.profile, "profile_settings": prof, "samples": n_samples,
                 "goal_selection": args.goal_selection if goda else None, "top_n": args.top_n if goda else None,
-                "goal_scale": args.goal_scale if goda else None,
+                "goal_scale": args.goal_scale if goda else None, "goal_ranking": args.goal_ranking if goda else None,
                 "validity": args.validity, "reward_tolerance": args.reward_tolerance,
                 "count_transform": args.count_transform, "reward_spec": rspec, "device": device, "seed": args.seed,
                 "model": mcfg.to_dict(), "train": asdict(tcfg), "from_model": args.from_model}
@@ -304,6 +320,11 @@ def main(argv=None) -> int:
                              f"has {codec.dim}")
         if model.cfg.method != args.method:
             raise UsageError(f"--from-model: the model was trained with --method {model.cfg.method}")
+        if goda and not args.goal_ranking_given:
+            args.goal_ranking = settings["goal_ranking"] = model.cfg.goal_ranking
+        if goda and (model.cfg.goal_ranking == "relative") != (args.goal_ranking == "relative"):
+            raise UsageError(f"--from-model: the model was trained for --goal-ranking {model.cfg.goal_ranking}; "
+                             f"--goal-ranking {args.goal_ranking} needs a model conditioned on other goals")
         # sample with the loaded model's settings (and --heun-steps if given), and record those
         settings.update(model=model.cfg.to_dict(), train=None, profile_settings=None,
                         count_transform=model.codec.transform,
@@ -312,22 +333,23 @@ def main(argv=None) -> int:
         model.save(out / "model.pt", {"source_sha256": _sha256(args.dataset), "from_model": args.from_model})
     else:
         model = TransitionDiffusion(mcfg, codec, device, seed=args.seed)
-        result = model.train(real, tcfg, out, seed=args.seed, resume=args.resume, quiet=args.quiet)
+        result = model.train(train_data, tcfg, out, seed=args.seed, resume=args.resume, quiet=args.quiet)
         history = result["history"]
         timings["train_seconds"] = round(result["train_seconds"], 2)
         model.save(out / "model.pt", {"source_sha256": _sha256(args.dataset)})
     # goals
     if args.method == "goda":
         rtg, ts, goal_info = sample_goals(real, n_samples, args.goal_selection, args.top_n, args.goal_scale,
-                                          args.seed)
+                                          args.seed, args.goal_ranking)
     else:
         rtg, ts, goal_info = np.zeros(n_samples, np.float32), np.full(n_samples, -1, np.int32), {"selection": None}
     ts_model = np.clip(ts, 0, None)
     ts0 = time.perf_counter()
     heun_steps = args.heun_steps or model.cfg.edm.num_steps
     settings["heun_steps_used"] = heun_steps
+    baseline = goal_info.pop("baseline", None)
     x = model.sample(n_samples, rtg, ts_model, seed=args.seed, num_steps=heun_steps,
-                     batch_size=args.sample_batch_size, quiet=args.quiet)
+                     batch_size=args.sample_batch_size, quiet=args.quiet, baseline=baseline)
     timings["sample_seconds"] = round(time.perf_counter() - ts0, 2)
     timings["samples_per_second"] = round(n_samples / max(timings["sample_seconds"], 1e-9), 1)
     decoded = model.codec.decode(x)

@@ -87,6 +87,32 @@ def heldout_split(real: dict, seed: int, share: float = 0.1) -> tuple[dict, dict
     return {k: v[mask] for k, v in real.items()}, {k: v[~mask] for k, v in real.items()}
 
 
+def per_intersection(real: dict, syn: dict, codec: TransitionCodec, shown: np.ndarray, seed: int,
+                     max_ref: int = 5000, max_query: int = 5000) -> dict:
+    """Per real intersection: its share of the log and mean reward, and the share and mean reward of the synthetic
+    samples assigned to it. Synthetic rows carry no intersection (SynthER has none to carry), so each is assigned to
+    the intersection of its nearest real state (normalised s, a subsample of the log): the same rule for every
+    method."""
+    rng = np.random.default_rng([seed, 3])
+    inter = real["intersection_ids"].astype(np.int64)
+    ref = rng.permutation(len(inter))[:max_ref]
+    o = codec.obs_dim
+    enc = codec.encode({k: v[ref] for k, v in real.items()})[:, :o]
+    q = rng.permutation(len(syn["actions"]))[:max_query]
+    enc_syn = codec.encode({k: syn[k][q] for k in ("observations", "actions", "rewards", "next_observations")})[:, :o]
+    nearest = torch.cat([torch.cdist(torch.from_numpy(enc_syn[s:s + 2048]), torch.from_numpy(enc)).argmin(1)
+                         for s in range(0, len(q), 2048)]).numpy()
+    assigned = inter[ref][nearest]
+    out = {}
+    for i in np.unique(inter):
+        mine = assigned == i
+        out[str(i)] = {"real_share": float(np.mean(inter == i)), "real_mean_reward": float(real["rewards"][inter == i]
+                                                                                           .mean()),
+                       "synthetic_share": float(mine.mean()),
+                       "synthetic_mean_reward": float(shown[q][mine].mean()) if mine.any() else None}
+    return out
+
+
 def quality_report(real: dict, meta: dict, synthetic: dict[str, dict], top_n: float = 0.1, profile: str = "cpu",
                    seed: int = 0, max_points: int = 5000, raw: dict[str, dict] | None = None) -> tuple[dict, dict]:
     """(report, per-sample points for plotting) comparing each synthetic set with the real data; `raw` holds the
@@ -153,6 +179,7 @@ def quality_report(real: dict, meta: dict, synthetic: dict[str, dict], top_n: fl
             order = np.argsort(-per_feature)
             report[name]["projection_change_std_units"] = {fnames[i]: round(float(per_feature[i]), 4)
                                                            for i in order}
+        report[name]["per_intersection"] = per_intersection(real, syn, codec, shown, seed)
         points[name] = (l2, err, shown)
     return report, points
 

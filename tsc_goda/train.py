@@ -41,12 +41,17 @@ def parse_args(argv=None):
     p.add_argument("--synthetic-weight", type=float, default=None, help="fraction of each batch drawn from "
                    "synthetic rows (default: uniform over the union)")
     p.add_argument("--synthetic-only", action="store_true", help="train on the synthetic rows alone")
-    p.add_argument("--gamma", type=float, default=0.95)
+    p.add_argument("--gamma", type=float, default=None, help="discount (default: the learner's, see ALGO_DEFAULTS)")
     p.add_argument("--lr", type=float, default=3e-4)
     p.add_argument("--batch-size", type=int, default=256)
     p.add_argument("--hidden", type=int, default=256)
-    p.add_argument("--alpha", type=float, default=1.0, help="CQL / DataLight conservative weight")
+    p.add_argument("--alpha", type=float, default=None, help="CQL / DataLight conservative weight (default: the "
+                   "learner's)")
+    p.add_argument("--reward-scale", default=None, help="multiply rewards by this in training, or 'auto' = 1 / std "
+                   "of the training rewards (default: the learner's)")
     p.add_argument("--bcq-threshold", type=float, default=0.3)
+    p.add_argument("--attention-dim", type=int, default=32, help="DataLight: embedding width of the attention")
+    p.add_argument("--attention-heads", type=int, default=4, help="DataLight: heads per self-attention")
     p.add_argument("--log-every", type=int, default=250)
     p.add_argument("--checkpoint-every", type=int, default=5000)
     p.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
@@ -54,6 +59,36 @@ def parse_args(argv=None):
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)
     return p.parse_args(argv)
+
+
+# Per-learner defaults for what the learner's paper sets; everything else is shared (LearnerConfig). Why each:
+# - datalight: gamma 0.8 and reward scale 0.25 (the pressure weight -0.25), the XLight family's configuration that
+#   DataLight's published code builds on (recalled from the published configuration; the GPL code was not
+#   consulted).
+# - cql / bcq / bc: gamma 0.95, raw rewards, alpha 1 (see README: CQL's alpha vs the reward scale, measured).
+ALGO_DEFAULTS = {
+    "datalight": {"gamma": 0.8, "reward_scale": 0.25, "alpha": 1.0},
+    "cql": {"gamma": 0.95, "reward_scale": 1.0, "alpha": 1.0},
+    "bcq": {"gamma": 0.95, "reward_scale": 1.0, "alpha": 1.0},
+    "bc": {"gamma": 0.95, "reward_scale": 1.0, "alpha": 1.0},
+}
+
+
+def resolve_learner_defaults(args, rewards: np.ndarray) -> None:
+    d = ALGO_DEFAULTS.get(args.algo, ALGO_DEFAULTS["cql"])
+    args.gamma = d["gamma"] if args.gamma is None else args.gamma
+    args.alpha = d["alpha"] if args.alpha is None else args.alpha
+    scale = d["reward_scale"] if args.reward_scale is None else args.reward_scale
+    if scale == "auto":
+        scale = 1.0 / max(float(np.std(rewards)), 1e-6)
+    try:
+        args.reward_scale = float(scale)
+    except ValueError:
+        raise UsageError(f"--reward-scale must be a positive number or 'auto'; got {scale}") from None
+    if not args.reward_scale > 0:
+        raise UsageError(f"--reward-scale must be positive; got {args.reward_scale}")
+    if not 0 <= args.gamma < 1:
+        raise UsageError(f"--gamma must be in [0, 1); got {args.gamma}")
 
 
 def load_union(paths: list[str], synthetic_only: bool) -> tuple[list[dict], dict]:
@@ -85,8 +120,11 @@ def train(args) -> dict:
         raise UsageError(f"--synthetic-weight must be in [0, 1]; got {args.synthetic_weight}")
     if args.bcq_threshold is not None and not 0 < args.bcq_threshold <= 1:
         raise UsageError(f"--bcq-threshold must be in (0, 1]; got {args.bcq_threshold}")
-    if args.alpha < 0:
+    if args.alpha is not None and args.alpha < 0:
         raise UsageError(f"--alpha must be >= 0; got {args.alpha}")
+    if args.attention_dim < 1 or args.attention_heads < 1 or args.attention_dim % args.attention_heads:
+        raise UsageError(f"--attention-dim ({args.attention_dim}) must be a positive multiple of --attention-heads "
+                         f"({args.attention_heads})")
     if args.threads:
         torch.set_num_threads(args.threads)
     if not args.dataset:
@@ -99,6 +137,7 @@ def train(args) -> dict:
         args.out = str(cli.default_run_dir("train", Path(args.dataset[-1]).parent.name, args.algo,
                                            f"seed{args.seed}"))
     parts, meta = load_union(args.dataset, args.synthetic_only)
+    resolve_learner_defaults(args, np.concatenate([p["rewards"] for p in parts]))
     n_actions = len(meta.get("action_phases") or []) or int(max(p["actions"].max() for p in parts)) + 1
     obs_dim = parts[0]["observations"].shape[1]
     structure = datalight_structure(meta.get("observation_features") or [], meta.get("action_phases") or []) \
@@ -107,9 +146,10 @@ def train(args) -> dict:
     if not args.quiet:
         print(f"training into {out}", flush=True)
     torch.manual_seed(args.seed)
-    replay = ReplayData(parts, args.synthetic_weight, args.device)
+    replay = ReplayData(parts, args.synthetic_weight, args.device, args.reward_scale)
     cfg = LearnerConfig(gamma=args.gamma, lr=args.lr, batch_size=args.batch_size, hidden=args.hidden,
-                        alpha=args.alpha, bcq_threshold=args.bcq_threshold)
+                        alpha=args.alpha, bcq_threshold=args.bcq_threshold, attention_dim=args.attention_dim,
+                        attention_heads=args.attention_heads, reward_scale=args.reward_scale)
     learner = ALGOS[args.algo](obs_dim, n_actions, cfg, replay.obs_mean, replay.obs_std, structure)
     gen = torch.Generator().manual_seed(args.seed)
     step, rows = 0, []

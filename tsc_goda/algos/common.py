@@ -32,6 +32,11 @@ class LearnerConfig:
     """BCQ: weight of the imitation logits' L2 penalty"""
     attention_dim: int = 32
     """DataLight: embedding size of segments, lanes and phases"""
+    attention_heads: int = 4
+    """DataLight: heads of each self-attention"""
+    reward_scale: float = 1.0
+    """rewards are multiplied by this in every update (the policy is unchanged by it; the Q scale, and so the weight
+    of the conservative term against the TD term, is)"""
 
 
 class Batch:
@@ -45,7 +50,8 @@ class Batch:
 class ReplayData:
     """Union of datasets with optional sampling weight for synthetic rows."""
 
-    def __init__(self, parts: list[dict], synthetic_weight: float | None = None, device: str = "cpu"):
+    def __init__(self, parts: list[dict], synthetic_weight: float | None = None, device: str = "cpu",
+                 reward_scale: float = 1.0):
         cat = {k: np.concatenate([p[k] for p in parts]) for k in ("observations", "actions", "rewards",
                                                                     "next_observations", "terminations")}
         synth = np.concatenate([p.get("is_synthetic", np.zeros(len(p["actions"]), bool)) for p in parts])
@@ -53,7 +59,7 @@ class ReplayData:
         self.device = torch.device(device)
         self.obs = torch.from_numpy(cat["observations"]).to(self.device)
         self.actions = torch.from_numpy(cat["actions"]).to(self.device)
-        self.rewards = torch.from_numpy(cat["rewards"]).to(self.device)
+        self.rewards = torch.from_numpy(cat["rewards"] * np.float32(reward_scale)).to(self.device)
         self.next_obs = torch.from_numpy(cat["next_observations"]).to(self.device)
         self.terminations = torch.from_numpy(cat["terminations"].astype(np.float32)).to(self.device)
         self.n_synthetic = int(synth.sum())

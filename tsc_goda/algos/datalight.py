@@ -2,8 +2,9 @@
 Using Offline Reinforcement Learning" (2023), re-implemented from the paper's description (no code copied).
 
 On the `datalight` observation (per movement lane and 50-m segment: count, velocity saturation, unsaturation):
-attention over a lane's 4 segments -> lane embedding; attention over the lanes of each phase -> phase embedding
-(plus a learned flag for the current phase); self-attention across phases; dueling head
+multi-head self-attention with positional encoding over a lane's 4 segments -> lane embedding; the same over the
+lanes of each phase -> phase embedding (plus a learned flag for the current phase); self-attention across phases;
+dueling head
 Q(s, p) = V(s) + A(s, p) - mean_p' A(s, p'). Trained like CQL (double-DQN TD + alpha * conservative term):
 
 L = E_D[(Q(s,a) - y)^2] + alpha * E_s~D[ logsumexp_a Q(s,a) - Q(s,a_data) ]
@@ -37,31 +38,51 @@ def datalight_structure(feature_names: list[str], phase_names: list[str]) -> dic
     return {"phase_idx": phase_idx, "seg_idx": seg_idx, "phase_movements": phase_movements}
 
 
-class AttentionPool(nn.Module):
-    """Additive attention pooling over dimension -2."""
+def sinusoidal_positions(n: int, dim: int) -> torch.Tensor:
+    """Fixed sinusoidal positional encoding [n, dim] (Vaswani et al. 2017)."""
+    pos = torch.arange(n, dtype=torch.float32)[:, None]
+    i = torch.arange(0, dim, 2, dtype=torch.float32)
+    angle = pos / torch.pow(10_000.0, i / dim)
+    pe = torch.zeros(n, dim)
+    pe[:, 0::2] = torch.sin(angle)
+    pe[:, 1::2] = torch.cos(angle[:, : dim // 2])
+    return pe
 
-    def __init__(self, dim: int):
+
+class SelfAttentionPool(nn.Module):
+    """Tokens + positional encoding -> multi-head self-attention (residual, LayerNorm) -> mean over the tokens."""
+
+    def __init__(self, dim: int, heads: int, n_tokens: int):
         super().__init__()
-        self.score = nn.Sequential(nn.Linear(dim, dim), nn.Tanh(), nn.Linear(dim, 1))
+        self.register_buffer("pos", sinusoidal_positions(n_tokens, dim))
+        self.attn = nn.MultiheadAttention(dim, num_heads=heads, batch_first=True)
+        self.norm = nn.LayerNorm(dim)
 
-    def forward(self, h):
-        w = torch.softmax(self.score(h), dim=-2)
-        return (w * h).sum(-2)
+    def forward(self, h: torch.Tensor) -> torch.Tensor:  # [..., T, d] -> [..., d]
+        lead = h.shape[:-2]
+        x = (h + self.pos).reshape(-1, *h.shape[-2:])
+        a, _ = self.attn(x, x, x, need_weights=False)
+        return self.norm(x + a).mean(1).reshape(*lead, h.shape[-1])
 
 
 class DataLightNet(nn.Module):
-    def __init__(self, obs_dim, n_actions, dim, mean, std, structure):
+    """Segment tokens of each lane (count, saturation, unsaturation) -> self-attention with positional encoding over
+    the 4 segments -> lane embedding; the lanes of each phase -> self-attention with positional encoding -> phase
+    embedding (+ a learned flag for the current phase); self-attention across phases; dueling head."""
+
+    def __init__(self, obs_dim, n_actions, dim, mean, std, structure, heads: int = 4):
         super().__init__()
+        if dim % heads:
+            raise UsageError(f"--attention-dim {dim} must be a multiple of --attention-heads {heads}")
         self.norm = Normalise(mean, std)
         self.register_buffer("phase_idx", torch.tensor(structure["phase_idx"]))
         self.register_buffer("seg_idx", torch.tensor(structure["seg_idx"]))  # [12, 4, 3]
         self.register_buffer("phase_movements", torch.tensor(structure["phase_movements"]))  # [P, 2]
         self.seg_embed = nn.Linear(3, dim)
-        self.seg_pos = nn.Parameter(torch.zeros(4, dim))
-        self.seg_pool = AttentionPool(dim)
-        self.lane_pool = AttentionPool(dim)
+        self.seg_attn = SelfAttentionPool(dim, heads, self.seg_idx.shape[1])
+        self.lane_attn = SelfAttentionPool(dim, heads, self.phase_movements.shape[1])
         self.current = nn.Parameter(torch.zeros(dim))
-        self.across = nn.MultiheadAttention(dim, num_heads=2, batch_first=True)
+        self.across = nn.MultiheadAttention(dim, num_heads=heads, batch_first=True)
         self.ln = nn.LayerNorm(dim)
         self.advantage = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, 1))
         self.value = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, 1))
@@ -69,11 +90,11 @@ class DataLightNet(nn.Module):
     def forward(self, obs):
         x = self.norm(obs)
         segs = x[:, self.seg_idx]  # [B, 12, 4, 3]
-        lanes = self.seg_pool(torch.relu(self.seg_embed(segs) + self.seg_pos))  # [B, 12, d]
-        phases = self.lane_pool(lanes[:, self.phase_movements])  # [B, P, d]
+        lanes = self.seg_attn(torch.relu(self.seg_embed(segs)))  # [B, 12, d]
+        phases = self.lane_attn(lanes[:, self.phase_movements])  # [B, P, d]
         cur = obs[:, self.phase_idx].unsqueeze(-1)  # raw one-hot
         phases = phases + cur * self.current
-        att, _ = self.across(phases, phases, phases)
+        att, _ = self.across(phases, phases, phases, need_weights=False)
         phases = self.ln(phases + att)
         adv = self.advantage(phases).squeeze(-1)  # [B, P]
         val = self.value(phases.mean(1))  # [B, 1]
@@ -87,4 +108,5 @@ class DataLight(CQL):
     def acting_net(obs_dim, n_actions, cfg, obs_mean, obs_std, structure=None):
         if structure is None:
             raise UsageError("the datalight learner needs the dataset's observation feature names")
-        return DataLightNet(obs_dim, n_actions, cfg.attention_dim, obs_mean, obs_std, structure)
+        return DataLightNet(obs_dim, n_actions, cfg.attention_dim, obs_mean, obs_std, structure,
+                            cfg.attention_heads)

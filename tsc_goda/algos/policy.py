@@ -11,7 +11,7 @@ import torch
 from tsc_goda.algos.common import LearnerConfig
 from tsc_goda.errors import UsageError
 
-POLICY_FORMAT = 1
+POLICY_FORMAT = 2  # 2: DataLight with self-attention (0.2); format 1 files are from 0.1
 
 
 def policy_payload(algo: str, cfg: LearnerConfig, obs_dim: int, n_actions: int, structure, net, spec_meta: dict):
@@ -65,8 +65,11 @@ def read_policy(path: str | Path) -> dict:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # noqa: BLE001
         raise UsageError(f"policy file '{path}' cannot be loaded safely: {exc}") from exc
-    if not isinstance(payload, dict) or payload.get("format") != POLICY_FORMAT:
+    if not isinstance(payload, dict) or "format" not in payload or "algo" not in payload:
         raise UsageError(f"'{path}' is not a tsc_goda policy file")
+    if payload["format"] != POLICY_FORMAT:
+        raise UsageError(f"policy file '{path}' has format {payload['format']} (tsc_goda 0.1); this version reads "
+                         f"format {POLICY_FORMAT}: train it again with `python -m tsc_goda.train`")
     return payload
 
 

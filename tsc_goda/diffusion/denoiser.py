@@ -59,6 +59,8 @@ class DenoiserConfig:
     """residual_mlp: silu (matched) or relu (SynthER published)"""
     layer_norm: bool = True
     """residual_mlp: pre-LayerNorm in each block and before the output (matched) or none (published)"""
+    goal_inputs: int = 1
+    """goal scalars fed to the RTG projection: 1 (RTG) or 2 (relative RTG and its baseline, `relative` ranking)"""
     block_linears: int = 2
     """residual_mlp: linear layers per block: 2 (matched: Linear-act-Linear) or 1 (published: x + Linear(act(x)))"""
 
@@ -95,15 +97,17 @@ class NoiseEmbedding(nn.Module):
 class GoalEmbedding(nn.Module):
     """concat(Linear(RTG) -> emb/2, sinusoidal(timestep) -> emb/2)."""
 
-    def __init__(self, emb_dim: int, max_timestep: int):
+    def __init__(self, emb_dim: int, max_timestep: int, goal_inputs: int = 1):
         super().__init__()
-        self.rtg = nn.Linear(1, emb_dim // 2)
+        self.goal_inputs = goal_inputs
+        self.rtg = nn.Linear(goal_inputs, emb_dim // 2)
         self.t_dim = emb_dim - emb_dim // 2
         self.max_timestep = max_timestep
         self.out = nn.Sequential(nn.SiLU(), nn.Linear(emb_dim, emb_dim))
 
     def forward(self, rtg: torch.Tensor, timestep: torch.Tensor) -> torch.Tensor:
-        e = torch.cat([self.rtg(rtg.reshape(-1, 1).float()), sinusoidal(timestep, self.t_dim, self.max_timestep)], -1)
+        e = torch.cat([self.rtg(rtg.reshape(-1, self.goal_inputs).float()),
+                       sinusoidal(timestep, self.t_dim, self.max_timestep)], -1)
         return self.out(e)
 
 
@@ -139,7 +143,7 @@ class AGCDenoiser(nn.Module):
         self.cfg = cfg
         w, e = cfg.width, cfg.emb_dim
         self.noise_emb = NoiseEmbedding(e)
-        self.goal_emb = GoalEmbedding(e, cfg.max_timestep) if cfg.conditioning != "none" else None
+        self.goal_emb = GoalEmbedding(e, cfg.max_timestep, cfg.goal_inputs) if cfg.conditioning != "none" else None
         in_context = cfg.conditioning == "in_context"
         self.use_adaln = cfg.conditioning in ("agc", "adaln", "none")
         gates = cfg.conditioning in ("agc", "none")

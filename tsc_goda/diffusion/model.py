@@ -48,15 +48,22 @@ class ModelConfig:
     rtg_mean: float = 0.0
     rtg_std: float = 1.0
     max_timestep: int = 240
+    goal_ranking: str = "global"
+    """global / within: the goal is the RTG; relative: the relative RTG plus its baseline b(i, t)"""
+    baseline_mean: float = 0.0
+    baseline_std: float = 1.0
 
     def to_dict(self) -> dict:
         return {"method": self.method, "denoiser": asdict(self.denoiser), "edm": asdict(self.edm),
-                "rtg_mean": self.rtg_mean, "rtg_std": self.rtg_std, "max_timestep": self.max_timestep}
+                "rtg_mean": self.rtg_mean, "rtg_std": self.rtg_std, "max_timestep": self.max_timestep,
+                "goal_ranking": self.goal_ranking, "baseline_mean": self.baseline_mean,
+                "baseline_std": self.baseline_std}
 
     @classmethod
     def from_dict(cls, d: dict) -> ModelConfig:
         return cls(d["method"], DenoiserConfig(**d["denoiser"]), EDMConfig(**d["edm"]), d["rtg_mean"], d["rtg_std"],
-                   d["max_timestep"])
+                   d["max_timestep"], d.get("goal_ranking", "global"), d.get("baseline_mean", 0.0),
+                   d.get("baseline_std", 1.0))
 
 
 class TransitionDiffusion:
@@ -73,12 +80,18 @@ class TransitionDiffusion:
     def conditional(self) -> bool:
         return self.cfg.method == "goda" and self.cfg.denoiser.conditioning != "none"
 
-    def goal(self, rtg: np.ndarray | torch.Tensor, timesteps) -> dict | None:
+    def goal(self, rtg: np.ndarray | torch.Tensor, timesteps, baseline=None) -> dict | None:
+        """The model's goal input: normalised RTG (or relative RTG and its normalised baseline) and timestep."""
         if not self.conditional:
             return None
-        rtg = torch.as_tensor(np.asarray(rtg, np.float32), device=self.device)
+        rtg = (torch.as_tensor(np.asarray(rtg, np.float32), device=self.device) - self.cfg.rtg_mean) / self.cfg.rtg_std
         t = torch.as_tensor(np.asarray(timesteps, np.int64), device=self.device)
-        return {"rtg": (rtg - self.cfg.rtg_mean) / self.cfg.rtg_std, "timestep": t}
+        if self.cfg.denoiser.goal_inputs == 2:
+            if baseline is None:
+                raise ValueError("this model is conditioned on (relative RTG, baseline): pass the baseline")
+            b = torch.as_tensor(np.asarray(baseline, np.float32), device=self.device)
+            rtg = torch.stack([rtg, (b - self.cfg.baseline_mean) / self.cfg.baseline_std], dim=-1)
+        return {"rtg": rtg, "timestep": t}
 
     # --- training ------------------------------------------------------------------------------------------------
     def train(self, data: dict, tcfg: TrainConfig, out_dir: Path, seed: int, resume: bool = False,
@@ -87,9 +100,8 @@ class TransitionDiffusion:
 
         x_all = torch.from_numpy(self.codec.encode(data)).to(self.device)
         rtg_all, t_all = data["returns_to_go"], data["timesteps"]
-        opt = torch.optim.Adam(self.net.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
-        sched = torch.optim.lr_scheduler.LambdaLR(
-            opt, lambda s: 0.5 * (1 + math.cos(math.pi * min(s, tcfg.steps) / tcfg.steps)))
+        base_all = data.get("goal_baseline")
+        opt, sched = self.optimiser(tcfg)
         gen = torch.Generator().manual_seed(seed)
         ckpt = out_dir / "checkpoint.pt"
         if resume:
@@ -109,27 +121,17 @@ class TransitionDiffusion:
         self.net.train()
         while self.step < tcfg.steps:
             idx = torch.randint(0, len(x_all), (tcfg.batch_size,), generator=gen)
-            goal = self.goal(rtg_all[idx.numpy()], t_all[idx.numpy()])
-            loss = training_loss(self.net, x_all[idx.to(self.device)], goal, self.cfg.edm,
-                                 generator=gen if self.device.type == "cpu" else None)
-            if tcfg.inject_nan_at_step is not None and self.step == tcfg.inject_nan_at_step:
-                loss = loss * float("nan")
-            if not torch.isfinite(loss):
+            rows = idx.numpy()
+            goal = self.goal(rtg_all[rows], t_all[rows], None if base_all is None else base_all[rows])
+            try:
+                loss = self.train_step(x_all[idx.to(self.device)], goal, opt, sched, tcfg, gen)
+            except FloatingPointError:
                 bar.close()
                 last = torch.load(ckpt, weights_only=True)["step"] if ckpt.exists() else None
                 where = f"the last good checkpoint (step {last}) is kept in {ckpt}" if last is not None else \
                     "no checkpoint had been written yet"
                 raise UsageError(f"training diverged: loss is NaN at step {self.step}; {where}. "
-                                 "Lower --lr and run again (or --resume)")
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(self.net.parameters(), 1.0)
-            opt.step()
-            sched.step()
-            self.step += 1
-            with torch.no_grad():
-                for pe, p in zip(self.ema.parameters(), self.net.parameters(), strict=True):
-                    pe.lerp_(p, 1 - tcfg.ema_decay)
+                                 "Lower --lr and run again (or --resume)") from None
             losses.append(loss.item())
             if self.step % tcfg.log_every == 0 or self.step == tcfg.steps:
                 mean_loss = float(np.mean(losses))
@@ -145,10 +147,35 @@ class TransitionDiffusion:
         self.net.eval()
         return {"history": history, "train_seconds": time.perf_counter() - t0, "steps": self.step}
 
+    def train_step(self, x: torch.Tensor, goal, opt, sched, tcfg: TrainConfig, gen=None) -> torch.Tensor:
+        """One optimiser step exactly as training runs it: EDM loss, NaN check (FloatingPointError), backward,
+        gradient clipping at 1, Adam, cosine schedule, EMA update. Also what the benchmark times."""
+        loss = training_loss(self.net, x, goal, self.cfg.edm, generator=gen if self.device.type == "cpu" else None)
+        if tcfg.inject_nan_at_step is not None and self.step == tcfg.inject_nan_at_step:
+            loss = loss * float("nan")
+        if not torch.isfinite(loss):
+            raise FloatingPointError("loss is not finite")
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(self.net.parameters(), 1.0)
+        opt.step()
+        sched.step()
+        self.step += 1
+        with torch.no_grad():
+            for pe, p in zip(self.ema.parameters(), self.net.parameters(), strict=True):
+                pe.lerp_(p, 1 - tcfg.ema_decay)
+        return loss
+
+    def optimiser(self, tcfg: TrainConfig):
+        opt = torch.optim.Adam(self.net.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
+        sched = torch.optim.lr_scheduler.LambdaLR(
+            opt, lambda s: 0.5 * (1 + math.cos(math.pi * min(s, tcfg.steps) / tcfg.steps)))
+        return opt, sched
+
     # --- sampling ------------------------------------------------------------------------------------------------
     @torch.no_grad()
     def sample(self, n: int, rtg: np.ndarray | None, timesteps: np.ndarray | None, seed: int, num_steps: int,
-               batch_size: int = 4096, quiet: bool = False) -> np.ndarray:
+               batch_size: int = 4096, quiet: bool = False, baseline: np.ndarray | None = None) -> np.ndarray:
         """`n` standardised transition vectors; sample j's noise depends only on (seed, j)."""
         from tsc_goda.cli import progress
 
@@ -159,7 +186,9 @@ class TransitionDiffusion:
         for start in range(0, n, batch_size):
             idx = range(start, min(start + batch_size, n))
             noise = per_sample_noise(seed, idx, (self.codec.dim,), num_steps, device=self.device)
-            goal = self.goal(rtg[idx.start:idx.stop], timesteps[idx.start:idx.stop]) if self.conditional else None
+            sl = slice(idx.start, idx.stop)
+            goal = self.goal(rtg[sl], timesteps[sl], None if baseline is None else baseline[sl]) \
+                if self.conditional else None
             out[idx.start:idx.stop] = heun_sampler(self.ema, noise, goal, self.cfg.edm, num_steps).cpu().numpy()
             bar.update(len(idx))
             bar.set_postfix(samples_per_s=f"{(idx.stop) / (time.perf_counter() - t0):.0f}")
