@@ -109,13 +109,13 @@ def test_count_transform_lets_the_model_represent_zero_counts(pressure_log, tmp_
     """Gaussian diffusion on a zero-inflated count: without the transform many generated counts sit a vehicle or
     more below zero and the projection has to move them."""
     moved = {}
-    for tr in ("none", "sqrt"):
+    for tr in ("none", "hurdle"):
         run_cli("tsc_goda.augment", "--dataset", pressure_log, "--method", "synther", "--profile", "test",
                 "--samples", "1000", "--count-transform", tr, "--no-quality", "--quiet", "--out", tmp_path / tr,
                 check=True)
         moved[tr] = json.loads((tmp_path / tr / "metadata.json").read_text())["validity"][
             "count_changed_by_more_than_half"]
-    assert moved["sqrt"] < 0.7 * moved["none"], moved  # measured 0.18 vs 0.38
+    assert moved["hurdle"] < 0.25 * moved["none"], moved
 
 
 def test_augment_writes_every_output(toy, tmp_path):

@@ -297,3 +297,26 @@ def test_relative_goals_scale_only_the_relative_part_and_carry_the_baseline():
     rtg, t, info = sample_goals(d, 500, "return", 1, 1.2, seed=0, ranking="relative")
     assert (info["baseline"] <= -9.0).all()  # goals stay on the busy intersection's demand level
     np.testing.assert_allclose(rtg[t == 0], 15.0 * 1.2, rtol=1e-5)  # positive relative part x lambda
+
+
+@pytest.mark.parametrize("transform", ["hurdle", "sqrt", "log1p", "none"])
+def test_count_transforms_round_trip_and_hurdle_never_goes_below_zero(transform):
+    rng = np.random.default_rng(0)
+    n = 500
+    counts = np.where(rng.random((n, 2)) < 0.7, 0, rng.poisson(3, (n, 2)) + 1).astype(np.float32)
+    obs = np.concatenate([rng.standard_normal((n, 1)).astype(np.float32), counts], 1)
+    d = {"observations": obs, "next_observations": np.roll(obs, 1, 0), "actions": rng.integers(0, 2, n),
+         "rewards": -counts.sum(1)}
+    mask = np.array([False, True, True])
+    codec = TransitionCodec.fit(d, 2, transform, mask)
+    assert codec.dim == 2 * 3 + 2 + 1 + (4 if transform == "hurdle" else 0)
+    back = codec.decode(codec.encode(d))
+    np.testing.assert_allclose(back["observations"], obs, atol=1e-4)
+    again = TransitionCodec.from_state(codec.state())
+    assert again.dim == codec.dim and again.transform == transform
+    # whatever the model generates, a hurdle count is >= 0 (zero when its indicator is negative)
+    noise = codec.decode(rng.standard_normal((2000, codec.dim)).astype(np.float32) * 2)
+    if transform == "hurdle":
+        assert (noise["observations"][:, 1:] >= 0).all() and (noise["observations"][:, 1:] == 0).mean() > 0.2
+    elif transform == "none":
+        assert (noise["observations"][:, 1:] < -0.5).mean() > 0.1

@@ -84,3 +84,12 @@ def test_headline_table_shows_the_delay_inclusive_time_where_it_disagrees(tmp_pa
     cells = [c.strip() for c in row.split("|")[1:-1]]
     assert cells[2] == "300.00"  # within 1 %: one number
     assert cells[3] == "**280.00** [DI 340.00]"  # the average hides the vehicles kept out
+
+
+def test_bootstrap_interval_of_a_difference():
+    from tsc_goda.report import mean_diff_ci
+
+    d, lo, hi = mean_diff_ci([10.0, 11.0, 12.0], [20.0, 21.0, 22.0])
+    assert d == -10.0 and -12.0 <= lo < -10.0 < hi <= -8.0  # excludes zero: a real difference
+    d, lo, hi = mean_diff_ci([10.0, 30.0, 20.0], [21.0, 19.0, 20.0])
+    assert d == 0.0 and lo < 0 < hi  # spread swamps it

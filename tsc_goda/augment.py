@@ -102,7 +102,8 @@ def parse_args(argv=None):
     p.add_argument("--reward-tolerance", type=float, default=0.5, help="filter: largest |r - r_hat(s')| kept "
                    "(vehicles)")
     p.add_argument("--count-transform", default=None, choices=COUNT_TRANSFORMS,
-                   help="transform of count-like features before standardising (inverted after sampling)")
+                   help="transform of count-like features before standardising (inverted after sampling); default "
+                        "log1p (measured: see README)")
     p.add_argument("--conditioning", default=None, choices=CONDITIONINGS, help="GODA's denoiser conditioning "
                    "(default agc); the four ablation flags below apply to agc only")
     p.add_argument("--no-gated-skip", action="store_true", help="ablation: remove the long skip connections")
@@ -183,7 +184,7 @@ def check_option_scope(args) -> None:
         if getattr(args, k) is None:
             setattr(args, k, v)
     args.conditioning = args.conditioning or "agc"
-    args.count_transform = args.count_transform or "sqrt"
+    args.count_transform = args.count_transform or "log1p"
     args.lr = 3e-4 if args.lr is None else args.lr
 
 
@@ -315,9 +316,9 @@ def main(argv=None) -> int:
     timings: dict = {}
     if args.from_model:
         model, _ = TransitionDiffusion.load(args.from_model, device)
-        if model.codec.dim != codec.dim:
-            raise UsageError(f"--from-model: the model generates {model.codec.dim}-dim transitions, the dataset "
-                             f"has {codec.dim}")
+        if (model.codec.obs_dim, model.codec.n_actions) != (codec.obs_dim, codec.n_actions):
+            raise UsageError(f"--from-model: the model generates {model.codec.base_dim}-dim transitions, the "
+                             f"dataset has {codec.base_dim}")
         if model.cfg.method != args.method:
             raise UsageError(f"--from-model: the model was trained with --method {model.cfg.method}")
         if goda and not args.goal_ranking_given:

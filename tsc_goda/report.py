@@ -253,3 +253,14 @@ def main(argv=None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(cli.run_main(main))
+
+
+def mean_diff_ci(a, b, n_boot: int = 10_000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
+    """mean(a) - mean(b) and a percentile bootstrap confidence interval (each group resampled with replacement, as
+    independent seeds). With 3 seeds per group the interval is wide: it says how little 3 seeds pin down."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    rng = np.random.default_rng(seed)
+    da = a[rng.integers(0, len(a), (n_boot, len(a)))].mean(1)
+    db = b[rng.integers(0, len(b), (n_boot, len(b)))].mean(1)
+    lo, hi = np.quantile(da - db, [(1 - level) / 2, 1 - (1 - level) / 2])
+    return float(a.mean() - b.mean()), float(lo), float(hi)

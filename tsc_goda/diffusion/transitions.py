@@ -3,9 +3,10 @@
 Every dimension is standardised (mean/std stored with the model, so sigma_data = 1); the action block is decoded by
 argmax. Count-like features (kind `count` or `nonneg` in the observation spec) are zero-inflated (a running-vehicle
 count is 0 most of the time): Gaussian diffusion puts mass below 0 where the data has a spike at 0. With
-`count_transform` "sqrt" (default) or "log1p" they are transformed before standardising and inverted after
-sampling (sign(y) y^2, expm1(y)), so a sample slightly below 0 in transformed space is a count slightly below 0,
-not a vehicle below it.
+`count_transform` "log1p" (the default) or "sqrt" they are transformed before standardising and inverted after sampling
+(sign(y) y^2, expm1(y)); with "hurdle" each count c becomes two dimensions, sqrt(c) and a +-1 indicator of c > 0
+(a hurdle model: whether the count is zero is decided like the action, by a sign, and the magnitude only models
+the non-zero part), so no generated count can fall below zero.
 
 Validity (beyond the GODA paper): the observation spec says which features are one-hots, counts (integers, bounded
 by lane capacity), non-negative or signed bounded reals; rewards here are negated pressures/queues, so r <= 0; the
@@ -18,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 VALIDITY_MODES = ("project", "filter", "none")
-COUNT_TRANSFORMS = ("sqrt", "log1p", "none")
+COUNT_TRANSFORMS = ("hurdle", "sqrt", "log1p", "none")
 COUNT_KINDS = ("count", "nonneg")
 
 
@@ -40,8 +41,15 @@ class TransitionCodec:
         self.count_mask = np.concatenate([obs_counts, np.zeros(self.n_actions + 1, bool), obs_counts])
 
     @property
-    def dim(self) -> int:
+    def base_dim(self) -> int:
+        """[s, one-hot(a), r, s'] as stored."""
         return 2 * self.obs_dim + self.n_actions + 1
+
+    @property
+    def dim(self) -> int:
+        """What the model generates: the base vector, plus under `hurdle` one zero / non-zero indicator per count
+        feature of s and of s' (appended at the end)."""
+        return self.base_dim + (int(self.count_mask.sum()) if self.transform == "hurdle" else 0)
 
     @classmethod
     def fit(cls, data: dict, n_actions: int, transform: str = "none",
@@ -57,15 +65,23 @@ class TransitionCodec:
             return raw
         out = raw.copy()
         c = np.maximum(out[:, self.count_mask], 0.0)
-        out[:, self.count_mask] = np.sqrt(c) if self.transform == "sqrt" else np.log1p(c)
+        out[:, self.count_mask] = np.log1p(c) if self.transform == "log1p" else np.sqrt(c)
+        if self.transform == "hurdle":  # is it zero? a separate +-1 dimension, like the action's one-hot
+            out = np.concatenate([out, np.where(c > 0, 1.0, -1.0).astype(np.float32)], axis=1)
         return out
 
     def _inverse(self, y: np.ndarray) -> np.ndarray:
         if self.transform == "none" or not self.count_mask.any():
             return y
-        out = y.copy()
+        out = y[:, :self.base_dim].copy()
         c = out[:, self.count_mask]
-        out[:, self.count_mask] = np.sign(c) * c**2 if self.transform == "sqrt" else np.expm1(c)
+        if self.transform == "hurdle":  # zero where the indicator says so, else the squared magnitude (>= 0)
+            nonzero = y[:, self.base_dim:] > 0
+            out[:, self.count_mask] = np.where(nonzero, np.maximum(c, 0.0) ** 2, 0.0)
+        elif self.transform == "sqrt":
+            out[:, self.count_mask] = np.sign(c) * c**2
+        else:
+            out[:, self.count_mask] = np.expm1(c)
         return out
 
     @staticmethod
