@@ -1,6 +1,8 @@
 """Table of the goal-scheme measurements (issue "GODA goals"): CQL travel times per augmentation (3 seeds),
 differences against SynthER and the original data with bootstrap 95 % intervals, and the synthetic data's quality.
 
+Each policy is evaluated on SUMO seeds 100-102 (disjoint from the collection seeds 0-8) where all three exist.
+
 Usage: python results/goals/summarize.py RUNS_DIR ORIGINAL_RUNS_DIR AUG_DIR > results/goals/table.md
 (RUNS_DIR/<aug>__cql__seed<k>/metrics.json, ORIGINAL_RUNS_DIR/before__cql__seed<k>/metrics.json,
 AUG_DIR/<aug>/quality.json)."""
@@ -19,13 +21,22 @@ NAMES = {"synther_matched": "SynthER (matched)", "goda_sqrt": "GODA global (pape
 
 
 def tt(pattern, folder):
-    return np.array([json.loads(p.read_text())["average_travel_time"] for p in sorted(folder.glob(pattern))])
+    """Per policy: the mean travel time over its evaluation episodes (seed 100 in metrics.json, seeds 101-102 in
+    metrics_101_102.json where present)."""
+    out = []
+    for p in sorted(folder.glob(pattern)):
+        eps = [json.loads(p.read_text())["average_travel_time"]]
+        more = p.with_name("metrics_101_102.json")
+        if more.exists():
+            eps += [e["average_travel_time"] for e in json.loads(more.read_text())["episodes"]]
+        out.append(np.mean(eps))
+    return np.array(out)
 
 
 original = tt("before__cql__seed*/metrics.json", orig)
 synther = tt("synther_matched__cql__seed*/metrics.json", runs)
 out = {"original": original.tolist()}
-lines = ["| data | CQL travel time (s), seeds 0/1/2 | mean ± std | vs original: diff [95 % CI] | vs SynthER: diff "
+lines = ["| data | CQL travel time (s), training seeds 0/1/2 | mean ± std | vs original: diff [95 % CI] | vs SynthER: diff "
          "[95 % CI] | synthetic r_hat | min L2 | largest intersection share |", "|---|---|---|---|---|---|---|---|"]
 lines.append(f"| original | {' / '.join(f'{x:.1f}' for x in original)} | {original.mean():.1f} ± "
              f"{original.std(ddof=1):.1f} | | | | | |")
