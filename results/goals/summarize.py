@@ -36,8 +36,9 @@ def tt(pattern, folder):
 original = tt("before__cql__seed*/metrics.json", orig)
 synther = tt("synther_matched__cql__seed*/metrics.json", runs)
 out = {"original": original.tolist()}
-lines = ["| data | CQL travel time (s), training seeds 0/1/2 | mean ± std | vs original: diff [95 % CI] | vs SynthER: diff "
-         "[95 % CI] | synthetic r_hat | min L2 | largest intersection share |", "|---|---|---|---|---|---|---|---|"]
+lines = ["| data | CQL travel time (s), training seeds 0/1/2 | mean ± std | vs original: diff [95 % CI] | "
+         "vs SynthER: diff [95 % CI] | synthetic r_hat | min L2 | largest intersection share |",
+         "|---|---|---|---|---|---|---|---|"]
 lines.append(f"| original | {' / '.join(f'{x:.1f}' for x in original)} | {original.mean():.1f} ± "
              f"{original.std(ddof=1):.1f} | | | | | |")
 for aug, label in NAMES.items():
