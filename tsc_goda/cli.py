@@ -164,11 +164,14 @@ def default_run_dir(stage: str, *parts) -> Path:
     return out
 
 
-def latest_run_file(stage: str, filename: str, what: str, hint: str) -> Path:
-    """The most recently written `runs/<stage>/*/filename`, or a UsageError saying how to make one."""
+def latest_run_file(stage: str, filename: str, what: str, hint: str | None) -> Path | None:
+    """The most recently written `runs/<stage>/*/filename`; if there is none, a UsageError saying how to make one
+    (or None when `hint` is None: the caller has a fallback)."""
     root = runs_root() / stage
     found = sorted(root.glob(f"*/{filename}"), key=lambda p: p.stat().st_mtime) if root.is_dir() else []
     if not found:
+        if hint is None:
+            return None
         raise UsageError(f"no {what} given and none found under {root}/: {hint}")
     return found[-1]
 

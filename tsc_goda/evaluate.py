@@ -89,14 +89,14 @@ def main(argv=None) -> int:
 
     args = parse_args(argv)
     if not args.policy and not args.controller:
-        root = cli.runs_root() / "train"
-        policies = sorted(root.glob("*/policy.pt"), key=lambda p: p.stat().st_mtime) if root.is_dir() else []
-        if policies:
-            args.policy = str(policies[-1])
+        latest = cli.latest_run_file("train", "policy.pt", "--policy", None)
+        if latest is not None:
+            args.policy = str(latest)
             print(f"evaluating the most recent policy: {args.policy}", flush=True)
         else:
             args.controller = "max_pressure"
-            print(f"no --policy or --controller (and no policy under {root}/): evaluating max_pressure", flush=True)
+            print(f"no --policy or --controller (and no policy under {cli.runs_root() / 'train'}/): evaluating "
+                  "max_pressure", flush=True)
     if args.policy:
         from tsc_goda.algos.policy import read_policy
 
