@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import inspect
 
+from behavior_policies.advanced_colight import AdvancedCoLight
 from behavior_policies.base import Controller, EpsilonGreedy
 from behavior_policies.fixed_time import FixedTime
 from behavior_policies.max_pressure import AdvancedMaxPressure, EfficientMaxPressure, MaxPressure
@@ -11,7 +12,7 @@ from behavior_policies.random_policy import RandomController
 from behavior_policies.webster import Webster
 
 CONTROLLERS: dict[str, type] = {c.name: c for c in (FixedTime, Webster, MaxPressure, EfficientMaxPressure,
-                                                    AdvancedMaxPressure, RandomController)}
+                                                    AdvancedMaxPressure, AdvancedCoLight, RandomController)}
 
 
 def make_controller(name: str, epsilon: float = 0.0, seed: int = 0, env=None, **kwargs) -> Controller:
@@ -52,5 +53,15 @@ def check_controller(name: str, params: dict, n_phases: int) -> None:
         pass
 
 
-__all__ = ["CONTROLLERS", "AdvancedMaxPressure", "Controller", "EfficientMaxPressure", "EpsilonGreedy", "FixedTime",
-           "MaxPressure", "RandomController", "Webster", "check_controller", "make_controller"]
+def check_controller_scenario(name: str, params: dict, scenario: str) -> None:
+    """Controllers that need a file per scenario (Advanced-CoLight's weights) refuse a missing one here, in the
+    main process, before any simulation or worker starts."""
+    if name == "advanced_colight":
+        from behavior_policies.advanced_colight import read_weights, resolve_weights
+
+        read_weights(resolve_weights(scenario, params.get("weights")))
+
+
+__all__ = ["CONTROLLERS", "AdvancedCoLight", "AdvancedMaxPressure", "Controller", "EfficientMaxPressure",
+           "EpsilonGreedy", "FixedTime", "MaxPressure", "RandomController", "Webster", "check_controller",
+           "check_controller_scenario", "make_controller"]

@@ -28,7 +28,7 @@ from tsc_goda.rollout import run_episodes
 def parse_args(argv=None):
     p = cli.parser("python -m tsc_goda.collect", __doc__.splitlines()[0])
     p.add_argument("--controller", default="fixed_time", help="fixed_time, webster, max_pressure, "
-                   "efficient_max_pressure, advanced_max_pressure, random")
+                   "efficient_max_pressure, advanced_max_pressure, advanced_colight, random")
     p.add_argument("--epsilon", type=float, default=0.0, help="probability of a uniformly random phase per step")
     p.add_argument("--controller-params", default="{}", help="JSON object of controller parameters, e.g. "
                    "'{\"order\": [0, 1, 2, 3], \"steps\": [2, 2, 1, 1]}' for fixed_time")
@@ -46,13 +46,14 @@ def parse_args(argv=None):
 
 def controller_spec(args) -> dict:
     """The controller as a plain dict, its name and parameters checked before any simulation starts."""
-    from behavior_policies import check_controller
+    from behavior_policies import check_controller, check_controller_scenario
 
     try:
         params = json.loads(args.controller_params)
     except json.JSONDecodeError as exc:
         raise UsageError(f"--controller-params is not valid JSON: {exc}") from exc
     check_controller(args.controller, params, args.phases)
+    check_controller_scenario(args.controller, params, cli.scenario_label(args))
     if not 0.0 <= args.epsilon <= 1.0:
         raise UsageError(f"--epsilon must be in [0, 1]; got {args.epsilon}")
     return {"controller": args.controller, "epsilon": args.epsilon, "params": params}

@@ -64,7 +64,8 @@ def read_policy(path: str | Path) -> dict:
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # noqa: BLE001
-        raise UsageError(f"policy file '{path}' cannot be loaded safely: {exc}") from exc
+        raise UsageError(f"policy file '{path}' cannot be loaded safely: "
+                         f"{(str(exc).strip().splitlines() or [type(exc).__name__])[0]}") from exc
     if not isinstance(payload, dict) or "format" not in payload or "algo" not in payload:
         raise UsageError(f"'{path}' is not a tsc_goda policy file")
     if payload["format"] != POLICY_FORMAT:

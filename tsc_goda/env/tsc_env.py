@@ -21,7 +21,14 @@ from tsc_goda import scenarios
 from tsc_goda._sumo import load_backend, sumo_binary
 from tsc_goda.env.metrics import episode_metrics
 from tsc_goda.env.network import MOVEMENTS, build_maps
-from tsc_goda.env.observations import N_SEGMENTS, SEGMENT_LENGTH, IntersectionState, get_observation, get_reward
+from tsc_goda.env.observations import (
+    N_SEGMENTS,
+    SEGMENT_LENGTH,
+    AMPObservation,
+    IntersectionState,
+    get_observation,
+    get_reward,
+)
 from tsc_goda.errors import UsageError
 
 _ACTIVE: list[TrafficSignalEnv] = []  # libsumo runs one simulation per process
@@ -41,6 +48,7 @@ class TrafficSignalEnv(ParallelEnv):
             raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
         self.scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir)
         self.obs_fn = get_observation(observation)
+        self._amp = AMPObservation()
         self.reward_fn = get_reward(reward)
         self.observation_name, self.reward_name = observation, reward
         self.delta_time, self.yellow_time, self.n_phases = int(delta_time), int(yellow_time), int(phases)
@@ -306,7 +314,11 @@ class TrafficSignalEnv(ParallelEnv):
         return out
 
     def _infos(self) -> dict:
+        """Per-agent measurements that controllers read whatever the observation is; `advanced_state` is the
+        Advanced-MP / Advanced-CoLight state (the `amp` observation's vector: phase one-hot, efficient pressure and
+        effective running vehicles per movement)."""
         infos = {}
+        amp = self._amp
         for m in self.maps:
             st = self.states[m.tls_id]
             ep = st.efficient_pressure
@@ -321,6 +333,7 @@ class TrafficSignalEnv(ParallelEnv):
                 "phase_varaiya_pressure": np.where(m.available, [vp[ix].sum() for ix in phase_mov], -np.inf),
                 "action_mask": np.array(m.available),
                 "phase_running_demand": np.array([st.running[ix].sum() for ix in phase_mov]),
+                "advanced_state": amp.compute(st, m),
                 "throughput": self.arrived,
                 "departed": self.departed,
                 "teleports": self.teleports,

@@ -1,0 +1,169 @@
+"""Advanced-CoLight: the neighbour graph, the attention network, weights files, online training and its CLI."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from behavior_policies.advanced_colight import (
+    AdvancedCoLight,
+    ColightConfig,
+    build_network,
+    neighbour_graph,
+    road_distances,
+    save_weights,
+)
+from tests.conftest import ROOT, run_cli
+
+JINAN = ROOT / "scenarios" / "jinan_1" / "jinan_1.net.xml"
+
+
+def _jinan_ids():
+    from tsc_goda.env.network import build_maps
+
+    return [m.tls_id for m in build_maps(JINAN)]
+
+
+def test_neighbours_are_the_nearest_intersections_on_the_road_graph():
+    ids = _jinan_ids()  # intersection_C_R on a 4 x 3 grid
+    dist = road_distances(JINAN, ids)
+    assert np.allclose(dist, dist.T) and np.all(np.diag(dist) == 0)
+    index, mask = neighbour_graph(JINAN, ids, k=5)
+    assert mask.all() and list(index[:, 0]) == list(range(len(ids)))
+    corner = ids.index("intersection_1_1")
+    # blocks are 400 m east-west and 800 m north-south: by road, two blocks east (736 m) come before one north (768)
+    assert [ids[j] for j in index[corner]] == ["intersection_1_1", "intersection_2_1", "intersection_3_1",
+                                               "intersection_1_2", "intersection_4_1"]
+    assert dist[corner, ids.index("intersection_2_1")] == pytest.approx(368, abs=1)
+    assert all(dist[corner, j] <= dist[corner, m] for j in index[corner] for m in range(len(ids))
+               if m not in index[corner])
+
+
+def _net(seed=0):
+    torch.manual_seed(seed)
+    return build_network(ColightConfig())
+
+
+def test_permuting_the_agents_gives_the_same_actions():
+    ids = _jinan_ids()
+    net = _net()
+    rng = np.random.default_rng(0)
+    obs = torch.as_tensor(rng.normal(0, 5, (len(ids), 32)).astype(np.float32))
+    index, mask = (torch.as_tensor(x) for x in neighbour_graph(JINAN, ids))
+    q = net(obs, index, mask)
+    perm = rng.permutation(len(ids))
+    p_index, p_mask = (torch.as_tensor(x) for x in neighbour_graph(JINAN, [ids[i] for i in perm]))
+    q_perm = net(obs[perm], p_index, p_mask)
+    assert torch.allclose(q_perm, q[perm], atol=1e-5)
+    assert (q_perm.argmax(1) == q[perm].argmax(1)).all()
+
+
+def test_attention_reads_neighbours_and_only_neighbours():
+    ids = _jinan_ids()
+    net = _net(1)
+    index, mask = (torch.as_tensor(x) for x in neighbour_graph(JINAN, ids, k=3))
+    obs = torch.zeros(len(ids), 32)
+    obs[:, 0] = 1.0
+    q = net(obs, index, mask)
+    i = ids.index("intersection_1_1")
+    neighbour = int(index[i, 1])
+    far = next(j for j in range(len(ids)) if j not in index[i].tolist())
+    for j, should_change in ((neighbour, True), (far, False)):
+        changed = obs.clone()
+        changed[j, 8:] = 20.0
+        diff = (net(changed, index, mask)[i] - q[i]).abs().max().item()
+        assert (diff > 1e-4) == should_change, (ids[j], diff)
+
+
+def _infos_from_env(env):
+    _, infos = env.reset(seed=5)
+    for _ in range(4):  # some traffic on the roads
+        _, _, _, _, infos = env.step({a: 1 for a in env.agents})
+    return infos
+
+
+def test_save_then_load_gives_identical_greedy_actions(tmp_path):
+    from tsc_goda.env import parallel_env
+
+    env = parallel_env("jinan_1", num_seconds=300)
+    trained = AdvancedCoLight()
+    trained.net, trained.cfg = _net(3), ColightConfig()
+    trained.bind(env)
+    infos = _infos_from_env(env)
+    meta = {"scenario": "jinan_1", "tls_ids": list(env.possible_agents), "phases": env.phase_names,
+            "feature_names": [f["name"] for f in env._amp.feature_spec(env.maps[0], 15)], "delta_time": 15,
+            "yellow_time": 5}
+    save_weights(tmp_path / "w.pt", trained.net, trained.cfg, meta)
+    loaded = AdvancedCoLight(weights=str(tmp_path / "w.pt"))
+    loaded.bind(env)
+    obs = {a: None for a in env.agents}
+    assert np.allclose(trained.q_values(infos), loaded.q_values(infos))
+    assert trained.act(obs, infos) == loaded.act(obs, infos)
+    env.close()
+    # the file holds tensors and plain values only
+    payload = torch.load(tmp_path / "w.pt", weights_only=True)
+    assert payload["tls_ids"] == meta["tls_ids"]
+
+
+def test_short_training_run_improves_on_the_untrained_network(tmp_path):
+    out = tmp_path / "acl"
+    run_cli("tsc_goda.online", "--scenario", "single_intersection", "--episodes", "8", "--eval-every", "4",
+            "--updates", "100", "--seed", "1", "--out", out, "--quiet", check=True)
+    rows = list(csv.DictReader(open(out / "learning_curve.csv")))
+    val = [float(r["validation_travel_time"]) for r in rows if r["validation_travel_time"]]
+    assert len(rows) == 9 and len(val) == 3  # episode 0 (untrained) + episodes 4 and 8
+    assert min(val[1:]) < 0.8 * val[0], val
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["best_validation_travel_time"] == min(val[1:])
+    # the shipped-weights format: collect runs the trained controller through --controller-params
+    res = run_cli("tsc_goda.evaluate", "--scenario", "single_intersection", "--controller", "advanced_colight",
+                  "--controller-params", json.dumps({"weights": str(out / "advanced_colight.pt")}), "--seed", "500",
+                  "--json", tmp_path / "m.json", "--quiet", check=True)
+    got = json.loads((tmp_path / "m.json").read_text())
+    assert got["average_travel_time"] == pytest.approx(min(val[1:]), abs=0.01), res.stdout
+
+
+def test_resume_continues_exactly(tmp_path):
+    common = ["--scenario", "single_intersection", "--eval-every", "0", "--updates", "20", "--quiet"]
+    run_cli("tsc_goda.online", *common, "--episodes", "3", "--out", tmp_path / "full", check=True)
+    run_cli("tsc_goda.online", *common, "--episodes", "2", "--out", tmp_path / "part", check=True)
+    run_cli("tsc_goda.online", *common, "--episodes", "3", "--out", tmp_path / "part", "--resume", check=True)
+
+    def curve(d):
+        return [(r["episode"], r["average_travel_time"], r["loss"]) for r in
+                csv.DictReader(open(tmp_path / d / "learning_curve.csv"))]
+
+    assert curve("full") == curve("part") and len(curve("full")) == 3
+    a = torch.load(tmp_path / "full" / "advanced_colight.pt", weights_only=True)["state_dict"]
+    b = torch.load(tmp_path / "part" / "advanced_colight.pt", weights_only=True)["state_dict"]
+    assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["tsc_goda.online", "--episodes", "0"], "--episodes must be at least 1"),
+    (["tsc_goda.online", "--algo", "colight"], "unknown online algorithm 'colight'"),
+    (["tsc_goda.online", "--epsilon-start", "1.5"], "--epsilon-start"),
+    (["tsc_goda.online", "--resume", "--out", "/nonexistent/x"], "no checkpoint"),
+    (["tsc_goda.collect", "--scenario", "single_intersection", "--controller", "advanced_colight"],
+     "no trained Advanced-CoLight weights for scenario 'single_intersection'"),
+    (["tsc_goda.evaluate", "--scenario", "single_intersection", "--controller", "advanced_colight",
+      "--controller-params", '{"weights": "pyproject.toml"}'], "cannot be loaded safely"),
+])
+def test_bad_input_exits_2_with_one_line(args, message):
+    res = run_cli(*args)
+    assert res.returncode == 2, res.stderr
+    assert message in res.stderr and len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
+
+
+def test_weights_for_another_network_are_refused(tmp_path):
+    from behavior_policies import check_controller_scenario
+
+    cfg = ColightConfig()
+    save_weights(tmp_path / "w.pt", _net(), cfg, {"scenario": "single_intersection",
+                                                  "tls_ids": ["intersection_1_1"], "phases": [], "feature_names": []})
+    res = run_cli("tsc_goda.evaluate", "--scenario", "jinan_1", "--controller", "advanced_colight",
+                  "--controller-params", json.dumps({"weights": str(tmp_path / "w.pt")}), "--num-seconds", "60")
+    assert res.returncode == 2 and "do not fit scenario 'jinan_1'" in res.stderr and "tsc_goda.online" in res.stderr
+    check_controller_scenario("advanced_colight", {"weights": str(tmp_path / "w.pt")}, "jinan_1")  # file is valid
