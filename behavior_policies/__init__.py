@@ -53,13 +53,19 @@ def check_controller(name: str, params: dict, n_phases: int) -> None:
         pass
 
 
-def check_controller_scenario(name: str, params: dict, scenario: str) -> None:
+def check_controller_scenario(name: str, params: dict, scenario: str) -> dict:
     """Controllers that need a file per scenario (Advanced-CoLight's weights) refuse a missing one here, in the
-    main process, before any simulation or worker starts."""
-    if name == "advanced_colight":
-        from behavior_policies.advanced_colight import read_weights, resolve_weights
+    main process, before any simulation or worker starts. Returns what to record about the file (its resolved path
+    and sha256), empty for other controllers."""
+    if name != "advanced_colight":
+        return {}
+    import hashlib
 
-        read_weights(resolve_weights(scenario, params.get("weights")))
+    from behavior_policies.advanced_colight import read_weights, resolve_weights
+
+    path = resolve_weights(scenario, params.get("weights"))
+    read_weights(path)
+    return {"weights": str(path.resolve()), "weights_sha256": hashlib.sha256(path.read_bytes()).hexdigest()}
 
 
 __all__ = ["CONTROLLERS", "AdvancedCoLight", "AdvancedMaxPressure", "Controller", "EfficientMaxPressure",

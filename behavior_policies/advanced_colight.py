@@ -141,13 +141,11 @@ def build_network(cfg: ColightConfig):
 
 # --- weights files ------------------------------------------------------------------------------------------------
 def save_weights(path: str | Path, net, cfg: ColightConfig, meta: dict) -> None:
-    import torch
+    from tsc_goda.data import atomic_torch_save
 
     payload = {"format": WEIGHTS_FORMAT, "algo": "advanced_colight", "config": asdict(cfg),
                "state_dict": {k: v.detach().clone() for k, v in net.state_dict().items()}, **meta}
-    tmp = Path(path).with_suffix(".tmp")
-    torch.save(payload, tmp)
-    tmp.replace(path)
+    atomic_torch_save(Path(path), payload)
 
 
 def read_weights(path: str | Path) -> dict:

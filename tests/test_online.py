@@ -167,3 +167,14 @@ def test_weights_for_another_network_are_refused(tmp_path):
                   "--controller-params", json.dumps({"weights": str(tmp_path / "w.pt")}), "--num-seconds", "60")
     assert res.returncode == 2 and "do not fit scenario 'jinan_1'" in res.stderr and "tsc_goda.online" in res.stderr
     check_controller_scenario("advanced_colight", {"weights": str(tmp_path / "w.pt")}, "jinan_1")  # file is valid
+
+
+def test_shipped_weights_run_on_a_fresh_install(tmp_path):
+    from behavior_policies.advanced_colight import shipped_weights
+
+    assert shipped_weights("jinan_1") is not None and shipped_weights("jinan_1").is_file()
+    res = run_cli("tsc_goda.collect", "--scenario", "jinan_1", "--controller", "advanced_colight", "--epsilon", "0.1",
+                  "--num-seconds", "150", "--samples", "10", "--out", tmp_path / "log", "--quiet")
+    assert res.returncode == 0, res.stderr
+    meta = json.loads((tmp_path / "log" / "metadata.json").read_text())
+    assert "advanced_colight_jinan_1.pt" in json.dumps(meta)

@@ -53,10 +53,14 @@ def controller_spec(args) -> dict:
     except json.JSONDecodeError as exc:
         raise UsageError(f"--controller-params is not valid JSON: {exc}") from exc
     check_controller(args.controller, params, args.phases)
-    check_controller_scenario(args.controller, params, cli.scenario_label(args))
+    files = check_controller_scenario(args.controller, params, cli.scenario_label(args))
     if not 0.0 <= args.epsilon <= 1.0:
         raise UsageError(f"--epsilon must be in [0, 1]; got {args.epsilon}")
-    return {"controller": args.controller, "epsilon": args.epsilon, "params": params}
+    spec = {"controller": args.controller, "epsilon": args.epsilon, "params": params}
+    if files:  # the resolved weights file travels to the workers and is recorded in the metadata
+        spec["params"] = dict(params, weights=files["weights"])
+        spec["weights_sha256"] = files["weights_sha256"]
+    return spec
 
 
 def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers: int = 1,

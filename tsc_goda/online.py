@@ -238,14 +238,14 @@ class Trainer:
         return float(np.mean(losses))
 
     def save_checkpoint(self) -> None:
-        import torch
+        """Replay first, then the checkpoint that points past it: a crash between the two resumes from the previous
+        checkpoint with a replay that has one more iteration in it (never the reverse)."""
+        from tsc_goda.data import atomic_torch_save
 
         payload = {"episode": self.episode, "net": self.state_dict(), "target": self.target.state_dict(),
                    "optimiser": self.opt.state_dict(), "best": self.best, "rows": json.dumps(self.rows)}
-        tmp = self.out / "checkpoint.tmp"
         self.replay.save(self.out / "replay.npz")
-        torch.save(payload, tmp)
-        tmp.replace(self.out / "checkpoint.pt")
+        atomic_torch_save(self.out / "checkpoint.pt", payload)
 
     def load_checkpoint(self) -> None:
         import torch
