@@ -15,7 +15,7 @@ from pathlib import Path
 
 from tsc_goda import cli
 from tsc_goda.data import atomic_write_json
-from tsc_goda.env.metrics import METRIC_NAMES, mean_metrics
+from tsc_goda.env.metrics import METRIC_NAMES, ROLLOUT_METRICS, mean_metrics
 from tsc_goda.errors import UsageError
 from tsc_goda.rollout import run_episodes
 
@@ -80,8 +80,9 @@ def evaluate(env_kwargs: dict, controller: dict, episodes: int, seed: int, worke
 
 
 def format_metrics(metrics: dict) -> str:
-    width = max(map(len, METRIC_NAMES))
-    return "\n".join(f"{k:>{width}}: {metrics[k]:.2f}" for k in METRIC_NAMES)
+    names = [k for k in (*METRIC_NAMES, *ROLLOUT_METRICS) if k in metrics]
+    width = max(map(len, names))
+    return "\n".join(f"{k:>{width}}: {metrics[k]:.2f}" for k in names)
 
 
 def main(argv=None) -> int:

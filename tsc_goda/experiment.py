@@ -32,7 +32,8 @@ from tsc_goda.errors import UsageError, unknown
 
 AUGMENTATIONS = ("none", "synther", "goda")
 RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled",
-                  "inserted", "insertion_backlog", "throughput", "teleports", "collisions")
+                  "inserted", "insertion_backlog", "throughput", "teleports", "collisions", "episode_return",
+                  "mean_queue")
 BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
 RESULT_COLUMNS = ("scenario", "controller", "augmentation", "learner", "seed", *RESULT_METRICS, "collect_seconds",
                   "augment_seconds", "train_seconds", "evaluate_seconds", "dataset", "augmented_dataset", "policy",

@@ -138,6 +138,12 @@ def _plt():
     return plt
 
 
+def spread(groups) -> list[float]:
+    """Whisker per bar: the std over seeds (ddof 1, as in the table) where there are at least two, else NaN, which
+    matplotlib draws as no whisker at all (a zero-length one would still show its caps)."""
+    return [float(np.std(g, ddof=1)) if len(g) > 1 else float("nan") for g in groups]
+
+
 def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
     plt = _plt()
     paths = []
@@ -149,7 +155,7 @@ def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
         for j, a in enumerate(augs):
             m = [sub[(sub.learner == ln) & (sub.augmentation == a)]["average_travel_time"] for ln in learners]
             ax.bar(np.arange(len(learners)) + j * width, [x.mean() for x in m], width,
-                   yerr=[x.std(ddof=0) if len(x) > 1 else 0 for x in m], capsize=3, label=AUG_LABELS[a])
+                   yerr=spread(m), capsize=3, label=AUG_LABELS[a])
         ax.set_xticks(np.arange(len(learners)) + width * (len(augs) - 1) / 2, [ln.upper() for ln in learners])
         ax.set_ylabel("average travel time (s)")
         ax.set_title(f"{scen}, {ctrl} log")
@@ -197,10 +203,108 @@ def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
     return paths
 
 
+def _travel_time_curves(sub: pd.DataFrame) -> dict:
+    """{(learner, augmentation): [curve rows per seed]} from the runs' travel_time_curve.csv (`tsc_goda.curve`)."""
+    from tsc_goda.curve import read_curve
+
+    found = {}
+    for _, r in sub.iterrows():
+        rows = read_curve(Path(str(r["policy"])).parent)
+        if rows:
+            found.setdefault((r["learner"], r["augmentation"]), []).append(rows)
+    return found
+
+
 def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
+    """Per (scenario, log): travel time vs gradient step where the runs have travel-time curves (mean over seeds,
+    a band of +-1 std only where there are several seeds), else the training loss."""
     plt = _plt()
     if "policy" not in df:
         return []
+    paths = []
+    for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
+        curves = _travel_time_curves(sub)
+        if not curves:
+            continue
+        learners = list(dict.fromkeys(ln for ln, _ in curves))
+        fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
+        for ax, ln in zip(axes[0], learners, strict=True):
+            for a in AUG_LABELS:
+                runs = curves.get((ln, a))
+                if not runs:
+                    continue
+                steps = sorted(set.intersection(*[{int(r["step"]) for r in rows} for rows in runs]))
+                ys = np.array([[next(float(r["average_travel_time"]) for r in rows if int(r["step"]) == st)
+                                for st in steps] for rows in runs])
+                color = f"C{list(AUG_LABELS).index(a)}"
+                ax.plot(steps, ys.mean(0), "o-", ms=3, color=color, label=f"{AUG_LABELS[a]} ({len(runs)} seed"
+                        f"{'s' if len(runs) > 1 else ''})")
+                if len(runs) > 1:
+                    sd = ys.std(0, ddof=1)
+                    ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
+            ax.set_title(ln.upper())
+            ax.set_xlabel("gradient step")
+            ax.set_ylabel("average travel time (s)")
+            ax.legend(title="training data", fontsize=7)
+        fig.suptitle(f"Travel-time learning curves: {scen}, {ctrl} log")
+        fig.tight_layout()
+        p = out / f"travel_time_curves_{scen}_{ctrl}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    if paths:
+        return paths
+    return plot_loss_curves(df, out)
+
+
+def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str = "goda") -> list[Path]:
+    """Per (scenario, log, learner): the network with each intersection coloured by the difference in mean queue
+    between policies trained on `of` and on `versus` data (means over seeds), where the evaluations hold
+    per-intersection values."""
+    import json
+
+    from tsc_goda import netmap
+
+    if "evaluation" not in df:
+        return []
+    plt = _plt()
+    paths = []
+    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        means, net_file = {}, None
+        for aug in (of, versus):
+            evals = []
+            for p in sub[sub.augmentation == aug]["evaluation"]:
+                p = Path(str(p))
+                if p.is_file():
+                    m = json.loads(p.read_text())
+                    if "per_intersection" in m:
+                        evals.append(m)
+            if not evals:
+                break
+            tls = list(evals[0]["per_intersection"])
+            means[aug] = {a: float(np.mean([m["per_intersection"][a]["mean_queue"] for m in evals])) for a in tls}
+            env = evals[0].get("env") or {}
+            from tsc_goda import scenarios
+
+            net_file = scenarios.resolve(env.get("scenario"), env.get("net_file"), env.get("route_file"),
+                                         env.get("scenario_dir")).net_file
+        if len(means) < 2:
+            continue
+        diff = {a: means[of][a] - means[versus][a] for a in means[of]}
+        fig, ax = plt.subplots(figsize=(6.5, 5))
+        netmap.draw(ax, net_file, diff, "mean queue difference (halting vehicles)", diverging=True)
+        ax.set_title(f"{scen}, {ctrl} log, {ln.upper()}: {AUG_LABELS[of]} - {AUG_LABELS[versus]} (blue: "
+                     f"{AUG_LABELS[of]} queues less)", fontsize=8)
+        fig.tight_layout()
+        p = out / f"queue_map_{scen}_{ctrl}_{ln}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
+    plt = _plt()
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
         learners = list(dict.fromkeys(sub["learner"]))
@@ -236,7 +340,8 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
-    figs = plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
+    figs = (plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
+            + plot_delay_maps(df, out))
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
 
 

@@ -45,10 +45,15 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
     ctrl.reset(list(env.agents), env.n_phases, seed)
     agents = list(env.possible_agents)
     rows = {k: [] for k in ("obs", "act", "rew", "next")}
+    returns = dict.fromkeys(agents, 0.0)
+    queues = dict.fromkeys(agents, 0.0)
     step = 0
     while env.agents:
         actions = ctrl.act(obs, infos)
         next_obs, rewards, _, _, infos = env.step(actions)
+        for a in agents:
+            returns[a] += rewards[a]
+            queues[a] += infos[a]["queue"]
         if record:
             rows["obs"].append(np.stack([obs[a] for a in agents]))
             # the phase the env executed (a partial TLS holds its phase when an unavailable one is asked for)
@@ -59,7 +64,14 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
         step += 1
         if on_step is not None:
             on_step(step, env.t)
-    metrics = env.last_episode_metrics
+    metrics = dict(env.last_episode_metrics)
+    # the reward the learners maximise, beside the travel time (does the one follow the other?), and where the
+    # queues are: per intersection, for maps
+    metrics["reward"] = env.reward_name
+    metrics["episode_return"] = float(np.mean([returns[a] for a in agents]))
+    metrics["mean_queue"] = float(np.mean([queues[a] for a in agents]) / max(step, 1))
+    metrics["per_intersection"] = {a: {"return": returns[a], "mean_queue": queues[a] / max(step, 1)}
+                                   for a in agents}
     env.close()
     out = {"metrics": metrics, "transitions": None, "steps": step}
     if record:

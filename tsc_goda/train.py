@@ -54,6 +54,9 @@ def parse_args(argv=None):
     p.add_argument("--attention-heads", type=int, default=4, help="DataLight: heads per self-attention")
     p.add_argument("--log-every", type=int, default=250)
     p.add_argument("--checkpoint-every", type=int, default=5000)
+    p.add_argument("--snapshot-every", type=int, default=0, help="also write the policy every N steps to "
+                   "RUN/snapshots/policy_stepNNNNNNN.pt, for travel-time learning curves (`python -m tsc_goda.curve "
+                   "RUN`); 0: none")
     p.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--quiet", action="store_true")
@@ -116,6 +119,8 @@ def train(args) -> dict:
         raise unknown("algo", args.algo, ALGOS)
     if args.steps < 1:
         raise UsageError(f"--steps must be positive; got {args.steps}")
+    if args.snapshot_every < 0:
+        raise UsageError(f"--snapshot-every must be >= 0; got {args.snapshot_every}")
     if args.synthetic_weight is not None and not 0 <= args.synthetic_weight <= 1:
         raise UsageError(f"--synthetic-weight must be in [0, 1]; got {args.synthetic_weight}")
     if args.bcq_threshold is not None and not 0 < args.bcq_threshold <= 1:
@@ -168,6 +173,11 @@ def train(args) -> dict:
     bar.update(step)
     acc: dict[str, list[float]] = {}
     t0 = time.perf_counter()
+    if args.snapshot_every and step == 0:  # the untrained policy: where the curve starts
+        (out / "snapshots").mkdir(exist_ok=True)
+        data.atomic_torch_save(out / "snapshots" / "policy_step0000000.pt",
+                               policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(),
+                                              _spec_meta(meta)))
     while step < args.steps:
         losses = learner.update(replay.sample(cfg.batch_size, gen))
         if args.inject_nan_at_step is not None and step == args.inject_nan_at_step:  # testing aid
@@ -185,21 +195,31 @@ def train(args) -> dict:
             rows.append(row)
             acc = {}
             bar.set_postfix(loss=f"{row['loss']:.4f}")
+        if args.snapshot_every and (step % args.snapshot_every == 0 or step == args.steps):
+            (out / "snapshots").mkdir(exist_ok=True)
+            data.atomic_torch_save(out / "snapshots" / f"policy_step{step:07d}.pt",
+                                   policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(),
+                                                  _spec_meta(meta)))
         if step % args.checkpoint_every == 0 or step == args.steps:
             ckpt = {"learner": learner.state(), "generator": gen.get_state(), "step": step,
                     "metrics": json.dumps(rows)}
             data.atomic_torch_save(out / "checkpoint.pt", ckpt)
     bar.close()
-    spec_meta = {k: meta.get(k) for k in ("observation", "observation_features", "action_phases", "reward",
-                                          "delta_time", "yellow_time", "phases")}
-    spec_meta["observation_spec"] = meta.get("observation_spec")
-    payload = policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(), spec_meta)
+    payload = policy_payload(args.algo, cfg, obs_dim, n_actions, structure, learner.acting(), _spec_meta(meta))
     data.atomic_torch_save(out / "policy.pt", payload)
     _write_metrics(out / "metrics.csv", rows)
     (out / "checkpoint.pt").unlink(missing_ok=True)
     config["train_seconds"] = round(time.perf_counter() - t0, 2)
     data.atomic_write_json(out / "config.json", config)
     return config, learner
+
+
+def _spec_meta(meta: dict) -> dict:
+    """What a policy file records about the data it was trained on (checked when it is evaluated)."""
+    spec_meta = {k: meta.get(k) for k in ("observation", "observation_features", "action_phases", "reward",
+                                          "delta_time", "yellow_time", "phases")}
+    spec_meta["observation_spec"] = meta.get("observation_spec")
+    return spec_meta
 
 
 def _write_metrics(path: Path, rows: list[dict]) -> None:

@@ -96,7 +96,23 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
     }
 
 
+ROLLOUT_METRICS = ("episode_return", "mean_queue")
+"""added by `tsc_goda.rollout.run_episode`: the env reward's undiscounted episode return (mean over intersections)
+and the mean queue (halting vehicles on an intersection's incoming lanes, over decision steps and intersections)"""
+
+
 def mean_metrics(episodes: list[dict]) -> dict:
+    """Means over episodes of every metric (and, where the episodes have them, of the rollout's return, queue and
+    per-intersection values); the episodes themselves under "episodes"."""
     out = {k: float(np.mean([e[k] for e in episodes])) for k in METRIC_NAMES}
+    for k in ROLLOUT_METRICS:
+        if all(k in e for e in episodes):
+            out[k] = float(np.mean([e[k] for e in episodes]))
+    if all("per_intersection" in e for e in episodes):
+        tls = list(episodes[0]["per_intersection"])
+        out["per_intersection"] = {a: {f: float(np.mean([e["per_intersection"][a][f] for e in episodes]))
+                                       for f in episodes[0]["per_intersection"][a]} for a in tls}
+    if episodes and "reward" in episodes[0]:
+        out["reward"] = episodes[0]["reward"]
     out["episodes"] = episodes
     return out

@@ -1,0 +1,133 @@
+"""`python -m tsc_goda.netmap EVAL.json [--versus OTHER.json] --out map.png`: the network drawn from its own SUMO
+geometry, each signalised intersection coloured by its mean queue (halting vehicles on its incoming lanes, averaged
+over decision steps and evaluation episodes — vehicle-seconds of waiting per second) under a policy; with --versus,
+the difference EVAL - OTHER (blue: EVAL queues less there).
+
+EVAL.json is what `python -m tsc_goda.evaluate --json` writes (it holds `per_intersection` and the env, so the
+network is found from it); works for the embedded scenarios, imported CityFlow networks and users' own nets.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from tsc_goda import cli
+from tsc_goda.errors import UsageError
+
+FIELDS = {"mean_queue": "mean queue (halting vehicles)", "return": "episode return (env reward)"}
+
+
+def network_geometry(net_file: str | Path, tls_ids: list[str] | None = None):
+    """(edge polylines [list of [(x, y), ...]], {tls_id: (x, y)}): roads from their shapes, each traffic light at
+    the mean position of the junctions it controls."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withPrograms=False, withInternal=False)
+    lines = [e.getShape() for e in net.getEdges() if e.getFunction() != "internal"]
+    where = {}
+    for t in net.getTrafficLights():
+        if tls_ids is not None and t.getID() not in tls_ids:
+            continue
+        nodes = {c[0].getEdge().getToNode() for c in t.getConnections()}
+        where[t.getID()] = tuple(np.mean([n.getCoord() for n in nodes], axis=0))
+    return lines, where
+
+
+def draw(ax, net_file, values: dict[str, float], label: str, diverging: bool = False, vmax: float | None = None):
+    from matplotlib.collections import LineCollection
+
+    lines, where = network_geometry(net_file, list(values))
+    missing = [a for a in values if a not in where]
+    if missing:
+        raise UsageError(f"traffic light(s) {', '.join(missing[:3])} are not in network '{net_file}'")
+    ax.add_collection(LineCollection(lines, colors="0.75", linewidths=1.0, zorder=1))
+    ids = list(values)
+    xy = np.array([where[a] for a in ids])
+    v = np.array([values[a] for a in ids], float)
+    if diverging:
+        lim = vmax or max(float(np.abs(v).max()), 1e-9)
+        sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap="RdBu_r", vmin=-lim, vmax=lim, s=160, edgecolors="k", zorder=3)
+    else:
+        sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap="viridis", vmin=0, vmax=vmax or None, s=160, edgecolors="k",
+                        zorder=3)
+    for (x, y), val in zip(xy, v, strict=True):
+        ax.annotate(f"{val:.1f}", (x, y), textcoords="offset points", xytext=(0, 10), ha="center", fontsize=7)
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.figure.colorbar(sc, ax=ax, label=label, shrink=0.8)
+    return sc
+
+
+def read_eval(path: str | Path, field: str = "mean_queue") -> tuple[dict[str, float], Path, dict]:
+    path = Path(path)
+    if not path.is_file():
+        raise UsageError(f"evaluation file '{path}' does not exist")
+    try:
+        m = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise UsageError(f"'{path}' is not JSON: {exc}") from exc
+    if "per_intersection" not in m:
+        raise UsageError(f"'{path}' has no per-intersection values (written by an older tsc_goda?): evaluate again "
+                         "with `python -m tsc_goda.evaluate --json`")
+    if field not in FIELDS:
+        raise UsageError(f"unknown field '{field}'; valid: {', '.join(FIELDS)}")
+    from tsc_goda import scenarios
+
+    env = m.get("env") or {}
+    scen = scenarios.resolve(env.get("scenario"), env.get("net_file"), env.get("route_file"), env.get("scenario_dir"))
+    return {a: float(v[field]) for a, v in m["per_intersection"].items()}, scen.net_file, m
+
+
+def _label(m: dict, path: Path) -> str:
+    c = m.get("controller") or {}
+    return c.get("controller") or Path(c.get("policy", str(path))).parent.name or path.stem
+
+
+def make_map(eval_json, out, versus=None, field: str = "mean_queue", title: str | None = None) -> Path:
+    """Write the map of `eval_json` (or its difference from `versus`) to `out` (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    values, net_file, m = read_eval(eval_json, field)
+    name = _label(m, Path(eval_json))
+    if versus is not None:
+        other, other_net, m2 = read_eval(versus, field)
+        if set(other) != set(values):
+            raise UsageError(f"'{eval_json}' and '{versus}' cover different intersections: compare evaluations of "
+                             "one network")
+        values = {a: values[a] - other[a] for a in values}
+        label = f"{FIELDS[field]}: {name} - {_label(m2, Path(versus))}"
+    else:
+        label = f"{FIELDS[field]}: {name}"
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    draw(ax, net_file, values, FIELDS[field], diverging=versus is not None or field == "return")
+    ax.set_title(title or f"{Path(net_file).name.split('.')[0]} — {label}", fontsize=9)
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def main(argv=None) -> int:
+    p = cli.parser("python -m tsc_goda.netmap", __doc__.splitlines()[0])
+    p.add_argument("evaluation", help="metrics JSON from `python -m tsc_goda.evaluate --json`")
+    p.add_argument("--versus", default=None, help="a second evaluation of the same network: draw the difference")
+    p.add_argument("--field", default="mean_queue", help="mean_queue or return")
+    p.add_argument("--out", required=True, help="PNG file")
+    args = p.parse_args(argv)
+    out = make_map(args.evaluation, args.out, args.versus, args.field)
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(cli.run_main(main))
