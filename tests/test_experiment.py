@@ -103,3 +103,33 @@ def test_bad_grid_names_the_bad_value(tmp_path):
     with pytest.raises(UsageError, match="not valid TOML"):
         load_grid(tmp_path / "h.toml")
     assert json.dumps(_grid())  # grids are plain data
+
+
+def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
+    from tsc_goda.experiment import load_grid, plan
+
+    base = (ROOT / "experiments" / "smoke.toml").read_text()
+    plain = tmp_path / "plain.toml"
+    plain.write_text(base)
+    with_variants = tmp_path / "variants.toml"
+    with_variants.write_text(base + '\n[[variants]]\nname = "l1"\ngoal_scale = 1.0\n\n[[variants]]\nname = "l15"\n'
+                             'goal_scale = 1.5\nsynthetic_weight = 0.25\n')
+    waves_p, rows_p = plan(load_grid(plain), tmp_path / "c")
+    waves_v, rows_v = plan(load_grid(with_variants), tmp_path / "c")
+    goda_p = [t for t in waves_p[1] if t.key["method"] == "goda"]
+    goda_v = [t for t in waves_v[1] if t.key["method"] == "goda"]
+    assert len(goda_p) == 2 and len(goda_v) == 4  # per observation (amp, datalight) x variant
+    scales = sorted(t.args[t.args.index("--goal-scale") + 1] for t in goda_v)
+    assert scales == ["1.0", "1.0", "1.5", "1.5"]
+    # runs without variants keep their cache entries: the same task hashes as before variants existed
+    synther_p = {t.hash for t in waves_p[1] if t.key["method"] == "synther"}
+    assert synther_p == {t.hash for t in waves_v[1] if t.key["method"] == "synther"}
+    assert set(goda_p[0].key) == {"dataset", "method", "profile", "samples", "goal_scale", "top_n", "goal_selection",
+                                  "seed", "steps"}  # the key (so the hash) of a GODA task as before variants
+    assert {r["variant"] for r in rows_v if r["augmentation"] == "goda"} == {"l1", "l15"}
+    trains = [t for t in waves_v[2] if "--synthetic-weight" in t.args]
+    assert trains and all(t.args[t.args.index("--synthetic-weight") + 1] == "0.25" for t in trains)
+    bad = tmp_path / "bad.toml"
+    bad.write_text(base + '\n[[variants]]\nname = "x"\nlearning_rate = 1\n')
+    with pytest.raises(UsageError, match="variant 'x' sets learning_rate"):
+        load_grid(bad)

@@ -31,11 +31,15 @@ from tsc_goda.data import atomic_write_bytes, atomic_write_json
 from tsc_goda.errors import UsageError, unknown
 
 AUGMENTATIONS = ("none", "synther", "goda")
+VARIANT_KEYS = ("goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning", "samples",
+                "synthetic_weight", "count_transform")
+"""what a `[[variants]]` entry of a grid may override (GODA ablations); synthetic_weight goes to train"""
 RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled",
                   "inserted", "insertion_backlog", "throughput", "teleports", "collisions", "episode_return",
                   "mean_queue")
 BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
-RESULT_COLUMNS = ("scenario", "controller", "augmentation", "learner", "seed", *RESULT_METRICS, "collect_seconds",
+RESULT_COLUMNS = ("scenario", "controller", "augmentation", "variant", "learner", "seed", *RESULT_METRICS,
+                  "collect_seconds",
                   "augment_seconds", "train_seconds", "evaluate_seconds", "dataset", "augmented_dataset", "policy",
                   "evaluation")
 
@@ -87,6 +91,18 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
             raise unknown("learner", learner, ALGOS)
     for section in ("collect", "augment", "train", "evaluate", "observations"):
         grid.setdefault(section, {})
+    variants = grid.setdefault("variants", [])
+    names = []
+    for v in variants:  # ablations: GODA run once per variant, each overriding some [augment] settings
+        if not isinstance(v, dict) or not str(v.get("name", "")).strip():
+            raise UsageError(f"{name}: every [[variants]] entry needs a name")
+        bad = set(v) - {"name", *VARIANT_KEYS}
+        if bad:
+            raise UsageError(f"{name}: variant '{v['name']}' sets {', '.join(sorted(bad))}; a variant can set "
+                             f"{', '.join(VARIANT_KEYS)}")
+        names.append(str(v["name"]))
+    if len(set(names)) != len(names):
+        raise UsageError(f"{name}: variant names must be unique")
     return grid
 
 
@@ -128,15 +144,25 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                           "--out", str(out(c) / "log")]
                 c = add(0, c)
                 log = out(c) / "log" / "dataset.npz"
-                for augmentation in grid["augmentations"]:
+                runs = [(a_, {"name": ""}) for a_ in grid["augmentations"]
+                        if a_ != "goda" or not grid["variants"]]
+                if "goda" in grid["augmentations"]:
+                    runs += [("goda", v) for v in grid["variants"]]
+                for augmentation, variant in runs:
+                    over = {k: v for k, v in variant.items() if k != "name"}
+                    trn_over = {k: over.pop(k) for k in ("synthetic_weight",) if k in over}
+                    augv = dict(aug, **over)
                     datasets, a = [str(log)], None
                     if augmentation != "none":
-                        ak = {"dataset": c.hash, "method": augmentation, "profile": aug.get("profile", "cpu"),
-                              "samples": int(aug.get("samples", 20000)),
-                              "goal_scale": float(aug.get("goal_scale", 1.2)),
-                              "top_n": aug.get("top_n", 0.1),
-                              "goal_selection": aug.get("goal_selection", "return"), "seed": int(aug.get("seed", 0)),
-                              "steps": aug.get("steps")}
+                        ak = {"dataset": c.hash, "method": augmentation, "profile": augv.get("profile", "cpu"),
+                              "samples": int(augv.get("samples", 20000)),
+                              "goal_scale": float(augv.get("goal_scale", 1.2)),
+                              "top_n": augv.get("top_n", 0.1),
+                              "goal_selection": augv.get("goal_selection", "return"),
+                              "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
+                        for k in ("goal_ranking", "conditioning", "count_transform"):  # only when set: old keys
+                            if augv.get(k) is not None and augmentation == "goda":  # keep their cache entries
+                                ak[k] = augv[k]
                         if augmentation == "synther":  # no goals; its own denoiser configuration
                             for k in ("goal_scale", "top_n", "goal_selection"):
                                 ak.pop(k)
@@ -149,6 +175,9 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                         if augmentation == "goda":
                             a.args += ["--goal-scale", str(ak["goal_scale"]), "--top-n", str(ak["top_n"]),
                                        "--goal-selection", ak["goal_selection"]]
+                            for k in ("goal_ranking", "conditioning", "count_transform"):
+                                if k in ak:
+                                    a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
                         else:
                             a.args += ["--synther-config", ak["synther_config"]]
                         if ak["steps"]:
@@ -158,7 +187,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                     for seed in grid["seeds"]:
                         tk = {"algo": learner, "datasets": [c.hash] + ([a.hash] if a else []),
                               "steps": int(trn.get("steps", 20000)), "seed": int(seed),
-                              "params": {k: v for k, v in trn.items() if k != "steps"}}
+                              "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
                         t = Task("train", tk, [], [c.hash] + ([a.hash] if a else []), uses_torch=True)
                         t.args = ["tsc_goda.train", "--algo", learner, "--steps", str(tk["steps"]), "--seed", str(seed),
                                   "--quiet", "--out", str(out(t) / "run")]
@@ -175,7 +204,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                                   "--json", str(out(e) / "m.json")]
                         e = add(3, e)
                         rows.append({"scenario": scenario, "controller": controller, "augmentation": augmentation,
-                                     "learner": learner, "seed": seed, "tasks": {
+                                     "variant": variant["name"], "learner": learner, "seed": seed, "tasks": {
                                          "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
                                          "evaluate": e.hash, "behavior": beh.hash}})
     return [list(w.values()) for w in waves], rows
@@ -254,7 +283,7 @@ def collect_results(rows: list[dict], cache: Path) -> list[dict]:
         m = json.loads((cache / "evaluate" / tk["evaluate"] / "m.json").read_text())
         out.append({
             "scenario": r["scenario"], "controller": r["controller"], "augmentation": r["augmentation"],
-            "learner": r["learner"], "seed": r["seed"],
+            "variant": r["variant"], "learner": r["learner"], "seed": r["seed"],
             **{k: m.get(k) for k in RESULT_METRICS},
             "collect_seconds": info("collect", tk["collect"]).get("wall_seconds"),
             "augment_seconds": info("augment", tk["augment"]).get("wall_seconds"),

@@ -333,10 +333,33 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
     return paths
 
 
+def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
+    """Markdown: every (scenario, log, learner) x training data, GODA variants (ablations) on their own rows, mean
+    +- std over seeds, and the difference from the original data with a 95 % bootstrap interval."""
+    lines = ["| scenario | log | learner | data | n | travel time (s) | vs Original [95 % CI] |",
+             "|---|---|---|---|---|---|---|"]
+    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        base = sub[sub.augmentation == "none"][metric].to_numpy(float)
+        for (aug, var), g in sub.groupby(["augmentation", "variant"], sort=False):
+            x = g[metric].to_numpy(float)
+            cell = f"{x.mean():.1f} ± {x.std(ddof=1):.1f}" if len(x) > 1 else f"{x.mean():.1f}"
+            diff = ""
+            if aug != "none" and len(base) and len(x):
+                d, lo, hi = mean_diff_ci(x, base)
+                diff = f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]"
+            label = AUG_LABELS.get(aug, aug) + (f" ({var})" if var else "")
+            lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {label} | {len(x)} | {cell} | {diff} |")
+    return "\n".join(lines) + "\n"
+
+
 def make_report(results: str | Path, out: str | Path) -> dict:
     df, beh, _ = read_results(results)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    if "variant" in df and df["variant"].fillna("").astype(str).ne("").any():
+        df["variant"] = df["variant"].fillna("").astype(str)
+        (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(df))
+        df = df[df["variant"] == ""]  # the headline table: runs without a variant (variants.md has them all)
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
