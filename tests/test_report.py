@@ -93,3 +93,22 @@ def test_bootstrap_interval_of_a_difference():
     assert d == -10.0 and -12.0 <= lo < -10.0 < hi <= -8.0  # excludes zero: a real difference
     d, lo, hi = mean_diff_ci([10.0, 30.0, 20.0], [21.0, 19.0, 20.0])
     assert d == 0.0 and lo < 0 < hi  # spread swamps it
+
+
+def test_alignment_of_reward_and_travel_time(tmp_path):
+    import pandas as pd
+
+    from tsc_goda.report import alignment
+
+    rows = [("jinan_1", a, s, att, -att * 10) for a, s, att in
+            [("none", 0, 300), ("none", 1, 310), ("goda", 0, 280), ("goda", 1, 290)]]
+    rows += [("jinan_2", a, s, att, att * 10) for a, s, att in [("none", 0, 250), ("goda", 0, 260), ("goda", 1, 255)]]
+    df = pd.DataFrame(rows, columns=["scenario", "augmentation", "seed", "average_travel_time", "episode_return"])
+    df["controller"], df["learner"] = "fixed_time", "cql"
+    table, md = alignment(df)
+    rho = dict(zip(table.scenario, table.spearman_rho, strict=True))
+    assert rho["jinan_1"] == pytest.approx(-1.0) and rho["jinan_2"] == pytest.approx(1.0)
+    assert "| jinan_1 | 4 | -1.00 | aligned |" in md and "jinan_2 | 3 | +1.00 | **disagree**" in md
+    df.to_csv(tmp_path / "results.csv", index=False)
+    rep = make_report(tmp_path, tmp_path / "rep")
+    assert "**disagree**" in (tmp_path / "rep" / "alignment.md").read_text() and "Spearman" in rep["markdown"]

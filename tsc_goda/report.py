@@ -333,6 +333,37 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
     return paths
 
 
+def alignment(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tuple[pd.DataFrame, str]:
+    """Per scenario: Spearman correlation, across every evaluated policy (and behaviour controller), between the mean
+    episode return of the reward the learners maximise and the average travel time. Aligned means strongly negative
+    (more return, less travel time); the markdown says where they disagree (rho > -0.5)."""
+    frames = [df]
+    if beh is not None and "episode_return" in beh:
+        frames.append(beh)
+    both = pd.concat([f[[c for c in ("scenario", "episode_return", "average_travel_time") if c in f]]
+                      for f in frames])
+    if "episode_return" not in both:
+        return pd.DataFrame(), ""
+    both = both.dropna()
+    rows = []
+    for scen, sub in both.groupby("scenario", sort=False):
+        if len(sub) < 3:
+            continue
+        rho = sub["episode_return"].rank().corr(sub["average_travel_time"].rank())
+        rows.append({"scenario": scen, "policies": len(sub), "spearman_rho": float(rho)})
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table, ""
+    lines = ["| scenario | evaluated policies | Spearman rho (return, travel time) | reading |", "|---|---|---|---|"]
+    for r in rows:
+        rho = r["spearman_rho"]
+        reading = "aligned" if rho <= -0.8 else ("partly aligned" if rho <= -0.5 else
+                                                 "**disagree**: more reward does not mean less travel time here")
+        lines.append(f"| {r['scenario']} | {r['policies']} | {rho:+.2f} | {reading} |")
+    return table, ("Alignment of the learners' reward with travel time (rho = -1: the policy with more return always "
+                   "has the lower travel time).\n\n" + "\n".join(lines) + "\n")
+
+
 def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     """Markdown: every (scenario, log, learner) x training data, GODA variants (ablations) on their own rows, mean
     +- std over seeds, and the difference from the original data with a 95 % bootstrap interval."""
@@ -363,6 +394,11 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
+    align, align_md = alignment(df, beh)
+    if align_md:
+        (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
+        align.to_csv(out / "alignment.csv", index=False)
+        md += "\n" + align_md
     figs = (plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
             + plot_delay_maps(df, out))
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
