@@ -274,11 +274,13 @@ def _curve_png(rows: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    ep = [r["episode"] for r in rows]
-    ax.plot(ep, [r["average_travel_time"] for r in rows], ".-", lw=1, label="training episode (epsilon-greedy)")
-    val = [(r["episode"], r["validation_travel_time"]) for r in rows if r["validation_travel_time"] != ""]
+    train = [(int(r["episode"]), float(r["average_travel_time"])) for r in rows if r["average_travel_time"] != ""]
+    if train:  # (the episode-0 row holds only the untrained network's validation score)
+        ax.plot(*zip(*train, strict=True), ".-", lw=1, label="training episode (epsilon-greedy)")
+    val = [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"] != ""]
     if val:
         ax.plot(*zip(*val, strict=True), "o-", label="validation (greedy)")
+        ax.set_ylim(top=min(max(v for _, v in val), 3 * min(v for _, v in val)) * 1.05)
     ax.set_xlabel("episode")
     ax.set_ylabel("average travel time (s)")
     ax.set_title(f"Advanced-CoLight online training: {rows[0]['scenario'] if rows else ''}")
