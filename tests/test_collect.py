@@ -78,3 +78,25 @@ def test_reward_is_the_declared_function_of_the_next_observation(single_log):
     r_hat = reward_from_next(d["next_observations"], spec, meta["observation_features"])
     np.testing.assert_allclose(r_hat, d["rewards"], atol=1e-4)
     assert d["rewards"].min() < 0
+
+
+def test_one_collection_records_every_view_as_separate_runs_would(tmp_path):
+    """`--also-observations`: the datalight view written beside an amp log is, array for array and in its metadata,
+    the log a separate datalight collection with the same seeds gives."""
+    common = ["--scenario", "single_intersection", "--controller", "fixed_time", "--epsilon", "0.2", "--samples",
+              "48", "--seed", "3", "--quiet"]
+    run_cli("tsc_goda.collect", *common, "--also-observations", "datalight,amp", "--out", tmp_path / "one",
+            check=True)
+    run_cli("tsc_goda.collect", *common, "--observation", "datalight", "--out", tmp_path / "dl", check=True)
+    run_cli("tsc_goda.collect", *common, "--out", tmp_path / "amp", check=True)
+    one = tmp_path / "one"
+    for got, want in ((one / "views" / "datalight", tmp_path / "dl"), (one, tmp_path / "amp")):
+        a, ma = data.load(got)
+        b, mb = data.load(want)
+        for k in data.SCHEMA:
+            assert np.array_equal(a[k], b[k]), (got, k)
+        for k in ("observation", "observation_features", "observation_spec", "reward_spec"):
+            assert ma[k] == mb[k], (got, k)
+    assert sorted(p.name for p in (tmp_path / "one" / "views").iterdir()) == ["datalight"]
+    res = run_cli("tsc_goda.collect", *common, "--also-observations", "pixels", "--out", tmp_path / "bad")
+    assert res.returncode == 2 and "unknown observation 'pixels'" in res.stderr

@@ -124,8 +124,13 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
     # runs without variants keep their cache entries: the same task hashes as before variants existed
     synther_p = {t.hash for t in waves_p[1] if t.key["method"] == "synther"}
     assert synther_p == {t.hash for t in waves_v[1] if t.key["method"] == "synther"}
-    assert set(goda_p[0].key) == {"dataset", "method", "profile", "samples", "goal_scale", "top_n", "goal_selection",
-                                  "seed", "steps"}  # the key (so the hash) of a GODA task as before variants
+    assert set(goda_p[0].key) == {"dataset", "observation", "method", "profile", "samples", "goal_scale", "top_n",
+                                  "goal_selection", "seed", "steps"}  # variant-only settings stay out of the key
+    # one collection per (scenario, controller) records both observations its learners read
+    collects = [t for t in waves_p[0] if t.stage == "collect"]
+    assert len(collects) == 1 and collects[0].args[collects[0].args.index("--also-observations") + 1] == "datalight"
+    dl = next(t for t in waves_p[2] if t.key["algo"] == "datalight")
+    assert any(a.endswith("log/views/datalight/dataset.npz") for a in dl.args)
     assert {r["variant"] for r in rows_v if r["augmentation"] == "goda"} == {"l1", "l15"}
     trains = [t for t in waves_v[2] if "--synthetic-weight" in t.args]
     assert trains and all(t.args[t.args.index("--synthetic-weight") + 1] == "0.25" for t in trains)

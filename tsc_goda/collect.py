@@ -33,6 +33,9 @@ def parse_args(argv=None):
     p.add_argument("--controller-params", default="{}", help="JSON object of controller parameters, e.g. "
                    "'{\"order\": [0, 1, 2, 3], \"steps\": [2, 2, 1, 1]}' for fixed_time")
     p.add_argument("--samples", type=int, default=24000, help="minimum intersection-transitions to collect")
+    p.add_argument("--also-observations", default="", help="comma-separated other observations to record from the "
+                   "same episodes (e.g. datalight): each is written as a complete log in OUT/views/<name>/, so one "
+                   "collection serves learners that read different views")
     p.add_argument("--seed", type=int, default=0, help="episode k runs with SUMO seed `seed + k`")
     p.add_argument("--workers", type=int, default=1, help="parallel episode processes")
     p.add_argument("--out", default=None, help="output folder (dataset.npz + metadata.json); default "
@@ -64,9 +67,10 @@ def controller_spec(args) -> dict:
 
 
 def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers: int = 1,
-            quiet: bool = False, episode_dir: Path | None = None) -> tuple[dict, dict]:
+            quiet: bool = False, episode_dir: Path | None = None, views: tuple[str, ...] = ()) -> tuple[dict, dict]:
     """Collect episodes; returns (arrays, metadata). With `episode_dir`, each episode's transitions are written
-    there (`episode_KKKK.npz`) as soon as it finishes."""
+    there (`episode_KKKK.npz`) as soon as it finishes. With `views`, metadata["views"][VIEW] = (arrays, metadata) of
+    the same transitions seen through each other observation."""
     from tsc_goda.env import parallel_env
 
     probe = parallel_env(**env_kwargs)  # validates the scenario before any worker starts
@@ -91,7 +95,7 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
 
     t0 = time.perf_counter()
     results = run_episodes(env_kwargs, controller, seeds, workers=workers, record=True, on_done=on_done,
-                           on_step=on_step if workers <= 1 else None)
+                           on_step=on_step if workers <= 1 else None, views=tuple(views))
     bar.close()
     wall = time.perf_counter() - t0
     parts = []
@@ -102,6 +106,8 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
     arrays = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
     arrays["returns_to_go"] = data.returns_to_go(arrays["rewards"], arrays["episode_ids"],
                                                  arrays["intersection_ids"], arrays["timesteps"])
+    view_arrays = {v: dict(arrays, observations=arrays[f"observations@{v}"],
+                           next_observations=arrays[f"next_observations@{v}"]) for v in views}
     arrays = {k: arrays[k] for k in data.SCHEMA}
     spec = probe.observation_spec()
     episodes = [dict(r["metrics"], episode=k) for k, r in enumerate(results)]
@@ -136,6 +142,19 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         "wall_seconds": round(wall, 2),
         "host": {"python": platform.python_version(), "machine": platform.machine()},
     }
+    if views:
+        from tsc_goda.env import parallel_env
+
+        meta["views"] = {}
+        for v in views:
+            vprobe = parallel_env(**dict(env_kwargs, observation=v))
+            vspec = vprobe.observation_spec()
+            vmeta = dict(meta, observation=v, observation_features=[f["name"] for f in vspec],
+                         observation_spec=vspec, env_kwargs=dict(env_kwargs, observation=v),
+                         reward_spec=reward_spec(v, probe.reward_name, [f["name"] for f in vspec]),
+                         recorded_with=probe.observation_name)
+            vmeta.pop("views", None)
+            meta["views"][v] = ({k: view_arrays[v][k] for k in data.SCHEMA}, vmeta)
     return arrays, meta
 
 
@@ -143,6 +162,14 @@ def main(argv=None) -> int:
     args = parse_args(argv)
     env_kwargs = cli.env_kwargs(args)
     controller = controller_spec(args)
+    from tsc_goda.env.observations import OBSERVATIONS
+    from tsc_goda.errors import unknown
+
+    views = tuple(dict.fromkeys(v.strip() for v in args.also_observations.split(",") if v.strip()))
+    for v in views:
+        if v not in OBSERVATIONS:
+            raise unknown("observation", v, OBSERVATIONS)
+    views = tuple(v for v in views if v != args.observation)
     if args.samples < 1:
         raise UsageError(f"--samples must be positive; got {args.samples}")
     if args.out is None:
@@ -158,8 +185,13 @@ def main(argv=None) -> int:
     print(f"collecting into {out}", flush=True)
     with cli.staged_output(out, args.overwrite) as stage:
         arrays, meta = collect(env_kwargs, controller, args.samples, args.seed, args.workers, args.quiet,
-                               episode_dir=stage / "episodes")
+                               episode_dir=stage / "episodes", views=views)
+        view_logs = meta.pop("views", {})
+        if view_logs:
+            meta["view_logs"] = {v: f"views/{v}/dataset.npz" for v in view_logs}
         data.save(stage, arrays, meta)
+        for v, (varrays, vmeta) in view_logs.items():
+            data.save(stage / "views" / v, varrays, dict(vmeta, primary_log="../../dataset.npz"))
         shutil.rmtree(stage / "episodes", ignore_errors=True)
     bt = meta["behavior_travel_time"]
     print(f"wrote {out / 'dataset.npz'}: {meta['counts']['transitions']} transitions from "

@@ -132,18 +132,24 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
             beh.args = ["tsc_goda.evaluate", "--scenario", scenario, "--controller", controller, "--episodes",
                         str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
             add(0, beh)
+            # one collection per (scenario, controller) records every observation its learners read
+            views = list(dict.fromkeys(observation_for(grid, ln) for ln in grid["learners"]))
+            # (a single view keeps the key it had before views existed, so such grids keep their caches)
+            ck = {"scenario": scenario, "controller": controller,
+                  **({"observations": views} if len(views) > 1 else {"observation": views[0]}),
+                  "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
+                  "seed": int(col.get("seed", 0))}
+            c = Task("collect", ck, [])
+            c.args = ["tsc_goda.collect", "--scenario", scenario, "--controller", controller, "--observation",
+                      views[0], "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed",
+                      str(ck["seed"]), "--workers", str(int(col.get("workers", 1))), "--quiet", "--overwrite",
+                      "--out", str(out(c) / "log")]
+            if len(views) > 1:
+                c.args += ["--also-observations", ",".join(views[1:])]
+            c = add(0, c)
             for learner in grid["learners"]:
                 obs = observation_for(grid, learner)
-                ck = {"scenario": scenario, "controller": controller, "observation": obs,
-                      "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
-                      "seed": int(col.get("seed", 0))}
-                c = Task("collect", ck, [])
-                c.args = ["tsc_goda.collect", "--scenario", scenario, "--controller", controller, "--observation", obs,
-                          "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed", str(ck["seed"]),
-                          "--workers", str(int(col.get("workers", 1))), "--quiet", "--overwrite",
-                          "--out", str(out(c) / "log")]
-                c = add(0, c)
-                log = out(c) / "log" / "dataset.npz"
+                log = out(c) / "log" / ("dataset.npz" if obs == views[0] else f"views/{obs}/dataset.npz")
                 runs = [(a_, {"name": ""}) for a_ in grid["augmentations"]
                         if a_ != "goda" or not grid["variants"]]
                 if "goda" in grid["augmentations"]:
@@ -154,7 +160,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                     augv = dict(aug, **over)
                     datasets, a = [str(log)], None
                     if augmentation != "none":
-                        ak = {"dataset": c.hash, "method": augmentation, "profile": augv.get("profile", "cpu"),
+                        ak = {"dataset": c.hash, **({"observation": obs} if len(views) > 1 else {}),
+                              "method": augmentation, "profile": augv.get("profile", "cpu"),
                               "samples": int(augv.get("samples", 20000)),
                               "goal_scale": float(augv.get("goal_scale", 1.2)),
                               "top_n": augv.get("top_n", 0.1),
@@ -204,7 +211,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                                   "--json", str(out(e) / "m.json")]
                         e = add(3, e)
                         rows.append({"scenario": scenario, "controller": controller, "augmentation": augmentation,
-                                     "variant": variant["name"], "learner": learner, "seed": seed, "tasks": {
+                                     "variant": variant["name"], "learner": learner, "log": str(log),
+                                     "seed": seed, "tasks": {
                                          "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
                                          "evaluate": e.hash, "behavior": beh.hash}})
     return [list(w.values()) for w in waves], rows
@@ -289,7 +297,7 @@ def collect_results(rows: list[dict], cache: Path) -> list[dict]:
             "augment_seconds": info("augment", tk["augment"]).get("wall_seconds"),
             "train_seconds": info("train", tk["train"]).get("wall_seconds"),
             "evaluate_seconds": info("evaluate", tk["evaluate"]).get("wall_seconds"),
-            "dataset": str(cache / "collect" / tk["collect"] / "log" / "dataset.npz"),
+            "dataset": r["log"],
             "augmented_dataset": str(cache / "augment" / tk["augment"] / "aug" / "dataset.npz")
             if tk["augment"] else "",
             "policy": str(cache / "train" / tk["train"] / "run" / "policy.pt"),

@@ -27,8 +27,11 @@ def build_controller(spec: dict, env, seed: int):
 
 
 def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = True,
-                on_step: Callable[[int, int], None] | None = None, threads: int | None = None) -> dict:
-    """One full episode seeded `seed`. Returns {"metrics": ..., "transitions": {...} or None}."""
+                on_step: Callable[[int, int], None] | None = None, threads: int | None = None,
+                views: tuple[str, ...] = ()) -> dict:
+    """One full episode seeded `seed`. Returns {"metrics": ..., "transitions": {...} or None}; with `views`, the
+    transitions also hold `observations@VIEW` / `next_observations@VIEW` for each other observation (computed from
+    the same measurements, so one episode serves every learner's view)."""
     threads = threads or int(os.environ.get("TSC_GODA_TORCH_THREADS", "0"))
     if threads:
         try:
@@ -44,13 +47,27 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
     obs, infos = env.reset(seed=seed)
     ctrl.reset(list(env.agents), env.n_phases, seed)
     agents = list(env.possible_agents)
+    from tsc_goda.env.observations import get_observation
+
+    view_fns = {v: get_observation(v) for v in views}
+
+    def view_obs(v):
+        return np.stack([view_fns[v].compute(env.states[a], env.map_of[a]) for a in agents])
+
     rows = {k: [] for k in ("obs", "act", "rew", "next")}
+    view_rows = {v: {"obs": [], "next": []} for v in views}
     returns = dict.fromkeys(agents, 0.0)
     queues = dict.fromkeys(agents, 0.0)
     step = 0
     while env.agents:
         actions = ctrl.act(obs, infos)
+        if record:
+            for v in views:
+                view_rows[v]["obs"].append(view_obs(v))
         next_obs, rewards, _, _, infos = env.step(actions)
+        if record:
+            for v in views:  # env.states are the last step's measurements until the env is reset
+                view_rows[v]["next"].append(view_obs(v))
         for a in agents:
             returns[a] += rewards[a]
             queues[a] += infos[a]["queue"]
@@ -90,23 +107,27 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
             "timesteps": timesteps,
             "intersection_ids": np.repeat(np.arange(n_agents, dtype=np.int16), n_steps),
         }
+        for v in views:
+            for key, part in (("observations", "obs"), ("next_observations", "next")):
+                arr = np.stack(view_rows[v][part]).transpose(1, 0, 2).reshape(n_agents * n_steps, -1)
+                out["transitions"][f"{key}@{v}"] = arr.astype(np.float32)
     return out
 
 
 def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: int = 1, record: bool = True,
                  on_done: Callable[[int, dict], None] | None = None,
-                 on_step: Callable[[int, int], None] | None = None) -> list[dict]:
+                 on_step: Callable[[int, int], None] | None = None, views: tuple[str, ...] = ()) -> list[dict]:
     """Episodes for `seeds`, in order; `workers` > 1 runs them in spawned processes."""
     results: list[dict | None] = [None] * len(seeds)
     if workers <= 1 or len(seeds) == 1:
         for i, s in enumerate(seeds):
-            results[i] = run_episode(env_kwargs, controller, s, record, on_step)
+            results[i] = run_episode(env_kwargs, controller, s, record, on_step, views=views)
             if on_done:
                 on_done(i, results[i])
         return results
     threads = max(1, (os.cpu_count() or 1) // workers)
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
-        futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads): i
+        futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads, views): i
                    for i, s in enumerate(seeds)}
         for fut in as_completed(futures):
             i = futures[fut]
