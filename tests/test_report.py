@@ -112,3 +112,18 @@ def test_alignment_of_reward_and_travel_time(tmp_path):
     df.to_csv(tmp_path / "results.csv", index=False)
     rep = make_report(tmp_path, tmp_path / "rep")
     assert "**disagree**" in (tmp_path / "rep" / "alignment.md").read_text() and "Spearman" in rep["markdown"]
+
+
+def test_variants_get_their_own_table_with_intervals(tmp_path):
+    import pandas as pd
+
+    rows = [("none", "", s, 300.0 + s) for s in range(3)] + [("goda", "lambda=1.0", s, 290.0 + s) for s in range(3)]
+    rows += [("goda", "lambda=1.5", s, 310.0 + s) for s in range(3)]
+    df = pd.DataFrame(rows, columns=["augmentation", "variant", "seed", "average_travel_time"])
+    df["scenario"], df["controller"], df["learner"] = "jinan_1", "fixed_time", "cql"
+    df.to_csv(tmp_path / "results.csv", index=False)
+    make_report(tmp_path, tmp_path / "rep")
+    md = (tmp_path / "rep" / "variants.md").read_text()
+    assert "| GODA (lambda=1.0) | 3 | 291.0 ± 1.0 | -10.0 [" in md
+    assert "| GODA (lambda=1.5) | 3 | 311.0 ± 1.0 | +10.0" in md
+    assert "| Original | 3 | 301.0 ± 1.0 |  |" in md

@@ -387,6 +387,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     df, beh, _ = read_results(results)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    everything = df
     if "variant" in df and df["variant"].fillna("").astype(str).ne("").any():
         df["variant"] = df["variant"].fillna("").astype(str)
         (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(df))
@@ -394,7 +395,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
-    align, align_md = alignment(df, beh)
+    align, align_md = alignment(everything, beh)  # every evaluated policy, variants included
     if align_md:
         (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
         align.to_csv(out / "alignment.csv", index=False)
@@ -402,6 +403,17 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     figs = (plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
             + plot_delay_maps(df, out))
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
+
+
+def mean_diff_ci(a, b, n_boot: int = 10_000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
+    """mean(a) - mean(b) and a percentile bootstrap confidence interval (each group resampled with replacement, as
+    independent seeds). With 3 seeds per group the interval is wide: it says how little 3 seeds pin down."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    rng = np.random.default_rng(seed)
+    da = a[rng.integers(0, len(a), (n_boot, len(a)))].mean(1)
+    db = b[rng.integers(0, len(b), (n_boot, len(b)))].mean(1)
+    lo, hi = np.quantile(da - db, [(1 - level) / 2, 1 - (1 - level) / 2])
+    return float(a.mean() - b.mean()), float(lo), float(hi)
 
 
 def main(argv=None) -> int:
@@ -418,13 +430,3 @@ def main(argv=None) -> int:
 if __name__ == "__main__":
     raise SystemExit(cli.run_main(main))
 
-
-def mean_diff_ci(a, b, n_boot: int = 10_000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
-    """mean(a) - mean(b) and a percentile bootstrap confidence interval (each group resampled with replacement, as
-    independent seeds). With 3 seeds per group the interval is wide: it says how little 3 seeds pin down."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    rng = np.random.default_rng(seed)
-    da = a[rng.integers(0, len(a), (n_boot, len(a)))].mean(1)
-    db = b[rng.integers(0, len(b), (n_boot, len(b)))].mean(1)
-    lo, hi = np.quantile(da - db, [(1 - level) / 2, 1 - (1 - level) / 2])
-    return float(a.mean() - b.mean()), float(lo), float(hi)

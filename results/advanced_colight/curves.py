@@ -1,0 +1,30 @@
+"""One figure with every scenario's Advanced-CoLight learning curve (validation travel time, greedy, seed 500, and
+the epsilon-greedy training episodes), from results/advanced_colight/<scenario>/learning_curve.csv.
+Usage: python results/advanced_colight/curves.py  -> results/advanced_colight/learning_curves.png"""
+
+import csv
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+SCENARIOS = ["jinan_1", "jinan_2", "jinan_3", "hangzhou_1", "hangzhou_2"]
+found = [s for s in SCENARIOS if (HERE / s / "learning_curve.csv").is_file()]
+fig, axes = plt.subplots(1, len(found), figsize=(3.3 * len(found), 3.2), squeeze=False)
+for ax, s in zip(axes[0], found, strict=True):
+    rows = list(csv.DictReader(open(HERE / s / "learning_curve.csv")))
+    tr = [(int(r["episode"]), float(r["average_travel_time"])) for r in rows if r["average_travel_time"]]
+    va = [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"]]
+    ax.plot(*zip(*tr, strict=True), ".-", lw=0.8, ms=2, label="training (epsilon-greedy)")
+    ax.plot(*zip(*va, strict=True), "o-", ms=3, label="validation (greedy)")
+    ax.set_ylim(top=min(max(v for _, v in va), 3 * min(v for _, v in va)) * 1.05)
+    ax.set_title(s)
+    ax.set_xlabel("episode")
+axes[0][0].set_ylabel("average travel time (s)")
+axes[0][0].legend(fontsize=7)
+fig.tight_layout()
+fig.savefig(HERE / "learning_curves.png", dpi=110)
+print(f"wrote {HERE / 'learning_curves.png'} ({', '.join(found)})")
