@@ -149,18 +149,11 @@ def save_weights(path: str | Path, net, cfg: ColightConfig, meta: dict) -> None:
 
 
 def read_weights(path: str | Path) -> dict:
-    import torch
-
+    from tsc_goda.data import safe_torch_load
     from tsc_goda.errors import UsageError
 
     path = Path(path)
-    if not path.is_file():
-        raise UsageError(f"Advanced-CoLight weights '{path}' do not exist")
-    try:
-        payload = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # noqa: BLE001
-        raise UsageError(f"Advanced-CoLight weights '{path}' cannot be loaded safely: "
-                         f"{(str(exc).strip().splitlines() or [type(exc).__name__])[0]}") from exc
+    payload = safe_torch_load(path, "Advanced-CoLight weights")
     if not isinstance(payload, dict) or payload.get("algo") != "advanced_colight":
         raise UsageError(f"'{path}' is not an Advanced-CoLight weights file")
     if payload.get("format") != WEIGHTS_FORMAT:

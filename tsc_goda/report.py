@@ -138,6 +138,16 @@ def _plt():
     return plt
 
 
+def _save(fig, path: Path, paths: list[Path]) -> None:
+    """Lay out, write (110 dpi) and close a report figure, and list it."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    paths.append(path)
+
+
 def spread(groups) -> list[float]:
     """Whisker per bar: the std over seeds (ddof 1, as in the table) where there are at least two, else NaN, which
     matplotlib draws as no whisker at all (a zero-length one would still show its caps)."""
@@ -160,11 +170,7 @@ def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
         ax.set_ylabel("average travel time (s)")
         ax.set_title(f"{scen}, {ctrl} log")
         ax.legend(title="training data")
-        fig.tight_layout()
-        p = out / f"travel_time_{scen}_{ctrl}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(p)
+        _save(fig, out / f"travel_time_{scen}_{ctrl}.png", paths)
     return paths
 
 
@@ -195,11 +201,7 @@ def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
         ax.set_ylabel("density")
         ax.set_title(f"Reward distribution: {scen}, {ctrl} log")
         ax.legend()
-        fig.tight_layout()
-        p = out / f"rewards_{scen}_{ctrl}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(p)
+        _save(fig, out / f"rewards_{scen}_{ctrl}.png", paths)
     return paths
 
 
@@ -247,11 +249,7 @@ def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
             ax.set_ylabel("average travel time (s)")
             ax.legend(title="training data", fontsize=7)
         fig.suptitle(f"Travel-time learning curves: {scen}, {ctrl} log")
-        fig.tight_layout()
-        p = out / f"travel_time_curves_{scen}_{ctrl}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(p)
+        _save(fig, out / f"travel_time_curves_{scen}_{ctrl}.png", paths)
     if paths:
         return paths
     return plot_loss_curves(df, out)
@@ -295,11 +293,7 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
         netmap.draw(ax, net_file, diff, "mean queue difference (halting vehicles)", diverging=True)
         ax.set_title(f"{scen}, {ctrl} log, {ln.upper()}: {AUG_LABELS[of]} - {AUG_LABELS[versus]} (blue: "
                      f"{AUG_LABELS[of]} queues less)", fontsize=8)
-        fig.tight_layout()
-        p = out / f"queue_map_{scen}_{ctrl}_{ln}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(p)
+        _save(fig, out / f"queue_map_{scen}_{ctrl}_{ln}.png", paths)
     return paths
 
 
@@ -325,11 +319,7 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
             ax.set_yscale("log")
             ax.legend(title="training data")
         fig.suptitle(f"Learning curves: {scen}, {ctrl} log")
-        fig.tight_layout()
-        p = out / f"learning_curves_{scen}_{ctrl}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(p)
+        _save(fig, out / f"learning_curves_{scen}_{ctrl}.png", paths)
     return paths
 
 

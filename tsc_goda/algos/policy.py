@@ -58,14 +58,10 @@ class LearnedPolicy:
 
 
 def read_policy(path: str | Path) -> dict:
+    from tsc_goda.data import safe_torch_load
+
     path = Path(path)
-    if not path.is_file():
-        raise UsageError(f"policy file '{path}' does not exist")
-    try:
-        payload = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # noqa: BLE001
-        raise UsageError(f"policy file '{path}' cannot be loaded safely: "
-                         f"{(str(exc).strip().splitlines() or [type(exc).__name__])[0]}") from exc
+    payload = safe_torch_load(path, "policy file")
     if not isinstance(payload, dict) or "format" not in payload or "algo" not in payload:
         raise UsageError(f"'{path}' is not a tsc_goda policy file")
     if payload["format"] != POLICY_FORMAT:

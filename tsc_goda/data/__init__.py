@@ -122,6 +122,21 @@ def atomic_torch_save(path: Path, obj) -> None:
     atomic_write_bytes(path, lambda f: f.write(buf.getvalue()))
 
 
+def safe_torch_load(path: str | Path, what: str) -> object:
+    """torch.load with weights_only=True (tensors and plain values: nothing in the file can run code); a missing or
+    unsafe / broken file is a one-line UsageError naming `what` it should have been."""
+    import torch
+
+    path = Path(path)
+    if not path.is_file():
+        raise UsageError(f"{what} '{path}' does not exist")
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # noqa: BLE001 - unpickling and zip errors differ by failure
+        first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+        raise UsageError(f"{what} '{path}' cannot be loaded safely: {first}") from exc
+
+
 def atomic_write_json(path: Path, obj) -> None:
     atomic_write_bytes(path, lambda f: f.write((json.dumps(obj, indent=2, default=_json_default) + "\n").encode()))
 
