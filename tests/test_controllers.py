@@ -21,7 +21,7 @@ def _infos(pressure, running, phase, varaiya=None, mask=None):
     info = {"phase_pressure": np.array(pressure, float), "phase_running_demand": np.array(running, float),
             "phase": phase, "phase_varaiya_pressure": np.array(varaiya if varaiya is not None else pressure, float)}
     if mask is not None:
-        info["action_mask"] = np.array(mask, bool)
+        info["action_mask"] = np.array(mask, np.int8)  # as the env gives it
     return {"a": info}
 
 
@@ -149,6 +149,22 @@ def test_epsilon_mixes_random_phases_reproducibly():
     changed = np.mean([x != y for x, y in zip(a, pure, strict=True)])
     assert 0.3 < changed < 0.55  # ~ epsilon * 7/8
     assert set(a) - {0, 1, 2, 3}  # random phases reach the 8-phase set
+
+
+def test_a_learned_policy_respects_the_envs_action_mask(single_log, tmp_path):
+    from tests.conftest import run_cli
+    from tsc_goda.algos.policy import load_policy
+
+    run_cli("tsc_goda.train", "--algo", "cql", "--dataset", single_log / "dataset.npz", "--steps", "20", "--out",
+            tmp_path / "run", "--quiet", check=True)
+    policy = load_policy(tmp_path / "run" / "policy.pt")
+    rng = np.random.default_rng(0)
+    mask = [True, False, True, False, False, False, False, True]
+    chosen = set()
+    for _ in range(50):
+        obs = {"a": rng.normal(0, 5, policy.payload["obs_dim"]).astype(np.float32)}
+        chosen.add(policy.act(obs, _infos([0] * 8, [0] * 8, 0, mask=mask))["a"])
+    assert chosen <= {0, 2, 7}
 
 
 @pytest.mark.parametrize("name", ["random", "fixed_time", "epsilon"])

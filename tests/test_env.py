@@ -26,6 +26,8 @@ def _rollout(seed, steps=None, scenario="single_intersection", **kw):
 
 def test_parallel_api():
     env = parallel_env("single_intersection")
+    _, infos = env.reset(seed=0)
+    assert all(i["action_mask"].dtype == np.int8 for i in infos.values())  # what Discrete.sample(mask=) takes
     parallel_api_test(env, num_cycles=30)
     env.close()
 

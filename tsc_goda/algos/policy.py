@@ -49,7 +49,8 @@ class LearnedPolicy:
         q = self.net(torch.as_tensor(np.stack([observations[a] for a in agents]), dtype=torch.float32))
         masks = [(infos.get(a) or {}).get("action_mask") for a in agents]
         if any(m is not None for m in masks):  # phases that do not exist at a partial TLS are never chosen
-            allowed = torch.as_tensor(np.stack([np.ones(q.shape[1], bool) if m is None else m for m in masks]))
+            allowed = torch.as_tensor(np.stack([np.ones(q.shape[1], bool) if m is None else np.asarray(m, bool)
+                                                for m in masks]))
             q = q.masked_fill(~allowed, float("-inf"))
         return {a: int(x) for a, x in zip(agents, q.argmax(1).tolist(), strict=True)}
 

@@ -331,7 +331,7 @@ class TrafficSignalEnv(ParallelEnv):
                 "pressure": float(ep.sum()),
                 "phase_pressure": np.where(m.available, [ep[ix].sum() for ix in phase_mov], -np.inf),
                 "phase_varaiya_pressure": np.where(m.available, [vp[ix].sum() for ix in phase_mov], -np.inf),
-                "action_mask": np.array(m.available),
+                "action_mask": np.array(m.available, dtype=np.int8),  # Gymnasium's mask convention: int8, 1 = allowed
                 "phase_running_demand": np.array([st.running[ix].sum() for ix in phase_mov]),
                 "advanced_state": amp.compute(st, m),
                 "throughput": self.arrived,
