@@ -48,9 +48,12 @@ def test_parallel_workers_give_the_same_log(tmp_path, single_log):
 def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
     """Interrupt once at least one finished episode sits in the staging folder: nothing of it may remain."""
     out = tmp_path / "interrupted"
+    # a suite started in the background of a non-interactive shell inherits SIGINT ignored (POSIX), and Python keeps
+    # an ignored SIGINT ignored: give the child the default disposition, as a terminal's Ctrl-C would find it
     proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "single_intersection",
                              "--samples", "100000", "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE,
-                            stdout=subprocess.DEVNULL, text=True)
+                            stdout=subprocess.DEVNULL, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     while not list(tmp_path.glob(".interrupted.partial-*/episodes/episode_*.npz")):
         assert time.time() < deadline and proc.poll() is None, "no episode was written to the staging folder"
