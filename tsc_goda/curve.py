@@ -73,7 +73,7 @@ def evaluate_curve(run: str | Path, episodes: int = 1, seed: int = 100, workers:
                      "throughput": m["throughput"]})
         if not quiet:
             print(f"step {step}: average travel time {rows[-1]['average_travel_time']:.1f} s", flush=True)
-        _write(run, rows)
+        _write(run, rows, plot=False)  # the CSV after every snapshot: a rerun skips what is done
     _write(run, rows)
     return rows
 
@@ -95,7 +95,7 @@ def _log_metadata(run: Path) -> dict:
     return meta
 
 
-def _write(run: Path, rows: list[dict]) -> None:
+def _write(run: Path, rows: list[dict], plot: bool = True) -> None:
     import io
 
     buf = io.StringIO()
@@ -103,7 +103,8 @@ def _write(run: Path, rows: list[dict]) -> None:
     w.writeheader()
     w.writerows(sorted(rows, key=lambda r: int(r["step"])))
     data.atomic_write_bytes(run / "travel_time_curve.csv", lambda f: f.write(buf.getvalue().encode()))
-    plot_curves({run.name: sorted(rows, key=lambda r: int(r["step"]))}, run / "travel_time_curve.png")
+    if plot:
+        plot_curves({run.name: sorted(rows, key=lambda r: int(r["step"]))}, run / "travel_time_curve.png")
 
 
 def plot_curves(curves: dict[str, list[dict]], out: Path, title: str | None = None, ax=None) -> Path | None:

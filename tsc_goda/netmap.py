@@ -76,11 +76,16 @@ def read_eval(path: str | Path, field: str = "mean_queue") -> tuple[dict[str, fl
                          "with `python -m tsc_goda.evaluate --json`")
     if field not in FIELDS:
         raise UsageError(f"unknown field '{field}'; valid: {', '.join(FIELDS)}")
+    return {a: float(v[field]) for a, v in m["per_intersection"].items()}, net_file_of(m), m
+
+
+def net_file_of(metrics: dict) -> Path:
+    """The SUMO network an evaluation ran on, from the env settings its JSON records."""
     from tsc_goda import scenarios
 
-    env = m.get("env") or {}
-    scen = scenarios.resolve(env.get("scenario"), env.get("net_file"), env.get("route_file"), env.get("scenario_dir"))
-    return {a: float(v[field]) for a, v in m["per_intersection"].items()}, scen.net_file, m
+    env = metrics.get("env") or {}
+    return scenarios.resolve(env.get("scenario"), env.get("net_file"), env.get("route_file"),
+                             env.get("scenario_dir")).net_file
 
 
 def _label(m: dict, path: Path) -> str:

@@ -115,10 +115,13 @@ def run_episode(env_kwargs: dict, cfg: dict, state_dict: dict, epsilon: float, s
     _, infos = env.reset(seed=seed)
     t_env += time.perf_counter() - t0
     agents = ctrl.agents
-    states, actions, rewards, nexts = [], [], [], []
+
+    def state_of(step_infos):
+        return np.stack([step_infos[a]["advanced_state"] for a in agents]).astype(np.float32)
+
+    states, actions, rewards = [state_of(infos)], [], []  # states[t + 1] is step t's next state
     while env.agents:
         t0 = time.perf_counter()
-        state = np.stack([infos[a]["advanced_state"] for a in agents]).astype(np.float32)
         greedy = ctrl.act({a: None for a in agents}, infos)
         act = {}
         for a in agents:
@@ -128,15 +131,14 @@ def run_episode(env_kwargs: dict, cfg: dict, state_dict: dict, epsilon: float, s
         _, rew, _, _, infos = env.step(act)
         t_env += time.perf_counter() - t1
         t_act += t1 - t0
-        states.append(state)
+        states.append(state_of(infos))
         actions.append([int(infos[a]["phase"]) for a in agents])  # executed (a partial TLS may hold)
         rewards.append([rew[a] for a in agents])
-        nexts.append(np.stack([infos[a]["advanced_state"] for a in agents]).astype(np.float32))
     metrics = env.last_episode_metrics
-    masks = np.stack([np.asarray(infos[a]["action_mask"], dtype=bool) for a in agents])
     env.close()
-    return {"states": np.stack(states), "actions": np.array(actions, dtype=np.int64),
-            "rewards": np.array(rewards, dtype=np.float32), "next_states": np.stack(nexts), "masks": masks,
+    states = np.stack(states)
+    return {"states": states[:-1], "actions": np.array(actions, dtype=np.int64),
+            "rewards": np.array(rewards, dtype=np.float32), "next_states": states[1:],
             "metrics": metrics, "sumo_seconds": t_env, "act_seconds": t_act, "seed": seed}
 
 
@@ -370,13 +372,10 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
             bar.update(len(eps_ids))
             bar.set_postfix(att=f"{results[-1]['metrics']['average_travel_time']:.1f}",
                             eps=f"{jobs[-1][3]:.2f}", val=val if val != "" else f"{trainer.best:.1f}")
-            if args.quiet:
-                continue
-            if not bar.disable:
-                continue
-            print(f"episode {trainer.episode}/{args.episodes}: travel time "
-                  f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
-                  + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
+            if not args.quiet and bar.disable:  # no terminal for the bar: one line per iteration instead
+                print(f"episode {trainer.episode}/{args.episodes}: travel time "
+                      f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
+                      + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
     finally:
         bar.close()
         if pool is not None:

@@ -281,11 +281,7 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
                 break
             tls = list(evals[0]["per_intersection"])
             means[aug] = {a: float(np.mean([m["per_intersection"][a]["mean_queue"] for m in evals])) for a in tls}
-            env = evals[0].get("env") or {}
-            from tsc_goda import scenarios
-
-            net_file = scenarios.resolve(env.get("scenario"), env.get("net_file"), env.get("route_file"),
-                                         env.get("scenario_dir")).net_file
+            net_file = netmap.net_file_of(evals[0])
         if len(means) < 2:
             continue
         diff = {a: means[of][a] - means[versus][a] for a in means[of]}

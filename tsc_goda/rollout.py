@@ -55,19 +55,15 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
         return np.stack([view_fns[v].compute(env.states[a], env.map_of[a]) for a in agents])
 
     rows = {k: [] for k in ("obs", "act", "rew", "next")}
-    view_rows = {v: {"obs": [], "next": []} for v in views}
+    view_rows = {v: [view_obs(v)] for v in views if record}  # per view: step t's next observation is entry t + 1
     returns = dict.fromkeys(agents, 0.0)
     queues = dict.fromkeys(agents, 0.0)
     step = 0
     while env.agents:
         actions = ctrl.act(obs, infos)
-        if record:
-            for v in views:
-                view_rows[v]["obs"].append(view_obs(v))
         next_obs, rewards, _, _, infos = env.step(actions)
-        if record:
-            for v in views:  # env.states are the last step's measurements until the env is reset
-                view_rows[v]["next"].append(view_obs(v))
+        for v in view_rows:  # env.states are the last step's measurements until the env is reset
+            view_rows[v].append(view_obs(v))
         for a in agents:
             returns[a] += rewards[a]
             queues[a] += infos[a]["queue"]
@@ -107,9 +103,10 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
             "timesteps": timesteps,
             "intersection_ids": np.repeat(np.arange(n_agents, dtype=np.int16), n_steps),
         }
-        for v in views:
-            for key, part in (("observations", "obs"), ("next_observations", "next")):
-                arr = np.stack(view_rows[v][part]).transpose(1, 0, 2).reshape(n_agents * n_steps, -1)
+        for v, seq in view_rows.items():
+            seq = np.stack(seq)
+            for key, part in (("observations", seq[:-1]), ("next_observations", seq[1:])):
+                arr = part.transpose(1, 0, 2).reshape(n_agents * n_steps, -1)
                 out["transitions"][f"{key}@{v}"] = arr.astype(np.float32)
     return out
 
