@@ -138,3 +138,33 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
     bad.write_text(base + '\n[[variants]]\nname = "x"\nlearning_rate = 1\n')
     with pytest.raises(UsageError, match="variant 'x' sets learning_rate"):
         load_grid(bad)
+
+
+def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
+    from tsc_goda.experiment import plan, slice_grid
+
+    grid = load_grid(ROOT / "experiments" / "paper_tsc_cpu.toml")
+    part = slice_grid(grid, "scenarios=jinan_1;controllers=fixed_time")
+    waves, rows = plan(part, tmp_path / "c")
+    full_waves, _ = plan(grid, tmp_path / "c")
+    # a slice's tasks are the whole grid's tasks (same cache keys): slices add up to the grid
+    assert {t.hash for w in waves for t in w} <= {t.hash for w in full_waves for t in w}
+    assert len(rows) == 4 * 3 * 3  # augmentations x learners x seeds
+    paper = [t for t in waves[1] if "--validity" in t.args]
+    assert len(paper) == 2  # GODA-paper per observation view: raw samples, the paper's goals
+    a = paper[0].args
+    assert a[a.index("--validity") + 1] == "none" and a[a.index("--count-transform") + 1] == "none"
+    assert a[a.index("--goal-ranking") + 1] == "global" and a[a.index("--method") + 1] == "goda"
+    default = [t for t in waves[1] if t.key["method"] == "goda" and "--validity" not in t.args]
+    assert len(default) == 2 and {t.hash for t in default}.isdisjoint(t.hash for t in paper)
+    refs = sorted(t.key["controller"] for t in waves[0] if t.stage == "evaluate")
+    assert refs == ["advanced_colight", "advanced_max_pressure", "fixed_time", "max_pressure"]
+    assert {r["tasks"]["behavior"] for r in rows} == {next(t.hash for t in waves[0] if t.stage == "evaluate"
+                                                          and t.key["controller"] == "fixed_time")}
+    with pytest.raises(UsageError, match="controllers bogus not in the grid"):
+        slice_grid(grid, "controllers=bogus")
+    with pytest.raises(UsageError, match="expected LIST=V1,V2"):
+        slice_grid(grid, "scenario=jinan_1")
+    res = run_cli("tsc_goda.experiment", str(ROOT / "experiments" / "paper_tsc_cpu.toml"), "--only",
+                  "colours=red", "--out", str(tmp_path / "o"))
+    assert res.returncode == 2 and "--only 'colours=red'" in res.stderr

@@ -127,3 +127,50 @@ def test_variants_get_their_own_table_with_intervals(tmp_path):
     assert "| GODA (lambda=1.0) | 3 | 291.0 ± 1.0 | -10.0 [" in md
     assert "| GODA (lambda=1.5) | 3 | 311.0 ± 1.0 | +10.0" in md
     assert "| Original | 3 | 301.0 ± 1.0 |  |" in md
+
+
+def test_statistics_give_differences_with_intervals_cities_and_the_best_controller(tmp_path):
+    rows = []
+    for scen, shift in (("jinan_1", 0.0), ("jinan_2", 40.0)):
+        for seed, noise in enumerate((-1.0, 0.0, 1.0)):
+            base = 300.0 + shift + noise
+            rows += [(scen, "fixed_time", "none", "cql", seed, base), (scen, "fixed_time", "synther", "cql", seed,
+                                                                       base - 2.0),
+                     (scen, "fixed_time", "goda", "cql", seed, base - 10.0),
+                     (scen, "fixed_time", "goda_paper", "cql", seed, base + 5.0 * noise)]
+    res = tmp_path / "res"
+    res.mkdir()
+    with open(res / "results.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"])
+        w.writerows(rows)
+    with open(res / "behavior.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "controller", "average_travel_time", "throughput"])
+        w.writerows([("jinan_1", "fixed_time", 440.0, 1), ("jinan_1", "advanced_colight", 232.0, 1),
+                     ("jinan_2", "fixed_time", 350.0, 1), ("jinan_2", "advanced_colight", 214.0, 1)])
+    make_report(res, tmp_path / "rep")
+    st = (tmp_path / "rep" / "statistics.md").read_text()
+    cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
+    cols = [c.strip() for c in cell.split("|")[1:-1]]
+    assert cols[3] == "GODA"
+    def parse(txt):
+        d, lo, hi = (float(x) for x in txt.replace("[", " ").replace(",", " ").replace("]", " ").split()[:3])
+        return d, lo, hi, txt.endswith("*")
+
+    d, lo, hi, sig = parse(cols[4])  # GODA - Original: -10 on every seed, seeds resampled independently
+    assert d == -10.0 and -12.0 < lo < -10.0 < hi < -8.0 and sig
+    assert parse(cols[5])[0] == -8.0 and parse(cols[5])[3]
+    d, lo, hi, sig = parse(cols[6])  # GODA-paper - Original: noise around the original
+    assert d == 0.0 and lo < 0 < hi and not sig
+    assert "GODA is best in **2 of 2**" in st
+    jinan = next(ln for ln in st.splitlines() if ln.startswith("| Jinan | CQL"))
+    assert "| 2 | -10.0 [" in jinan and "(-3.1 %) *" in jinan  # mean over the two cells: -10 of 320
+    best = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | advanced_colight"))
+    assert "289.0" in best and "+57.0" in best  # the best seed (base 299 - 10) vs ACL 232
+    md = (tmp_path / "rep" / "travel_time.md").read_text()
+    head = next(ln for ln in md.splitlines() if ln.startswith("| Traffic"))
+    assert "| Behaviour | Advanced-CoLight |" in head and "CQL-GODA-paper" in head
+    j1 = next(ln for ln in md.splitlines() if ln.startswith("| jinan_1 "))
+    assert "| 440.00 | 232.00 |" in j1
+    assert "advanced_colight | 232.00" in (tmp_path / "rep" / "controllers.md").read_text()

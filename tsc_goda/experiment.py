@@ -30,7 +30,12 @@ from tsc_goda import cli
 from tsc_goda.data import atomic_write_bytes, atomic_write_json
 from tsc_goda.errors import UsageError, unknown
 
-AUGMENTATIONS = ("none", "synther", "goda")
+AUGMENTATIONS = ("none", "synther", "goda", "goda_paper")
+PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale": 1.2, "top_n": 0.1,
+              "count_transform": "none", "validity": "none"}
+"""`goda_paper`: GODA as the paper has it -- its goals (return-prior, global ranking, lambda 1.2, top 10 %) and its
+samples used as they come out of the denoiser (no count transform, no validity projection): the column beside our
+default GODA, so readers see what this project's changes to the paper's method do"""
 VARIANT_KEYS = ("goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning", "samples",
                 "synthetic_weight", "count_transform")
 """what a `[[variants]]` entry of a grid may override (GODA ablations); synthetic_weight goes to train"""
@@ -86,6 +91,9 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
     for a in grid["augmentations"]:
         if a not in AUGMENTATIONS:
             raise unknown("augmentation", a, AUGMENTATIONS)
+    for c in grid.setdefault("reference_controllers", []):  # evaluated alongside (table columns), not collected
+        if c not in CONTROLLERS:
+            raise unknown("controller", c, CONTROLLERS)
     for learner in grid["learners"]:
         if learner not in ALGOS:
             raise unknown("learner", learner, ALGOS)
@@ -103,6 +111,27 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         names.append(str(v["name"]))
     if len(set(names)) != len(names):
         raise UsageError(f"{name}: variant names must be unique")
+    return grid
+
+
+SLICEABLE = ("scenarios", "controllers", "augmentations", "learners", "seeds")
+
+
+def slice_grid(grid: dict, only: str) -> dict:
+    """The grid restricted to the values named in `only` ('scenarios=jinan_1;controllers=fixed_time,max_pressure')."""
+    grid = dict(grid)
+    for part in filter(None, (x.strip() for x in only.split(";"))):
+        key, _, values = part.partition("=")
+        key = key.strip()
+        if key not in SLICEABLE or not values.strip():
+            raise UsageError(f"--only '{part}': expected LIST=V1,V2 with LIST one of {', '.join(SLICEABLE)}")
+        want = [v.strip() for v in values.split(",") if v.strip()]
+        have = {str(v): v for v in grid[key]}
+        missing = [v for v in want if v not in have]
+        if missing:
+            raise UsageError(f"--only: {key} {', '.join(missing)} not in the grid (it has "
+                             f"{', '.join(map(str, grid[key]))})")
+        grid[key] = [have[v] for v in want]
     return grid
 
 
@@ -125,13 +154,15 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
         return cache / task.stage / task.hash
 
     episodes = int(ev.get("episodes", 1))
+    behavior: dict[str, str] = {}
     for scenario in grid["scenarios"]:
-        for controller in grid["controllers"]:
+        for controller in dict.fromkeys(grid["controllers"] + grid.get("reference_controllers", [])):
             beh = Task("evaluate", {"scenario": scenario, "controller": controller, "episodes": episodes,
                                     "seed": int(ev.get("seed", 100))}, [])
             beh.args = ["tsc_goda.evaluate", "--scenario", scenario, "--controller", controller, "--episodes",
                         str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
-            add(0, beh)
+            behavior[controller] = add(0, beh).hash
+        for controller in grid["controllers"]:
             # one collection per (scenario, controller) records every observation its learners read
             views = list(dict.fromkeys(observation_for(grid, ln) for ln in grid["learners"]))
             # (a single view keeps the key it had before views existed, so such grids keep their caches)
@@ -157,32 +188,33 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                 for augmentation, variant in runs:
                     over = {k: v for k, v in variant.items() if k != "name"}
                     trn_over = {k: over.pop(k) for k in ("synthetic_weight",) if k in over}
-                    augv = dict(aug, **over)
+                    augv = dict(aug, **over, **(PAPER_GODA if augmentation == "goda_paper" else {}))
                     datasets, a = [str(log)], None
                     if augmentation != "none":
                         ak = {"dataset": c.hash, **({"observation": obs} if len(views) > 1 else {}),
-                              "method": augmentation, "profile": augv.get("profile", "cpu"),
+                              "method": "goda" if augmentation == "goda_paper" else augmentation,
+                              "profile": augv.get("profile", "cpu"),
                               "samples": int(augv.get("samples", 20000)),
                               "goal_scale": float(augv.get("goal_scale", 1.2)),
                               "top_n": augv.get("top_n", 0.1),
                               "goal_selection": augv.get("goal_selection", "return"),
                               "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
-                        for k in ("goal_ranking", "conditioning", "count_transform"):  # only when set: old keys
-                            if augv.get(k) is not None and augmentation == "goda":  # keep their cache entries
-                                ak[k] = augv[k]
+                        for k in ("goal_ranking", "conditioning", "count_transform", "validity"):  # only when
+                            if augv.get(k) is not None and ak["method"] == "goda":  # set: old keys keep their
+                                ak[k] = augv[k]  # cache entries
                         if augmentation == "synther":  # no goals; its own denoiser configuration
                             for k in ("goal_scale", "top_n", "goal_selection"):
                                 ak.pop(k)
                             ak["synther_config"] = aug.get("synther_config",
                                                            "published" if ak["profile"] == "paper" else "matched")
                         a = Task("augment", ak, [], [c.hash], uses_torch=True)
-                        a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", augmentation, "--profile",
+                        a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", ak["method"], "--profile",
                                   ak["profile"], "--samples", str(ak["samples"]), "--seed", str(ak["seed"]), "--quiet",
                                   "--out", str(out(a) / "aug")]
-                        if augmentation == "goda":
+                        if ak["method"] == "goda":
                             a.args += ["--goal-scale", str(ak["goal_scale"]), "--top-n", str(ak["top_n"]),
                                        "--goal-selection", ak["goal_selection"]]
-                            for k in ("goal_ranking", "conditioning", "count_transform"):
+                            for k in ("goal_ranking", "conditioning", "count_transform", "validity"):
                                 if k in ak:
                                     a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
                         else:
@@ -214,7 +246,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                                      "variant": variant["name"], "learner": learner, "log": str(log),
                                      "seed": seed, "tasks": {
                                          "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
-                                         "evaluate": e.hash, "behavior": beh.hash}})
+                                         "evaluate": e.hash, "behavior": behavior[controller]}})
     return [list(w.values()) for w in waves], rows
 
 
@@ -346,9 +378,15 @@ def main(argv=None) -> int:
     p.add_argument("--address", default=None, help="Ray cluster address HOST:PORT (default: a local Ray)")
     p.add_argument("--workers", type=int, default=2, help="parallel tasks (local) / CPUs of a local Ray")
     p.add_argument("--out", required=True, help="results folder (re-use it to resume or extend a grid)")
+    p.add_argument("--only", default=None, metavar="LIST=V1,V2[;LIST=...]",
+                   help="run a slice of the grid, e.g. 'scenarios=jinan_1;controllers=fixed_time' (lists: "
+                        f"{', '.join(SLICEABLE)}); a slice's tasks have the whole grid's cache keys, so slices run "
+                        "into one --out add up to the whole grid")
     p.add_argument("--quiet", action="store_true")
     args = p.parse_args(argv)
     grid = load_grid(args.grid)
+    if args.only:
+        grid = slice_grid(grid, args.only)
     stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet)
     print(f"{stats['tasks']} tasks: {stats['computed']} computed, {stats['cached']} from cache, "
           f"{stats['wall_seconds']} s; results in {Path(args.out) / 'results.csv'}")

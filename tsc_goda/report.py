@@ -16,7 +16,7 @@ import pandas as pd
 from tsc_goda import cli
 from tsc_goda.errors import UsageError
 
-AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA"}
+AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_paper": "GODA-paper"}
 METRIC_NOTE = ("The table shows **average travel time** (s, the XLight/GODA definition): per vehicle that entered "
                "the network, the time spent on the incoming roads of the signalised intersections it crossed "
                "(vehicles still in the network counted up to the end), averaged over vehicles; lower is better. "
@@ -26,6 +26,9 @@ DELAY_NOTE = ("Where the **delay-inclusive travel time** (each vehicle's clock s
               "than {tol:.0%}, the cell shows it too, as `[DI x]`: there the average hides vehicles kept out of the "
               "network.")
 DELAY_TOLERANCE = 0.01
+REFERENCES = {"max_pressure": "Max pressure", "advanced_max_pressure": "Advanced-MP",
+              "advanced_colight": "Advanced-CoLight"}
+"""controllers shown beside the behaviour log's own in every row, where behavior.csv has them"""
 
 
 def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, Path]:
@@ -75,6 +78,10 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
         if beh is not None:
             b = beh[(beh["scenario"] == scen) & (beh["controller"] == ctrl)]
             rec["behavior"] = float(b[metric].iloc[0]) if len(b) and metric in b else np.nan
+            for ref in REFERENCES:  # the reference controllers' columns, where the grid evaluated them
+                r_ = beh[(beh["scenario"] == scen) & (beh["controller"] == ref)]
+                if ref in set(beh["controller"]) and metric in beh:
+                    rec[f"ref/{ref}"] = float(r_[metric].iloc[0]) if len(r_) else np.nan
         for ln in learners:
             for a in augs:
                 s = stats[(stats.scenario == scen) & (stats.controller == ctrl) & (stats.learner == ln)
@@ -89,7 +96,8 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
         sub = table[table["scenario"].map(city) == c]
         rec = {"scenario": f"{c} average", "controller": ""}
         for col in table.columns[2:]:
-            rec[col] = float(sub[col].mean()) if col.endswith("/mean") or col == "behavior" else np.nan
+            rec[col] = float(sub[col].mean()) if col.endswith("/mean") or col == "behavior" \
+                or col.startswith("ref/") else np.nan
         avg_rows.append(rec)
     return pd.concat([table, pd.DataFrame(avg_rows)], ignore_index=True)
 
@@ -106,6 +114,8 @@ def _with_delay(txt: str, value: float, other, col: str, i: int) -> str:
 
 def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool, second: pd.DataFrame | None = None) -> str:
     head = ["Traffic", "Dataset"] + (["Behaviour"] if with_behavior else [])
+    refs = [c for c in t.columns if c.startswith("ref/")]
+    head += [REFERENCES[c[4:]] for c in refs]
     head += [f"{ln.upper()}-{AUG_LABELS[a]}" for ln in learners for a in augs]
     note = [METRIC_NOTE] + ([DELAY_NOTE.format(tol=DELAY_TOLERANCE)] if second is not None else [])
     lines = [" ".join(note), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -114,6 +124,8 @@ def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool, second: pd.D
         if with_behavior:
             b = r.get("behavior")
             cells.append("" if pd.isna(b) else _with_delay(f"{b:.2f}", b, second, "behavior", i))
+        for c in refs:
+            cells.append("" if pd.isna(r[c]) else f"{r[c]:.2f}")
         for ln in learners:
             means = [r[f"{ln}/{a}/mean"] for a in augs]
             best = np.nanmin(means) if not all(pd.isna(means)) else None
@@ -350,6 +362,18 @@ def alignment(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tuple[pd.Dat
                    "has the lower travel time).\n\n" + "\n".join(lines) + "\n")
 
 
+def controllers_table(beh: pd.DataFrame) -> str:
+    """Markdown: every behaviour / reference controller the grid evaluated, per scenario (both travel times)."""
+    lines = ["| scenario | controller | average travel time (s) | delay-inclusive (s) | throughput |",
+             "|---|---|---|---|---|"]
+    for _, r in beh.iterrows():
+        di = r.get("delay_inclusive_travel_time", np.nan)
+        tp = r.get("throughput", np.nan)
+        lines.append(f"| {r['scenario']} | {r['controller']} | {r['average_travel_time']:.2f} | "
+                     f"{'' if pd.isna(di) else f'{di:.2f}'} | {'' if pd.isna(tp) else int(tp)} |")
+    return "\n".join(lines) + "\n"
+
+
 def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     """Markdown: every (scenario, log, learner) x training data, GODA variants (ablations) on their own rows, mean
     +- std over seeds, and the difference from the original data with a 95 % bootstrap interval."""
@@ -369,6 +393,87 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     return "\n".join(lines) + "\n"
 
 
+def _cell_draws(cells: list[np.ndarray], rng, n_boot: int) -> np.ndarray:
+    """Bootstrap draws of the mean over cells of each cell's seed mean (seeds resampled within each cell)."""
+    return np.mean([c[rng.integers(0, len(c), (n_boot, len(c)))].mean(1) for c in cells], axis=0)
+
+
+def _diff(a_cells, b_cells, n_boot: int = 10_000, seed: int = 0) -> tuple[float, float, float, float]:
+    """(mean over cells of a - b, its 95 % bootstrap interval, the same in % of b's mean)."""
+    rng = np.random.default_rng(seed)
+    da, db = _cell_draws(a_cells, rng, n_boot), _cell_draws(b_cells, rng, n_boot)
+    lo, hi = np.quantile(da - db, [0.025, 0.975])
+    ma, mb = np.mean([c.mean() for c in a_cells]), np.mean([c.mean() for c in b_cells])
+    return float(ma - mb), float(lo), float(hi), float(100 * (ma - mb) / mb)
+
+
+def _ci(d: tuple) -> str:
+    mark = " *" if d[1] > 0 or d[2] < 0 else ""
+    return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
+
+
+def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = "average_travel_time") -> str:
+    """Markdown: per (scenario, log, learner) and per (city, learner) GODA - Original and GODA - SynthER (and
+    GODA-paper - Original) with 95 % bootstrap intervals over training seeds; the number of cells where GODA is
+    best; per scenario the best GODA-trained policy against the best behaviour / reference controller."""
+    augs = set(df["augmentation"])
+    if "goda" not in augs:
+        return ""
+    pairs = [(a, b) for a, b in (("goda", "none"), ("goda", "synther"), ("goda_paper", "none"),
+                                 ("goda", "goda_paper")) if a in augs and b in augs]
+    head = ["scenario", "log", "learner", "best"] + [f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    cells: dict[tuple, dict[str, list]] = {}
+    n_best = n_cells = 0
+    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        by = {a: g[metric].dropna().to_numpy(float) for a, g in sub.groupby("augmentation")}
+        by = {a: x for a, x in by.items() if len(x)}
+        if "goda" not in by:
+            continue
+        best = min(by, key=lambda a: by[a].mean())
+        n_cells += 1
+        n_best += best == "goda"
+        row = [scen, ctrl, ln.upper(), AUG_LABELS.get(best, best)]
+        for a, b in pairs:
+            row.append(_ci(_diff([by[a]], [by[b]])) if a in by and b in by else "")
+            cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []})
+            if a in by and b in by:
+                cells[(city(scen), ln, a, b)]["a"].append(by[a])
+                cells[(city(scen), ln, a, b)]["b"].append(by[b])
+        lines.append("| " + " | ".join(row) + " |")
+    out = [f"Differences in {metric.replace('_', ' ')} (s; negative = the first is better), mean over training "
+           "seeds with a 95 % percentile bootstrap interval (seeds resampled within each cell) and the difference "
+           "in % of the second; * = the interval excludes 0. With 3 seeds an interval is wide: it says how "
+           "little 3 seeds pin down.", "", *lines, "",
+           f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
+    city_rows = ["| city | learner | cells | " + " | ".join(f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs)
+                 + " |", "|" + "---|" * (3 + len(pairs))]
+    for c, ln in dict.fromkeys((k[0], k[1]) for k in cells):
+        row = [c, ln.upper(), str(len(cells[(c, ln, *pairs[0])]["a"]))]
+        for a, b in pairs:
+            v = cells.get((c, ln, a, b))
+            row.append(_ci(_diff(v["a"], v["b"])) if v and v["a"] else "")
+        city_rows.append("| " + " | ".join(row) + " |")
+    out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
+            "interval resamples seeds within every cell):", "", *city_rows, ""]
+    if beh is not None and len(beh):
+        rows = ["| scenario | best behaviour / reference controller | its travel time | best GODA-trained policy "
+                "(mean over its evaluation episodes) | difference |", "|---|---|---|---|---|"]
+        pol = df[df.augmentation == "goda"]
+        for scen, b in beh.groupby("scenario", sort=False):
+            p_ = pol[pol.scenario == scen].dropna(subset=[metric])
+            if p_.empty or b[metric].isna().all():
+                continue
+            bb, pp = b.loc[b[metric].idxmin()], p_.loc[p_[metric].idxmin()]
+            rows.append(f"| {scen} | {bb['controller']} | {bb[metric]:.1f} | {pp['learner'].upper()} on the "
+                        f"{pp['controller']} log, seed {pp['seed']}: {pp[metric]:.1f} | "
+                        f"{pp[metric] - bb[metric]:+.1f} ({100 * (pp[metric] - bb[metric]) / bb[metric]:+.1f} %) |")
+        out += ["Best GODA-trained policy against the best controller evaluated on the same seeds (a single "
+                "best seed is an optimistic pick: read it as what GODA can reach, not as its mean):", "", *rows,
+                ""]
+    return "\n".join(out)
+
+
 def make_report(results: str | Path, out: str | Path) -> dict:
     df, beh, _ = read_results(results)
     out = Path(out)
@@ -381,6 +486,12 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
+    stats_md = statistics(df, beh)
+    if stats_md:
+        (out / "statistics.md").write_text("# GODA against the original data and SynthER\n\n" + stats_md)
+        md += "\n" + stats_md
+    if beh is not None and len(beh):
+        (out / "controllers.md").write_text("# Controllers on the evaluation seeds\n\n" + controllers_table(beh))
     align, align_md = alignment(everything, beh)  # every evaluated policy, variants included
     if align_md:
         (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
