@@ -1,5 +1,6 @@
 import csv
 import json
+from pathlib import Path
 
 import pytest
 
@@ -39,6 +40,11 @@ def test_grid_results_have_one_row_per_run(local_run):
         assert float(r["average_travel_time"]) > 0 and float(r["train_seconds"]) > 0
         assert r["policy"].endswith("policy.pt")
     assert stats["computed"] == stats["tasks"] == 7  # behaviour eval, collect, augment, 2 train, 2 evaluate
+    # utilisation = busy core-seconds (the stage processes' CPU time) / available core-seconds
+    assert stats["cpu_seconds"] > 0 and 0 < stats["cpu_utilisation"] <= 1.05
+    assert stats["cpu_utilisation"] == pytest.approx(stats["cpu_seconds"] / (stats["wall_seconds"] * stats["cores"]),
+                                                     abs=1e-3)
+    assert set(stats["stage_seconds"]) == {"collect", "augment", "train", "evaluate"}
     assert len(_rows(out / "behavior.csv")) == 1
 
 
@@ -168,3 +174,38 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     res = run_cli("tsc_goda.experiment", str(ROOT / "experiments" / "paper_tsc_cpu.toml"), "--only",
                   "colours=red", "--out", str(tmp_path / "o"))
     assert res.returncode == 2 and "--only 'colours=red'" in res.stderr
+
+
+def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_path, monkeypatch):
+    import threading
+    import time
+
+    from tsc_goda import experiment
+
+    waves, _ = experiment.plan(load_grid(ROOT / "experiments" / "smoke.toml"), tmp_path / "c")
+    every = {t.hash: t for w in waves for t in w}
+    slow = next(h for h, t in every.items() if t.key.get("method") == "goda" and t.key.get("observation") ==
+                "datalight")
+    times, lock = {}, threading.Lock()
+
+    def fake(args, out_dir, threads, key):
+        h = Path(out_dir).name
+        t0 = time.perf_counter()
+        time.sleep(0.6 if h == slow else 0.02)
+        with lock:
+            times[h] = (t0, time.perf_counter())
+        return {"args": args, "wall_seconds": 1.0, "cpu_seconds": 0.5}
+
+    monkeypatch.setattr(experiment, "run_task", fake)
+    stats = experiment.execute(waves, tmp_path / "c", "local", workers=2, quiet=True)
+    assert set(times) == set(every) and stats["cpu_seconds"] == 0.5 * len(every)
+    for h, t in every.items():
+        assert all(times[d][1] <= times[h][0] for d in t.deps)  # never before its inputs exist
+    first = min(times, key=lambda h: times[h][0])
+    assert every[first].stage == "collect" or every[first].key.get("controller")  # the gate, or a filler
+    assert every[slow].stage == "augment" and times[slow][0] <= min(
+        times[h][0] for h, t in every.items() if t.stage == "augment" and t.key["method"] == "synther")
+    # not wave by wave: while the slow augmentation runs, the other worker trains and evaluates what it can
+    assert any(t.stage == "train" and times[h][0] < times[slow][1] for h, t in every.items())
+    assert any(t.stage == "evaluate" and "policy" in t.key and times[h][0] < times[slow][1]
+               for h, t in every.items())

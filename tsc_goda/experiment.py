@@ -21,7 +21,7 @@ import subprocess
 import sys
 import time
 import tomllib
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -251,7 +251,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
 
 
 def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
-    """Run one stage process; on success write task.json (the cache's completion mark)."""
+    """Run one stage process; on success write task.json (the cache's completion mark) with its wall and CPU
+    seconds (the child's and its children's user + system time, from wait4)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), MKL_NUM_THREADS=str(threads),
@@ -262,23 +263,56 @@ def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
         resumable = (out / ("aug" if args[0] == "tsc_goda.augment" else "run") / "checkpoint.pt").exists()
         cmd += ["--resume"] if resumable else ["--overwrite"]
     t0 = time.perf_counter()
-    res = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    with open(out / "stdout.log", "w") as log:
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.perf_counter() - t0
-    (out / "stdout.log").write_text(res.stdout + res.stderr)
-    if res.returncode != 0:
-        raise RuntimeError(f"{' '.join(args[:1])} failed ({res.returncode}): {res.stderr.strip()[-2000:]}")
-    info = {"key": key, "args": args, "wall_seconds": round(wall, 2), "threads": threads}
+    if proc.returncode != 0:
+        tail = (out / "stdout.log").read_text()[-2000:].strip()
+        raise RuntimeError(f"{' '.join(args[:1])} failed ({proc.returncode}): {tail}")
+    info = {"key": key, "args": args, "wall_seconds": round(wall, 2),
+            "cpu_seconds": round(usage.ru_utime + usage.ru_stime, 2), "threads": threads}
     atomic_write_json(out / "task.json", info)
     return info
+
+
+COST_GUESS = {"collect": 150.0, "augment": 300.0, "train": 45.0, "evaluate": 30.0}
+"""seconds per stage on 2 cores (jinan_1, the cpu budgets; README "Results"): only their order matters"""
+
+
+def priorities(tasks: list[Task]) -> dict[str, float]:
+    """Longest path to the end of the grid through each task (its cost + its longest dependant's): a scheduler
+    that starts the highest first starts the collections and augmentations that gate most work early and leaves
+    the behaviour evaluations, which nothing waits for, to fill the gaps."""
+    by = {t.hash: t for t in tasks}
+    dependants: dict[str, list[str]] = {h: [] for h in by}
+    for t in tasks:
+        for d in t.deps:
+            if d in dependants:
+                dependants[d].append(t.hash)
+    memo: dict[str, float] = {}
+
+    def path(h: str) -> float:
+        if h not in memo:
+            t = by[h]
+            cost = COST_GUESS.get(t.stage, 30.0) * (1.5 if t.key.get("method") == "goda" else 1.0)
+            memo[h] = cost + max((path(x) for x in dependants[h]), default=0.0)
+        return memo[h]
+
+    return {h: path(h) for h in by}
 
 
 def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, address: str | None = None,
             quiet: bool = False) -> dict:
     threads = max(1, (os.cpu_count() or 1) // max(workers, 1))
-    todo = [[t for t in w if not (cache / t.stage / t.hash / "task.json").exists()] for w in waves]
-    total = sum(len(w) for w in todo)
-    stats = {"tasks": sum(len(w) for w in waves), "computed": total, "cached": sum(len(w) for w in waves) - total}
-    bar = cli.progress(total, f"experiment ({executor})", quiet, unit="task")
+    every = [t for w in waves for t in w]
+    done = {t.hash for t in every if (cache / t.stage / t.hash / "task.json").exists()}
+    todo = [t for t in every if t.hash not in done]
+    prio = priorities(every)
+    stats = {"tasks": len(every), "computed": len(todo), "cached": len(every) - len(todo)}
+    infos: list[dict] = []
+    bar = cli.progress(len(todo), f"experiment ({executor})", quiet, unit="task")
     if executor == "ray":
         try:
             import ray
@@ -290,24 +324,42 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                      log_to_driver=False)
         remote = ray.remote(num_cpus=1)(run_task)
         try:
-            for wave in todo:
+            for wave in waves:  # a wave's tasks depend only on earlier waves
+                wave = sorted((t for t in wave if t.hash not in done), key=lambda t: -prio[t.hash])
                 refs = [remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
                 for r in refs:
-                    ray.get(r)
+                    infos.append(ray.get(r))
                     bar.update(1)
         finally:
             if started:
                 ray.shutdown()
     elif executor == "local":
+        # each task starts as soon as its inputs exist (not when its whole wave has finished), highest first
+        pending = {t.hash: t for t in todo}
         with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
-            for wave in todo:
-                futs = [pool.submit(run_task, t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
-                for f in futs:
-                    f.result()
+            running: dict = {}
+            while pending or running:
+                ready = sorted((t for t in pending.values() if all(d in done for d in t.deps)),
+                               key=lambda t: -prio[t.hash])
+                for t in ready[:max(workers, 1) - len(running)]:
+                    del pending[t.hash]
+                    running[pool.submit(run_task, t.args, str(cache / t.stage / t.hash), threads, t.key)] = t
+                if not running:
+                    raise RuntimeError(f"{len(pending)} task(s) wait for inputs no task makes")
+                finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                for f in finished:
+                    t = running.pop(f)
+                    infos.append(f.result())
+                    done.add(t.hash)
                     bar.update(1)
     else:
         raise unknown("executor", executor, ("local", "ray"))
     bar.close()
+    stats["stage_seconds"] = {}
+    for i in infos:
+        st = i["args"][0].split(".")[-1]
+        stats["stage_seconds"][st] = round(stats["stage_seconds"].get(st, 0.0) + i["wall_seconds"], 1)
+    stats["cpu_seconds"] = round(sum(i.get("cpu_seconds", 0.0) for i in infos), 1)
     return stats
 
 
@@ -367,6 +419,10 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     write_csv(out / "results.csv", results, RESULT_COLUMNS)
     write_csv(out / "behavior.csv", behavior_results(grid, waves, cache), BEHAVIOR_COLUMNS)
     stats["wall_seconds"] = round(time.perf_counter() - t0, 2)
+    stats["cores"] = os.cpu_count() or 1
+    # busy core-seconds / available core-seconds over the grid's wall time (computed tasks only)
+    stats["cpu_utilisation"] = round(stats["cpu_seconds"] / max(stats["wall_seconds"] * stats["cores"], 1e-9), 3) \
+        if stats["computed"] else None
     atomic_write_json(out / "grid.json", {"grid": grid, "executor": executor, "workers": workers, **stats})
     return stats
 
@@ -390,6 +446,10 @@ def main(argv=None) -> int:
     stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet)
     print(f"{stats['tasks']} tasks: {stats['computed']} computed, {stats['cached']} from cache, "
           f"{stats['wall_seconds']} s; results in {Path(args.out) / 'results.csv'}")
+    if stats["computed"]:
+        print(f"cpu_utilisation={stats['cpu_utilisation']} ({stats['cpu_seconds']} busy core-seconds of "
+              f"{stats['wall_seconds'] * stats['cores']:.0f} on {stats['cores']} cores); stage seconds: "
+              + ", ".join(f"{k} {v}" for k, v in stats["stage_seconds"].items()))
     return 0
 
 
