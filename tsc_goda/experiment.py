@@ -409,7 +409,7 @@ def write_csv(path: Path, rows: list[dict], columns) -> None:
 
 
 def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, address: str | None = None,
-             quiet: bool = False) -> dict:
+             quiet: bool = False, only: str | None = None) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     cache = out / "cache"
     waves, rows = plan(grid, cache)
@@ -423,7 +423,8 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     # busy core-seconds / available core-seconds over the grid's wall time (computed tasks only)
     stats["cpu_utilisation"] = round(stats["cpu_seconds"] / max(stats["wall_seconds"] * stats["cores"], 1e-9), 3) \
         if stats["computed"] else None
-    atomic_write_json(out / "grid.json", {"grid": grid, "executor": executor, "workers": workers, **stats})
+    atomic_write_json(out / "grid.json", {"grid": grid, "only": only, "executor": executor, "workers": workers,
+                                          **stats})
     return stats
 
 
@@ -443,7 +444,7 @@ def main(argv=None) -> int:
     grid = load_grid(args.grid)
     if args.only:
         grid = slice_grid(grid, args.only)
-    stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet)
+    stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet, args.only)
     print(f"{stats['tasks']} tasks: {stats['computed']} computed, {stats['cached']} from cache, "
           f"{stats['wall_seconds']} s; results in {Path(args.out) / 'results.csv'}")
     if stats["computed"]:

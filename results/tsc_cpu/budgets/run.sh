@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Budget checks for the evidence grid (issue "Evidence"), on the grid's own jinan_1 fixed-time + epsilon log:
-#  1. learning curves in travel time: each learner on the original data, 20 000 steps, a snapshot every 2 500,
-#     each snapshot evaluated on 2 SUMO episodes (seeds 200-201: held out from the table's 100-102);
+#  1. learning curves in travel time: each learner on the original data, 20 000 steps (DataLight 10 000: it costs
+#     ~4x CQL per step; its run was stopped at the 10 000-step snapshot), a snapshot every 2 500, each snapshot
+#     evaluated on 2 SUMO episodes (seeds 200-201: held out from the table's 100-102);
 #  2. BCQ's threshold tau in {0.3, 0.1, 0.03, 0.01} (5 000 steps, 2 training seeds, the same held-out seeds).
 # Usage: bash results/tsc_cpu/budgets/run.sh LOG_DIR OUT_DIR   (LOG_DIR: the collect's log/ folder)
 set -euo pipefail
@@ -10,7 +11,8 @@ for algo in cql datalight bcq; do
   data="$LOG/dataset.npz"; [ "$algo" = datalight ] && data="$LOG/views/datalight/dataset.npz"
   run="$OUT/curve_$algo"
   [ -f "$run/travel_time_curve.csv" ] && continue
-  python -m tsc_goda.train --algo "$algo" --dataset "$data" --steps 20000 --snapshot-every 2500 --seed 0 \
+  steps=20000; [ "$algo" = datalight ] && steps=10000
+  python -m tsc_goda.train --algo "$algo" --dataset "$data" --steps "$steps" --snapshot-every 2500 --seed 0 \
     --threads 1 --quiet --overwrite --out "$run"
   python -m tsc_goda.curve "$run" --episodes 2 --seed 200 --quiet
 done

@@ -1,0 +1,64 @@
+"""Commit-ready copy of the evidence grid's results: results.csv, behavior.csv, the report and provenance.json.
+
+Usage: python results/tsc_cpu/finish.py GRID_DIR [--parts PARTS_DIR] [--out results/tsc_cpu]
+
+GRID_DIR is the experiment's --out after a run covering every finished slice (a rerun of the union of the slices
+is all cache hits: `python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only "scenarios=jinan_1;
+controllers=fixed_time,advanced_max_pressure" --out GRID_DIR`); PARTS_DIR holds each slice's grid.json as it was
+when the slice finished (its wall time, CPU utilisation, stage seconds), recorded in provenance.json.
+"""
+
+import argparse
+import json
+import platform
+import shutil
+import subprocess
+import sys
+from importlib import metadata
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+from tsc_goda.report import make_report  # noqa: E402
+
+
+def version(pkg: str) -> str | None:
+    try:
+        return metadata.version(pkg)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("grid")
+    p.add_argument("--parts", default=None)
+    p.add_argument("--out", default=str(ROOT / "results" / "tsc_cpu"))
+    args = p.parse_args()
+    grid, out = Path(args.grid), Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("results.csv", "behavior.csv"):
+        shutil.copyfile(grid / name, out / name)
+    run = json.loads((grid / "grid.json").read_text())
+    parts = [json.loads(f.read_text()) | {"part": f.stem} for f in sorted(Path(args.parts).glob("*.json"))] \
+        if args.parts else []
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout
+    prov = {
+        "commit": commit.strip(),
+        "command": "python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only 'scenarios=...;"
+                   "controllers=...' --executor local --workers 2 --out GRID (one slice per part below), then "
+                   "python results/tsc_cpu/finish.py GRID --parts PARTS",
+        "grid": run["grid"],
+        "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],
+        "versions": {"python": platform.python_version(), **{k: version(k) for k in (
+            "tsc_goda", "torch", "numpy", "pandas", "eclipse-sumo", "libsumo", "sumolib", "pettingzoo")}},
+        "machine": f"{platform.machine()}, {run.get('cores')} cores, no GPU",
+        "evaluation_seeds": [run["grid"]["evaluate"]["seed"] + k for k in range(run["grid"]["evaluate"]["episodes"])],
+    }
+    (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
+    make_report(out, out / "report")
+    print(f"wrote {out}/results.csv, behavior.csv, provenance.json and report/")
+
+
+if __name__ == "__main__":
+    main()
