@@ -156,6 +156,10 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     # a slice's tasks are the whole grid's tasks (same cache keys): slices add up to the grid
     assert {t.hash for w in waves for t in w} <= {t.hash for w in full_waves for t in w}
     assert len(rows) == 4 * 3 * 3  # augmentations x learners x seeds
+    # a learner slice is part of the same grid: its collection still records every view the grid's learners read
+    two = plan(slice_grid(grid, "scenarios=jinan_1;controllers=fixed_time;learners=cql"), tmp_path / "c")[0]
+    assert {t.hash for w in two for t in w} <= {t.hash for w in waves for t in w}
+    assert not any(t.key.get("observation") == "datalight" for t in two[1])
     paper = [t for t in waves[1] if "--validity" in t.args]
     assert len(paper) == 2  # GODA-paper per observation view: raw samples, the paper's goals
     a = paper[0].args

@@ -120,6 +120,7 @@ SLICEABLE = ("scenarios", "controllers", "augmentations", "learners", "seeds")
 def slice_grid(grid: dict, only: str) -> dict:
     """The grid restricted to the values named in `only` ('scenarios=jinan_1;controllers=fixed_time,max_pressure')."""
     grid = dict(grid)
+    grid.setdefault("view_learners", list(grid["learners"]))  # a learner slice still collects every view
     for part in filter(None, (x.strip() for x in only.split(";"))):
         key, _, values = part.partition("=")
         key = key.strip()
@@ -164,7 +165,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
             behavior[controller] = add(0, beh).hash
         for controller in grid["controllers"]:
             # one collection per (scenario, controller) records every observation its learners read
-            views = list(dict.fromkeys(observation_for(grid, ln) for ln in grid["learners"]))
+            views = list(dict.fromkeys(observation_for(grid, ln) for ln in grid.get("view_learners",
+                                                                                      grid["learners"])))
             # (a single view keeps the key it had before views existed, so such grids keep their caches)
             ck = {"scenario": scenario, "controller": controller,
                   **({"observations": views} if len(views) > 1 else {"observation": views[0]}),
@@ -296,7 +298,8 @@ def priorities(tasks: list[Task]) -> dict[str, float]:
     def path(h: str) -> float:
         if h not in memo:
             t = by[h]
-            cost = COST_GUESS.get(t.stage, 30.0) * (1.5 if t.key.get("method") == "goda" else 1.0)
+            cost = COST_GUESS.get(t.stage, 30.0) * (1.5 if t.key.get("method") == "goda" else 1.0) \
+                * (12.0 if t.key.get("algo") == "datalight" else 1.0)  # measured: ~700 s vs CQL's ~45 s
             memo[h] = cost + max((path(x) for x in dependants[h]), default=0.0)
         return memo[h]
 
