@@ -174,3 +174,20 @@ def test_statistics_give_differences_with_intervals_cities_and_the_best_controll
     j1 = next(ln for ln in md.splitlines() if ln.startswith("| jinan_1 "))
     assert "| 440.00 | 232.00 |" in j1
     assert "advanced_colight | 232.00" in (tmp_path / "rep" / "controllers.md").read_text()
+
+
+def test_report_regenerates_from_a_results_csv_whose_runs_are_gone(tmp_path):
+    res = write_results(tmp_path / "res")
+    rows = list(csv.DictReader(open(res / "results.csv")))
+    for r in rows:  # a committed CSV: the grid's cache (policies, logs, evaluations) is not there
+        r.update(policy=str(tmp_path / "gone" / "policy.pt"), dataset=str(tmp_path / "gone" / "d.npz"),
+                 augmented_dataset="", evaluation=str(tmp_path / "gone" / "m.json"))
+    with open(res / "results.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    rep = make_report(res, tmp_path / "rep")
+    names = {p.name for p in rep["figures"]}
+    assert any(n.startswith("travel_time_jinan_1") for n in names)
+    assert not any(n.startswith(("learning_curves_", "rewards_", "queue_map_")) for n in names)  # nothing to draw
+    assert (tmp_path / "rep" / "statistics.md").exists()

@@ -310,6 +310,8 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
         learners = list(dict.fromkeys(sub["learner"]))
+        if not any(Path(str(x)).with_name("metrics.csv").exists() for x in sub["policy"]):
+            continue  # e.g. a committed results.csv without the grid's cache: no empty figure
         fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
         for ax, ln in zip(axes[0], learners, strict=True):
             for a in AUG_LABELS:
