@@ -50,6 +50,17 @@ def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples
     goal = model.goal(np.random.default_rng(0).normal(size=256), np.random.default_rng(1).integers(0, 240, 256)) \
         if kind == "agc" else None
 
+    # multiply-accumulates of the denoiser's Linear layers per sample of one forward pass (the FLOP floor of a step)
+    macs = [0]
+    hooks = [m.register_forward_hook(lambda mod, inp, out: macs.__setitem__(
+        0, macs[0] + inp[0].numel() // mod.in_features * mod.in_features * mod.out_features))
+        for m in net.modules() if isinstance(m, torch.nn.Linear)]
+    with torch.no_grad():
+        net(x, torch.zeros(256, device=device), goal)
+    for h in hooks:
+        h.remove()
+    macs_per_sample = macs[0] / 256
+
     def sync():
         if device == "cuda":
             torch.cuda.synchronize()
@@ -70,7 +81,8 @@ def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples
     sample_sps = samples / (time.perf_counter() - t0)
     peak = torch.cuda.max_memory_allocated() / 2**20 if device == "cuda" else \
         resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    return {"params": count_parameters(net), "train_steps_per_s": train_sps, "samples_per_s": sample_sps,
+    return {"params": count_parameters(net), "linear_macs_per_sample": macs_per_sample,
+            "train_steps_per_s": train_sps, "samples_per_s": sample_sps,
             "peak_memory_mib": peak}
 
 
@@ -111,6 +123,10 @@ def main() -> None:
         print(f"{kind:>5}: {r['params'] / 1e6:.2f} M params, {r['train_steps_per_s']:.1f} train steps/s, "
               f"{r['samples_per_s']:.0f} samples/s, peak memory {r['peak_memory_mib']:.0f} MiB")
     print(f"agc_vs_plain_train_step={plain['train_steps_per_s'] / agc['train_steps_per_s']:.3f}")
+    # the floor of that ratio: AGC's per-block condition projections (gamma, beta, nu; omega per skip) are
+    # per-sample matmuls, so fusing them saves launches, not multiply-accumulates
+    print(f"agc_vs_plain_linear_macs={agc['linear_macs_per_sample'] / plain['linear_macs_per_sample']:.3f} "
+          f"({agc['linear_macs_per_sample'] / 1e3:.0f} K vs {plain['linear_macs_per_sample'] / 1e3:.0f} K per sample)")
     print(f"agc_vs_plain_sample={plain['samples_per_s'] / agc['samples_per_s']:.3f}")
     print(f"agc_train_steps_per_s={agc['train_steps_per_s']:.1f}")
     print(f"agc_samples_per_s={agc['samples_per_s']:.1f}")
