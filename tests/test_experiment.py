@@ -171,6 +171,15 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     assert refs == ["advanced_colight", "advanced_max_pressure", "fixed_time", "max_pressure"]
     assert {r["tasks"]["behavior"] for r in rows} == {next(t.hash for t in waves[0] if t.stage == "evaluate"
                                                           and t.key["controller"] == "fixed_time")}
+    # [train.LEARNER] tables: one learner's budget changes only its own tasks
+    own = slice_grid(dict(grid, train=dict(grid["train"], cql={"steps": 15000})), "scenarios=jinan_1;"
+                     "controllers=fixed_time")
+    w_own = plan(own, tmp_path / "c")[0]
+    changed = {t.hash for w in w_own for t in w} - {t.hash for w in waves for t in w}
+    cql = [t for t in w_own[2] if t.key["algo"] == "cql"]
+    assert all(t.args[t.args.index("--steps") + 1] == "15000" for t in cql) and len(changed) == 2 * len(cql)
+    with pytest.raises(UsageError, match=r"\[train.bogus\] is not a learner's table"):
+        validate_grid(dict(grid, train={"steps": 10, "bogus": {"steps": 1}}))
     with pytest.raises(UsageError, match="controllers bogus not in the grid"):
         slice_grid(grid, "controllers=bogus")
     with pytest.raises(UsageError, match="expected LIST=V1,V2"):

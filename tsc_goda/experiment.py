@@ -99,6 +99,9 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
             raise unknown("learner", learner, ALGOS)
     for section in ("collect", "augment", "train", "evaluate", "observations"):
         grid.setdefault(section, {})
+    for k, v in grid["train"].items():
+        if isinstance(v, dict) and k not in ALGOS:
+            raise UsageError(f"{name}: [train.{k}] is not a learner's table (learners: {', '.join(ALGOS)})")
     variants = grid.setdefault("variants", [])
     names = []
     for v in variants:  # ablations: GODA run once per variant, each overriding some [augment] settings
@@ -136,6 +139,14 @@ def slice_grid(grid: dict, only: str) -> dict:
     return grid
 
 
+def train_settings(grid: dict, learner: str) -> dict:
+    """[train] for one learner: the shared settings, then those of its own [train.LEARNER] table (a learner without
+    one keeps the cache keys it had before per-learner tables existed)."""
+    shared = {k: v for k, v in grid["train"].items() if not isinstance(v, dict)}
+    own = grid["train"].get(learner, {})
+    return dict(shared, **own)
+
+
 def observation_for(grid: dict, learner: str) -> str:
     obs = grid["observations"]
     return obs.get(learner, "datalight" if learner == "datalight" else obs.get("default", "amp"))
@@ -143,7 +154,7 @@ def observation_for(grid: dict, learner: str) -> str:
 
 def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
     """Tasks in dependency waves, and the result rows that point at them."""
-    col, aug, trn, ev = grid["collect"], grid["augment"], grid["train"], grid["evaluate"]
+    col, aug, ev = grid["collect"], grid["augment"], grid["evaluate"]
     waves: list[dict[str, Task]] = [{}, {}, {}, {}]
     rows = []
 
@@ -182,6 +193,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
             c = add(0, c)
             for learner in grid["learners"]:
                 obs = observation_for(grid, learner)
+                trn = train_settings(grid, learner)
                 log = out(c) / "log" / ("dataset.npz" if obs == views[0] else f"views/{obs}/dataset.npz")
                 runs = [(a_, {"name": ""}) for a_ in grid["augmentations"]
                         if a_ != "goda" or not grid["variants"]]
