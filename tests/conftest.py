@@ -9,6 +9,21 @@ ROOT = Path(__file__).resolve().parents[1]
 os.environ.setdefault("TSC_GODA_SCENARIOS", str(ROOT / "scenarios"))
 
 
+def write_csv(path: Path, rows, header=None) -> Path:
+    """A CSV from dict rows (header: their keys) or from tuples under `header`."""
+    import csv
+
+    with open(path, "w", newline="") as f:
+        if header is None:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+        else:
+            w = csv.writer(f)
+            w.writerow(header)
+        w.writerows(rows)
+    return path
+
+
 def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) -> subprocess.CompletedProcess:
     """Run `python -m module args` in a fresh process (libsumo allows one simulation per process)."""
     res = subprocess.run([sys.executable, "-m", module, *map(str, args)], capture_output=True, text=True,

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from tests.conftest import run_cli
+from tests.conftest import run_cli, write_csv
 from tsc_goda.report import make_report, spread
 
 
@@ -72,10 +72,7 @@ def test_report_draws_queue_maps_and_travel_time_curves(evals, tmp_path):
                          "evaluation": str(ev)})
     res = tmp_path / "res"
     res.mkdir()
-    with open(res / "results.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(res / "results.csv", rows)
     rep = make_report(res, tmp_path / "rep")
     names = {p.name for p in rep["figures"]}
     assert "queue_map_jinan_1_fixed_time_cql.png" in names

@@ -3,9 +3,10 @@ import csv
 import numpy as np
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, write_csv
 from tsc_goda.report import make_report
 
+HEADER = ["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"]
 ROWS = [
     # scenario, controller, augmentation, learner, seed, att
     ("jinan_1", "fixed_time", "none", "cql", 0, 300.0), ("jinan_1", "fixed_time", "none", "cql", 1, 310.0),
@@ -20,15 +21,10 @@ ROWS = [
 
 def write_results(folder):
     folder.mkdir(parents=True, exist_ok=True)
-    with open(folder / "results.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"])
-        w.writerows(ROWS)
-    with open(folder / "behavior.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scenario", "controller", "average_travel_time", "insertion_backlog", "throughput"])
-        w.writerows([("jinan_1", "fixed_time", 442.7, 0, 1), ("jinan_2", "fixed_time", 354.1, 0, 1),
-                     ("hangzhou_1", "fixed_time", 430.4, 0, 1)])
+    write_csv(folder / "results.csv", ROWS, HEADER)
+    write_csv(folder / "behavior.csv", [("jinan_1", "fixed_time", 442.7, 0, 1), ("jinan_2", "fixed_time", 354.1, 0, 1),
+                                        ("hangzhou_1", "fixed_time", 430.4, 0, 1)],
+              ["scenario", "controller", "average_travel_time", "insertion_backlog", "throughput"])
     return folder
 
 
@@ -140,15 +136,10 @@ def test_statistics_give_differences_with_intervals_cities_and_the_best_controll
                      (scen, "fixed_time", "goda_paper", "cql", seed, base + 5.0 * noise)]
     res = tmp_path / "res"
     res.mkdir()
-    with open(res / "results.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"])
-        w.writerows(rows)
-    with open(res / "behavior.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scenario", "controller", "average_travel_time", "throughput"])
-        w.writerows([("jinan_1", "fixed_time", 440.0, 1), ("jinan_1", "advanced_colight", 232.0, 1),
-                     ("jinan_2", "fixed_time", 350.0, 1), ("jinan_2", "advanced_colight", 214.0, 1)])
+    write_csv(res / "results.csv", rows, HEADER)
+    write_csv(res / "behavior.csv", [("jinan_1", "fixed_time", 440.0, 1), ("jinan_1", "advanced_colight", 232.0, 1),
+                                     ("jinan_2", "fixed_time", 350.0, 1), ("jinan_2", "advanced_colight", 214.0, 1)],
+              ["scenario", "controller", "average_travel_time", "throughput"])
     make_report(res, tmp_path / "rep")
     st = (tmp_path / "rep" / "statistics.md").read_text()
     cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
@@ -182,10 +173,7 @@ def test_report_regenerates_from_a_results_csv_whose_runs_are_gone(tmp_path):
     for r in rows:  # a committed CSV: the grid's cache (policies, logs, evaluations) is not there
         r.update(policy=str(tmp_path / "gone" / "policy.pt"), dataset=str(tmp_path / "gone" / "d.npz"),
                  augmented_dataset="", evaluation=str(tmp_path / "gone" / "m.json"))
-    with open(res / "results.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(res / "results.csv", rows)
     rep = make_report(res, tmp_path / "rep")
     names = {p.name for p in rep["figures"]}
     assert any(n.startswith("travel_time_jinan_1") for n in names)
