@@ -155,7 +155,7 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     full_waves, _ = plan(grid, tmp_path / "c")
     # a slice's tasks are the whole grid's tasks (same cache keys): slices add up to the grid
     assert {t.hash for w in waves for t in w} <= {t.hash for w in full_waves for t in w}
-    assert len(rows) == 4 * 3 * 3  # augmentations x learners x seeds
+    assert len(rows) == 4 * 4 * 3  # augmentations x learners (BCQ at two thresholds) x seeds
     # a learner slice is part of the same grid: its collection still records every view the grid's learners read
     two = plan(slice_grid(grid, "scenarios=jinan_1;controllers=fixed_time;learners=cql"), tmp_path / "c")[0]
     assert {t.hash for w in two for t in w} <= {t.hash for w in waves for t in w}
@@ -180,6 +180,16 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     assert all(t.args[t.args.index("--steps") + 1] == "15000" for t in cql) and len(changed) == 2 * len(cql)
     with pytest.raises(UsageError, match=r"\[train.bogus\] is not a learner's table"):
         validate_grid(dict(grid, train={"steps": 10, "bogus": {"steps": 1}}))
+    # a named learner: BCQ at another threshold, its own tasks, the plain BCQ's untouched
+    tau = plan(slice_grid(grid, "scenarios=jinan_1;controllers=fixed_time;learners=bcq,bcq_tau0.1"), tmp_path / "c")
+    named = [t for t in tau[0][2] if "--bcq-threshold" in t.args]
+    assert len(named) == 4 * 3 and all(t.args[t.args.index("--algo") + 1] == "bcq" for t in named)
+    assert {r["learner"] for r in tau[1]} == {"bcq", "bcq_tau0.1"}
+    plain_bcq = {t.hash for t in waves[2] if t.key["algo"] == "bcq" and "--bcq-threshold" not in t.args}
+    assert len(plain_bcq) == 4 * 3
+    assert plain_bcq <= {t.hash for t in tau[0][2]} and not plain_bcq & {t.hash for t in named}
+    with pytest.raises(UsageError, match="needs algo"):
+        validate_grid(dict(grid, learner_variants={"x": {"bcq_threshold": 0.1}}))
     with pytest.raises(UsageError, match="controllers bogus not in the grid"):
         slice_grid(grid, "controllers=bogus")
     with pytest.raises(UsageError, match="expected LIST=V1,V2"):

@@ -94,9 +94,15 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
     for c in grid.setdefault("reference_controllers", []):  # evaluated alongside (table columns), not collected
         if c not in CONTROLLERS:
             raise unknown("controller", c, CONTROLLERS)
+    named = grid.setdefault("learner_variants", {})
+    for ln, v in named.items():  # a named learner: an algorithm with its own training settings
+        if not isinstance(v, dict) or v.get("algo") not in ALGOS:
+            raise UsageError(f"{name}: [learner_variants.{ln}] needs algo = one of {', '.join(ALGOS)}")
+        if ln in ALGOS:
+            raise UsageError(f"{name}: [learner_variants.{ln}] would shadow the learner '{ln}'")
     for learner in grid["learners"]:
-        if learner not in ALGOS:
-            raise unknown("learner", learner, ALGOS)
+        if learner not in ALGOS and learner not in named:
+            raise unknown("learner", learner, [*ALGOS, *named])
     for section in ("collect", "augment", "train", "evaluate", "observations"):
         grid.setdefault(section, {})
     for k, v in grid["train"].items():
@@ -139,17 +145,22 @@ def slice_grid(grid: dict, only: str) -> dict:
     return grid
 
 
+def algo_of(grid: dict, learner: str) -> str:
+    return grid.get("learner_variants", {}).get(learner, {}).get("algo", learner)
+
+
 def train_settings(grid: dict, learner: str) -> dict:
-    """[train] for one learner: the shared settings, then those of its own [train.LEARNER] table (a learner without
-    one keeps the cache keys it had before per-learner tables existed)."""
+    """[train] for one learner: the shared settings, then its algorithm's [train.ALGO] table, then (a named learner
+    of [learner_variants]) its own settings. A learner without either keeps the cache keys it had before."""
+    algo = algo_of(grid, learner)
     shared = {k: v for k, v in grid["train"].items() if not isinstance(v, dict)}
-    own = grid["train"].get(learner, {})
-    return dict(shared, **own)
+    own = {k: v for k, v in grid.get("learner_variants", {}).get(learner, {}).items() if k != "algo"}
+    return dict(shared, **grid["train"].get(algo, {}), **own)
 
 
 def observation_for(grid: dict, learner: str) -> str:
-    obs = grid["observations"]
-    return obs.get(learner, "datalight" if learner == "datalight" else obs.get("default", "amp"))
+    obs, algo = grid["observations"], algo_of(grid, learner)
+    return obs.get(algo, "datalight" if algo == "datalight" else obs.get("default", "amp"))
 
 
 def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
@@ -238,11 +249,11 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                         a = add(1, a)
                         datasets.append(str(out(a) / "aug" / "dataset.npz"))
                     for seed in grid["seeds"]:
-                        tk = {"algo": learner, "datasets": [c.hash] + ([a.hash] if a else []),
+                        tk = {"algo": algo_of(grid, learner), "datasets": [c.hash] + ([a.hash] if a else []),
                               "steps": int(trn.get("steps", 20000)), "seed": int(seed),
                               "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
                         t = Task("train", tk, [], [c.hash] + ([a.hash] if a else []), uses_torch=True)
-                        t.args = ["tsc_goda.train", "--algo", learner, "--steps", str(tk["steps"]), "--seed", str(seed),
+                        t.args = ["tsc_goda.train", "--algo", tk["algo"], "--steps", str(tk["steps"]), "--seed", str(seed),
                                   "--quiet", "--out", str(out(t) / "run")]
                         for d in datasets:
                             t.args += ["--dataset", d]
