@@ -481,8 +481,9 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     everything = df
-    if "variant" in df and df["variant"].fillna("").astype(str).ne("").any():
-        df["variant"] = df["variant"].fillna("").astype(str)
+    if "variant" in df:  # an empty column reads as float NaN
+        df["variant"] = df["variant"].astype(object).where(df["variant"].notna(), "").astype(str)
+    if "variant" in df and df["variant"].ne("").any():
         (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(df))
         df = df[df["variant"] == ""]  # the headline table: runs without a variant (variants.md has them all)
     table, md = travel_time_table(df, beh)

@@ -19,6 +19,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+import tsc_goda  # noqa: E402
 from tsc_goda.report import make_report  # noqa: E402
 
 
@@ -34,6 +35,7 @@ def main() -> None:
     p.add_argument("grid")
     p.add_argument("--parts", default=None)
     p.add_argument("--out", default=str(ROOT / "results" / "tsc_cpu"))
+    p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -50,11 +52,13 @@ def main() -> None:
                    "python results/tsc_cpu/finish.py GRID --parts PARTS",
         "grid": run["grid"],
         "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],
-        "versions": {"python": platform.python_version(), **{k: version(k) for k in (
-            "tsc_goda", "torch", "numpy", "pandas", "eclipse-sumo", "libsumo", "sumolib", "pettingzoo")}},
+        "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__, **{k: version(k) for k in (
+            "torch", "numpy", "pandas", "eclipse-sumo", "libsumo", "sumolib", "pettingzoo")}},
         "machine": f"{platform.machine()}, {run.get('cores')} cores, no GPU",
         "evaluation_seeds": [run["grid"]["evaluate"]["seed"] + k for k in range(run["grid"]["evaluate"]["episodes"])],
     }
+    if args.note:
+        prov["note"] = args.note
     (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
     make_report(out, out / "report")
     print(f"wrote {out}/results.csv, behavior.csv, provenance.json and report/")

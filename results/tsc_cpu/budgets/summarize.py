@@ -65,7 +65,7 @@ grid_goda = next((p for p in (grid / "cache" / "augment").glob("*/task.json")
                   if json.loads(p.read_text())["key"].get("method") == "goda"
                   and "validity" not in json.loads(p.read_text())["key"]
                   and "views" not in str(json.loads(p.read_text())["args"])), None)
-sources = [(int(p.parent.name[len("goda_steps"):]), p / "quality.json") for p in runs.glob("goda_steps*")]
+sources = [(int(p.name[len("goda_steps"):]), p / "quality.json") for p in runs.glob("goda_steps*")]
 if grid_goda:
     sources.append((10000, grid_goda.parent / "aug" / "quality.json"))
 for steps, q in sorted(sources):
