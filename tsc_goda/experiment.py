@@ -253,8 +253,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                               "steps": int(trn.get("steps", 20000)), "seed": int(seed),
                               "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
                         t = Task("train", tk, [], [c.hash] + ([a.hash] if a else []), uses_torch=True)
-                        t.args = ["tsc_goda.train", "--algo", tk["algo"], "--steps", str(tk["steps"]), "--seed", str(seed),
-                                  "--quiet", "--out", str(out(t) / "run")]
+                        t.args = ["tsc_goda.train", "--algo", tk["algo"], "--steps", str(tk["steps"]), "--seed",
+                                  str(seed), "--quiet", "--out", str(out(t) / "run")]
                         for d in datasets:
                             t.args += ["--dataset", d]
                         for k, v in tk["params"].items():
