@@ -72,16 +72,14 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
     stats = g.agg(["mean", "std", "count"]).reset_index()
     # one seed: no spread to show (std stays NaN and the cell shows the mean alone)
     keys = list(dict.fromkeys(zip(df["scenario"], df["controller"], strict=True)))
+    refs = [r for r in REFERENCES if r in set(beh["controller"])] if beh is not None and metric in beh else []
     records = []
     for scen, ctrl in keys:
         rec = {"scenario": scen, "controller": ctrl}
         if beh is not None:
-            b = beh[(beh["scenario"] == scen) & (beh["controller"] == ctrl)]
-            rec["behavior"] = float(b[metric].iloc[0]) if len(b) and metric in b else np.nan
-            for ref in REFERENCES:  # the reference controllers' columns, where the grid evaluated them
-                r_ = beh[(beh["scenario"] == scen) & (beh["controller"] == ref)]
-                if ref in set(beh["controller"]) and metric in beh:
-                    rec[f"ref/{ref}"] = float(r_[metric].iloc[0]) if len(r_) else np.nan
+            rec["behavior"] = _controller_value(beh, scen, ctrl, metric)
+            for ref in refs:  # the reference controllers' columns, where the grid evaluated them
+                rec[f"ref/{ref}"] = _controller_value(beh, scen, ref, metric)
         for ln in learners:
             for a in augs:
                 s = stats[(stats.scenario == scen) & (stats.controller == ctrl) & (stats.learner == ln)
@@ -100,6 +98,11 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
                 or col.startswith("ref/") else np.nan
         avg_rows.append(rec)
     return pd.concat([table, pd.DataFrame(avg_rows)], ignore_index=True)
+
+
+def _controller_value(beh: pd.DataFrame, scenario: str, controller: str, metric: str) -> float:
+    b = beh[(beh["scenario"] == scenario) & (beh["controller"] == controller)]
+    return float(b[metric].iloc[0]) if len(b) and metric in b else np.nan
 
 
 def _with_delay(txt: str, value: float, other, col: str, i: int) -> str:
@@ -400,11 +403,12 @@ def _cell_draws(cells: list[np.ndarray], rng, n_boot: int) -> np.ndarray:
     return np.mean([c[rng.integers(0, len(c), (n_boot, len(c)))].mean(1) for c in cells], axis=0)
 
 
-def _diff(a_cells, b_cells, n_boot: int = 10_000, seed: int = 0) -> tuple[float, float, float, float]:
-    """(mean over cells of a - b, its 95 % bootstrap interval, the same in % of b's mean)."""
+def _diff(a_cells, b_cells, n_boot: int = 10_000, level: float = 0.95,
+          seed: int = 0) -> tuple[float, float, float, float]:
+    """(mean over cells of a - b, its percentile bootstrap interval, the same in % of b's mean)."""
     rng = np.random.default_rng(seed)
     da, db = _cell_draws(a_cells, rng, n_boot), _cell_draws(b_cells, rng, n_boot)
-    lo, hi = np.quantile(da - db, [0.025, 0.975])
+    lo, hi = np.quantile(da - db, [(1 - level) / 2, 1 - (1 - level) / 2])
     ma, mb = np.mean([c.mean() for c in a_cells]), np.mean([c.mean() for c in b_cells])
     return float(ma - mb), float(lo), float(hi), float(100 * (ma - mb) / mb)
 
@@ -508,12 +512,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
 def mean_diff_ci(a, b, n_boot: int = 10_000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
     """mean(a) - mean(b) and a percentile bootstrap confidence interval (each group resampled with replacement, as
     independent seeds). With 3 seeds per group the interval is wide: it says how little 3 seeds pin down."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    rng = np.random.default_rng(seed)
-    da = a[rng.integers(0, len(a), (n_boot, len(a)))].mean(1)
-    db = b[rng.integers(0, len(b), (n_boot, len(b)))].mean(1)
-    lo, hi = np.quantile(da - db, [(1 - level) / 2, 1 - (1 - level) / 2])
-    return float(a.mean() - b.mean()), float(lo), float(hi)
+    return _diff([np.asarray(a, float)], [np.asarray(b, float)], n_boot, level, seed)[:3]
 
 
 def main(argv=None) -> int:
