@@ -146,6 +146,31 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
         load_grid(bad)
 
 
+def test_gate_switch_variants_reach_augment_and_their_own_cache_keys(tmp_path):
+    from tsc_goda.experiment import load_grid, plan
+
+    base = (ROOT / "experiments" / "smoke.toml").read_text()
+    toml = tmp_path / "gates.toml"
+    toml.write_text(base + '\n[[variants]]\nname = "agc"\n\n[[variants]]\nname = "noskip"\nno_gated_skip = true\n'
+                    '\n[[variants]]\nname = "plainres"\nresidual_without_gate = true\n')
+    waves, _ = plan(load_grid(toml), tmp_path / "c")
+    goda = {t.args[t.args.index("--out") + 1]: t for t in waves[1] if t.key["method"] == "goda"}
+    flags = sorted(tuple(a for a in t.args if a.startswith("--no-gated") or a.endswith("-without-gate"))
+                   for t in goda.values())
+    assert flags == [(), (), ("--no-gated-skip",), ("--no-gated-skip",), ("--residual-without-gate",),
+                     ("--residual-without-gate",)]  # x 2 observations
+    assert len({t.hash for t in goda.values()}) == 6
+    plain = next(t for t in goda.values() if "--no-gated-skip" not in t.args and "--residual-without-gate" not in
+                 t.args)
+    assert not any(k in plain.key for k in ("no_gated_skip", "residual_without_gate"))  # old keys unchanged
+    toml.write_text(base + '\n[[variants]]\nname = "x"\nconditioning = "adaln"\nno_gated_skip = true\n')
+    with pytest.raises(UsageError, match="gate switches apply to conditioning"):
+        load_grid(toml)
+    toml.write_text(base + '\n[[variants]]\nname = "x"\nno_gated_skip = 1\n')
+    with pytest.raises(UsageError, match="must be true or false"):
+        load_grid(toml)
+
+
 def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     from tsc_goda.experiment import plan, slice_grid
 

@@ -36,8 +36,10 @@ PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale"
 """`goda_paper`: GODA as the paper has it -- its goals (return-prior, global ranking, lambda 1.2, top 10 %) and its
 samples used as they come out of the denoiser (no count transform, no validity projection): the column beside our
 default GODA, so readers see what this project's changes to the paper's method do"""
+GATE_SWITCHES = ("no_gated_skip", "no_gated_residual", "skip_without_gate", "residual_without_gate")
+"""the AGC denoiser's gate ablations (augment's --no-gated-skip ...): a variant sets one to true"""
 VARIANT_KEYS = ("goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning", "samples",
-                "synthetic_weight", "count_transform")
+                "synthetic_weight", "count_transform", *GATE_SWITCHES)
 """what a `[[variants]]` entry of a grid may override (GODA ablations); synthetic_weight goes to train"""
 RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled",
                   "inserted", "insertion_backlog", "throughput", "teleports", "collisions", "episode_return",
@@ -117,6 +119,11 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         if bad:
             raise UsageError(f"{name}: variant '{v['name']}' sets {', '.join(sorted(bad))}; a variant can set "
                              f"{', '.join(VARIANT_KEYS)}")
+        flags = [k for k in GATE_SWITCHES if k in v]
+        if any(not isinstance(v[k], bool) for k in flags):
+            raise UsageError(f"{name}: variant '{v['name']}': {', '.join(flags)} must be true or false")
+        if any(v[k] for k in flags) and v.get("conditioning", "agc") != "agc":
+            raise UsageError(f"{name}: variant '{v['name']}': gate switches apply to conditioning = \"agc\" only")
         names.append(str(v["name"]))
     if len(set(names)) != len(names):
         raise UsageError(f"{name}: variant names must be unique")
@@ -227,6 +234,9 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                         for k in ("goal_ranking", "conditioning", "count_transform", "validity"):  # only when
                             if augv.get(k) is not None and ak["method"] == "goda":  # set: old keys keep their
                                 ak[k] = augv[k]  # cache entries
+                        for k in GATE_SWITCHES:  # likewise: only a switch that is on enters the key
+                            if augv.get(k) and ak["method"] == "goda":
+                                ak[k] = True
                         if augmentation == "synther":  # no goals; its own denoiser configuration
                             for k in ("goal_scale", "top_n", "goal_selection"):
                                 ak.pop(k)
@@ -242,6 +252,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                             for k in ("goal_ranking", "conditioning", "count_transform", "validity"):
                                 if k in ak:
                                     a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
+                            a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
                         else:
                             a.args += ["--synther-config", ak["synther_config"]]
                         if ak["steps"]:
