@@ -1,7 +1,8 @@
 """Environment overhead on jinan_1, fixed-time control, one full hour, all measured side by side in one run.
 
 (a) raw SUMO: the `sumo` binary with the same fixed-time program as a static TLS program, no queries, the same
-    metric outputs as the env (vehroute/tripinfo/statistics);
+    metric outputs as the env (vehroute/tripinfo/statistics), and plain (no outputs): `env_vs_raw_sumo=` and
+    `env_vs_plain_sumo=` are the env's wall over each, `outputs_vs_plain_sumo=` what the outputs cost SUMO;
 (b) tsc_goda's env: the same plan, observations (amp) and rewards computed every 15 s;
 (c) sumo-rl's `SumoEnvironment` (plain multi-agent env, fixed_ts, libsumo) if installed.
 Then collection throughput with 1 and 2 worker processes. Each part runs in its own process (libsumo: one
@@ -49,11 +50,13 @@ def part_raw(scenario: str, add_file: str, outputs: bool) -> float:
     tmp = Path(tempfile.mkdtemp())
     cmd = [sumo_binary("sumo"), "-n", str(sc.net_file), "-r", str(sc.route_file), "-a", add_file, "--seed", "0",
            "--end", "3600", "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
-           "--random-depart-offset", "10"]
+           "--random-depart-offset", "10", "--step-length", "1", "--time-to-teleport", "300",
+           "--collision.check-junctions", "true"]  # the env's own simulation settings
     if outputs:
         cmd += ["--vehroute-output", str(tmp / "v.xml"), "--vehroute-output.exit-times", "true",
                 "--vehroute-output.write-unfinished", "true", "--tripinfo-output", str(tmp / "t.xml"),
-                "--tripinfo-output.write-unfinished", "true", "--statistic-output", str(tmp / "s.xml")]
+                "--tripinfo-output.write-unfinished", "true", "--tripinfo-output.write-undeparted", "true",
+                "--statistic-output", str(tmp / "s.xml")]
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, capture_output=True)
     wall = time.perf_counter() - t0
@@ -146,6 +149,8 @@ def main() -> None:
         print(f"(c) sumo-rl SumoEnvironment     : {best['sumo_rl']:.2f} s")
     print(f"collection: {sps1:.0f} samples/s with 1 worker, {sps2:.0f} samples/s with 2 workers")
     print(f"env_vs_raw_sumo={best['env'] / best['raw']:.3f}")
+    print(f"env_vs_plain_sumo={best['env'] / best['raw_no_outputs']:.3f}")
+    print(f"outputs_vs_plain_sumo={best['raw'] / best['raw_no_outputs']:.3f}")
     print(f"env_vs_sumo_rl={best['env'] / best['sumo_rl']:.3f}" if "sumo_rl" in best else "env_vs_sumo_rl=unavailable")
     print(f"collect_samples_per_s_1w={sps1:.1f}")
     print(f"collect_samples_per_s_2w={sps2:.1f}")
