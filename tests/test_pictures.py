@@ -3,11 +3,13 @@ and the evaluation's per-intersection values and episode return they are drawn f
 
 import csv
 import json
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
-from tests.conftest import run_cli, write_csv
+from tests.conftest import ROOT, run_cli, write_csv
 from tsc_goda.report import make_report, spread
 
 
@@ -99,3 +101,33 @@ def test_travel_time_curve_of_a_training_run(single_log, tmp_path):
     assert float(rows[-1]["average_travel_time"]) == pytest.approx(m["average_travel_time"], abs=1e-3)
     res = run_cli("tsc_goda.curve", tmp_path / "nothing")
     assert res.returncode == 2 and "does not exist" in res.stderr
+
+
+def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tmp_path):
+    """results/ablations/summarize.py: a figure per ablation family (with the default GODA beside it), the table's
+    GODA - Original and GODA - SynthER columns, r_hat / min-L2 from each run's quality.json."""
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    rows, tt = [], {("none", ""): 300.0, ("synther", ""): 280.0, ("goda", "lambda=1.2"): 270.0,
+                    ("goda", "lambda=1.5"): 290.0, ("goda", "no gated skip"): 285.0, ("goda", "share=0.75"): 275.0}
+    for (aug, var), t in tt.items():
+        q = tmp_path / "q" / f"{aug}{var}" / "dataset.npz"
+        q.parent.mkdir(parents=True)
+        (q.parent / "quality.json").write_text(json.dumps({aug: {"mean_rhat": -t / 40, "min_l2": t / 100,
+                                                                 "dynamics_error": 0.3}}))
+        for seed in range(3):
+            rows.append({"scenario": "jinan_1", "controller": "fixed_time", "augmentation": aug, "variant": var,
+                         "learner": "cql", "seed": seed, "average_travel_time": t + seed,
+                         "delay_inclusive_travel_time": t + 10, "augmented_dataset": "" if aug == "none" else q})
+    write_csv(grid / "results.csv", rows)
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in out.glob("*.png")) == ["ablations.png", "gates.png", "goal_scale.png", "share.png"]
+    summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    assert summary["GODA lambda=1.2"]["vs_synther"] == pytest.approx(-10.0)
+    assert summary["GODA lambda=1.5"]["vs_original"] == pytest.approx(-10.0)
+    assert summary["SynthER"]["r_hat"] == pytest.approx(-7.0) and "vs_synther" not in summary["SynthER"]
+    assert summary["GODA no gated skip"]["family"] == "gates"
+    assert "| fixed_time | CQL | GODA share=0.75 | 3 | 276.0 ± 1.0 | -25.0" in (out / "table.md").read_text()

@@ -1,8 +1,12 @@
-"""Ablation figure and table from an ablation grid's results.csv (experiment with [[variants]]): per variant the
-learners' travel time (mean ± std over seeds, whisker only with >= 2 seeds) and, beside it, the synthetic data's
-r_hat (mean reward from s') and min-L2 to the real data (quality.json of each GODA run).
+"""Ablation table and figures from an ablation grid's results.csv (experiment with [[variants]]).
 
-Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name goal_scale]
+Per variant: the learners' travel time (mean ± std over seeds, whisker only with >= 2 seeds), GODA − Original and
+GODA − SynthER (95 % bootstrap over seeds), and the synthetic data's r_hat (mean reward from s') and min-L2 to the
+real data (quality.json of each diffusion run). One figure per ablation family (variants named `lambda=...`,
+`select=...`, `cond=...`, `samples=...`, `share=...`, and the gate switches), each with the default GODA (the
+variant named `--default`) beside the family, Original and SynthER as lines; and `ablations.png` with every variant.
+
+Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
 """
 
 import argparse
@@ -17,77 +21,135 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from tsc_goda.report import mean_diff_ci, spread  # noqa: E402
 
-p = argparse.ArgumentParser()
-p.add_argument("grid")
-p.add_argument("out")
-p.add_argument("--name", default="ablation")
-args = p.parse_args()
-grid, out = Path(args.grid), Path(args.out)
-out.mkdir(parents=True, exist_ok=True)
-df = pd.read_csv(grid / "results.csv")
-df["variant"] = df["variant"].fillna("").astype(str)
-shutil.copyfile(grid / "results.csv", out / "results.csv")
-if (grid / "behavior.csv").exists():
-    shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
-summary = []
-for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
-    base = sub[sub.augmentation == "none"]["average_travel_time"].to_numpy(float)
-    for (aug, var), g in sub.groupby(["augmentation", "variant"], sort=False):
-        x = g["average_travel_time"].to_numpy(float)
-        rec = {"scenario": scen, "log": ctrl, "learner": ln, "data": "Original" if aug == "none" else f"GODA {var}",
-               "seeds": len(x), "travel_time_mean": float(x.mean()),
-               "travel_time_std": float(x.std(ddof=1)) if len(x) > 1 else None,
-               "delay_inclusive_mean": float(g["delay_inclusive_travel_time"].mean())}
-        if aug != "none":
-            d, lo, hi = mean_diff_ci(x, base)
-            rec.update(vs_original=d, vs_original_ci=[lo, hi])
-            q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
-            if q.is_file():
-                qq = json.loads(q.read_text())["goda"]
-                rec.update(r_hat=qq["mean_rhat"], min_l2=qq["min_l2"], dynamics_error=qq["dynamics_error"])
-        summary.append(rec)
-(out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-lines = ["| log | learner | data | seeds | travel time (s) | vs Original [95 % CI] | r_hat | min-L2 |",
-         "|---|---|---|---|---|---|---|---|"]
-for r in summary:
-    tt = f"{r['travel_time_mean']:.1f}" + (f" ± {r['travel_time_std']:.1f}" if r["travel_time_std"] else "")
-    vs = f"{r['vs_original']:+.1f} [{r['vs_original_ci'][0]:+.1f}, {r['vs_original_ci'][1]:+.1f}]" \
-        if "vs_original" in r else ""
-    lines.append(f"| {r['log']} | {r['learner'].upper()} | {r['data']} | {r['seeds']} | {tt} | {vs} | "
-                 f"{r.get('r_hat', float('nan')):.2f} | {r.get('min_l2', float('nan')):.2f} |")
-(out / "table.md").write_text("\n".join(lines) + "\n")
-print("\n".join(lines))
+FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("select=", "goal selection"),
+            "conditioning": ("cond=", "denoiser conditioning"), "gates": ("gate", "AGC gate switches"),
+            "samples": ("samples=", "number of synthetic samples"), "share": ("share=", "synthetic share of a batch")}
+"""family -> (what its variant names contain, title)"""
+DEFAULT_LABEL = {"goal_scale": None, "goal_selection": "select=return", "conditioning": "cond=agc",
+                 "gates": "all gates on", "samples": "samples=20K", "share": "share=uniform (0.45)"}
+"""how the default GODA run is labelled in each family's figure (None: it is one of the family)"""
 
-import matplotlib  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+def family_of(variant: str) -> str | None:
+    return next((f for f, (key, _) in FAMILIES.items() if key in variant), None)
 
-goda = [r for r in summary if r["data"] != "Original"]
-orig = [r for r in summary if r["data"] == "Original"]
-fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
-labels = [r["data"].replace("GODA ", "") for r in goda]
-xs = np.arange(len(goda))
-groups = [df[(df.augmentation == "goda") & (df.variant == lab)]["average_travel_time"].to_numpy(float)
-          for lab in labels]
-axes[0].bar(xs, [r["travel_time_mean"] for r in goda], yerr=spread(groups), capsize=3, color="C2", label="GODA")
-if orig:
-    o = orig[0]
-    axes[0].axhline(o["travel_time_mean"], color="C0", ls="--", label=f"Original ({o['travel_time_mean']:.0f}"
-                    + (f" ± {o['travel_time_std']:.0f})" if o["travel_time_std"] else ")"))
-axes[0].set_xticks(xs, labels, rotation=20, fontsize=8)
-axes[0].set_ylabel("average travel time (s)")
-axes[0].set_ylim(bottom=min(r["travel_time_mean"] for r in goda) * 0.9)
-axes[0].legend(fontsize=7)
-axes[0].set_title(f"{goda[0]['learner'].upper()} on {goda[0]['scenario']}, {goda[0]['log']} log")
-ax2 = axes[1]
-ax2.plot(xs, [r.get("r_hat", np.nan) for r in goda], "o-", color="C3", label="r_hat (synthetic)")
-ax2.set_ylabel("mean r_hat of the synthetic data", color="C3")
-ax3 = ax2.twinx()
-ax3.plot(xs, [r.get("min_l2", np.nan) for r in goda], "s--", color="C4", label="min-L2 to real")
-ax3.set_ylabel("min-L2 to the real data", color="C4")
-ax2.set_xticks(xs, labels, rotation=20, fontsize=8)
-ax2.set_title("synthetic data")
-fig.tight_layout()
-fig.savefig(out / f"{args.name}.png", dpi=110)
-print(f"wrote {out / (args.name + '.png')}")
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("grid")
+    p.add_argument("out")
+    p.add_argument("--name", default="ablations")
+    p.add_argument("--default", default="lambda=1.2", help="the variant that is GODA's default configuration")
+    args = p.parse_args()
+    grid, out = Path(args.grid), Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    df = pd.read_csv(grid / "results.csv")
+    df["variant"] = df["variant"].fillna("").astype(str)
+    shutil.copyfile(grid / "results.csv", out / "results.csv")
+    if (grid / "behavior.csv").exists():
+        shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
+    summary = []
+    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        base = sub[sub.augmentation == "none"]["average_travel_time"].to_numpy(float)
+        synther = sub[sub.augmentation == "synther"]["average_travel_time"].to_numpy(float)
+        for (aug, var), g in sub.groupby(["augmentation", "variant"], sort=False):
+            x = g["average_travel_time"].to_numpy(float)
+            data = {"none": "Original", "synther": "SynthER"}.get(aug, f"GODA {var}")
+            rec = {"scenario": scen, "log": ctrl, "learner": ln, "data": data, "variant": var,
+                   "family": family_of(var) if aug == "goda" else None, "seeds": len(x),
+                   "travel_time_mean": float(x.mean()), "travel_time_std": float(x.std(ddof=1)) if len(x) > 1
+                   else None, "delay_inclusive_mean": float(g["delay_inclusive_travel_time"].mean())}
+            if aug != "none" and len(base):
+                d, lo, hi = mean_diff_ci(x, base)
+                rec.update(vs_original=d, vs_original_ci=[lo, hi])
+            if aug == "goda" and len(synther):
+                d, lo, hi = mean_diff_ci(x, synther)
+                rec.update(vs_synther=d, vs_synther_ci=[lo, hi])
+            if aug != "none":
+                q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
+                if q.is_file():
+                    qq = json.loads(q.read_text())[aug]
+                    rec.update(r_hat=qq["mean_rhat"], min_l2=qq["min_l2"], dynamics_error=qq["dynamics_error"])
+            summary.append(rec)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    write_table(summary, out / "table.md")
+    figures(df, summary, out, args.name, args.default)
+
+
+def _ci(r: dict, key: str) -> str:
+    return f"{r[key]:+.1f} [{r[key + '_ci'][0]:+.1f}, {r[key + '_ci'][1]:+.1f}]" if key in r else ""
+
+
+def write_table(summary: list[dict], path: Path) -> None:
+    lines = ["| log | learner | data | seeds | travel time (s) | vs Original [95 % CI] | vs SynthER [95 % CI] | r_hat "
+             "| min-L2 |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in summary:
+        tt = f"{r['travel_time_mean']:.1f}" + (f" ± {r['travel_time_std']:.1f}" if r["travel_time_std"] else "")
+        lines.append(f"| {r['log']} | {r['learner'].upper()} | {r['data']} | {r['seeds']} | {tt} | "
+                     f"{_ci(r, 'vs_original')} | {_ci(r, 'vs_synther')} | {r.get('r_hat', float('nan')):.2f} | "
+                     f"{r.get('min_l2', float('nan')):.2f} |")
+    path.write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def _panel(axes, df, rows, labels, refs, title):
+    xs = np.arange(len(rows))
+    groups = [df[(df.augmentation == "goda") & (df.variant == r["variant"])]["average_travel_time"].to_numpy(float)
+              for r in rows]
+    axes[0].bar(xs, [r["travel_time_mean"] for r in rows], yerr=spread(groups), capsize=3, color="C2",
+                label="GODA")
+    for r, color in zip(refs, ("C0", "C1"), strict=False):
+        sd = f" ± {r['travel_time_std']:.0f}" if r["travel_time_std"] else ""
+        axes[0].axhline(r["travel_time_mean"], color=color, ls="--", label=f"{r['data']} ({r['travel_time_mean']:.0f}"
+                        f"{sd})")
+    axes[0].set_xticks(xs, labels, rotation=20, fontsize=8)
+    axes[0].set_ylabel("average travel time (s)")
+    low = min([r["travel_time_mean"] for r in rows + refs])
+    axes[0].set_ylim(bottom=low * 0.9)
+    axes[0].legend(fontsize=7)
+    axes[0].set_title(title, fontsize=9)
+    ax2 = axes[1]
+    ax2.plot(xs, [r.get("r_hat", np.nan) for r in rows], "o-", color="C3")
+    ax2.set_ylabel("mean r_hat of the synthetic data", color="C3")
+    ax3 = ax2.twinx()
+    ax3.plot(xs, [r.get("min_l2", np.nan) for r in rows], "s--", color="C4")
+    ax3.set_ylabel("min-L2 to the real data", color="C4")
+    ax2.set_xticks(xs, labels, rotation=20, fontsize=8)
+    ax2.set_title("synthetic data (r_hat: higher is better-controlled)", fontsize=9)
+
+
+def figures(df, summary, out: Path, name: str, default: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    goda = [r for r in summary if r["data"].startswith("GODA")]
+    if not goda:
+        return
+    refs = [r for r in summary if r["data"] in ("Original", "SynthER")]
+    where = f"{goda[0]['learner'].upper()} on {goda[0]['scenario']}, {goda[0]['log']} log"
+    fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
+    _panel(axes, df, goda, [r["variant"] for r in goda], refs, where)
+    fig.tight_layout()
+    fig.savefig(out / f"{name}.png", dpi=110)
+    plt.close(fig)
+    print(f"wrote {out / (name + '.png')}")
+    base = next((r for r in goda if r["variant"] == default), None)
+    for fam, (_, title) in FAMILIES.items():
+        rows = [r for r in goda if r["family"] == fam]
+        if not rows:
+            continue
+        labels = [r["variant"] for r in rows]
+        if base is not None and base not in rows:
+            rows, labels = [base, *rows], [DEFAULT_LABEL[fam] or default, *labels]
+        fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+        _panel(axes, df, rows, labels, refs, f"{title}: {where}")
+        fig.tight_layout()
+        fig.savefig(out / f"{fam}.png", dpi=110)
+        plt.close(fig)
+        print(f"wrote {out / (fam + '.png')}")
+
+
+if __name__ == "__main__":
+    main()
