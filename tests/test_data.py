@@ -73,3 +73,35 @@ def test_to_dataframe_names_features():
     d = _toy()
     df = data.to_dataframe(d, {"observation_features": ["a", "b", "c", "d"]})
     assert len(df) == len(d["actions"]) and "obs.a" in df and "next_obs.d" in df and "returns_to_go" in df
+
+
+def test_subset_keeps_whole_trajectories_nested_across_fractions_with_views(tmp_path):
+    from tests.conftest import run_cli
+
+    d = _toy(n_ep=4, n_int=5, T=6)  # 20 trajectories
+    log = tmp_path / "log"
+    data.save(log, d, {"controller": {"controller": "fixed_time"}, "counts": {"episodes": 4}})
+    view = dict(d, observations=d["observations"] * 2, next_observations=d["next_observations"] * 2)
+    data.save(log / "views" / "datalight", view, {"observation": "datalight"})
+    small, meta = data.subset(d, {}, 0.25, seed=3)
+    pairs = set(zip(small["episode_ids"].tolist(), small["intersection_ids"].tolist(), strict=True))
+    assert len(pairs) == 5 and meta["subset"]["trajectories"] == 5 and len(small["actions"]) == 5 * 6
+    for e, i in pairs:  # whole trajectories, their returns-to-go untouched
+        m = (d["episode_ids"] == e) & (d["intersection_ids"] == i)
+        ms = (small["episode_ids"] == e) & (small["intersection_ids"] == i)
+        np.testing.assert_array_equal(small["returns_to_go"][ms], d["returns_to_go"][m])
+    larger, _ = data.subset(d, {}, 0.5, seed=3)
+    assert pairs <= set(zip(larger["episode_ids"].tolist(), larger["intersection_ids"].tolist(), strict=True))
+    other, _ = data.subset(d, {}, 0.25, seed=4)
+    assert set(zip(other["episode_ids"].tolist(), other["intersection_ids"].tolist(), strict=True)) != pairs
+    res = run_cli("tsc_goda.data", "subset", "--dataset", log / "dataset.npz", "--fraction", "0.25", "--seed", "3",
+                  "--out", tmp_path / "small", check=True)
+    assert "30 of 120 transitions (5 of 20 trajectories, views datalight)" in res.stdout
+    back, bmeta = data.load(tmp_path / "small")
+    np.testing.assert_array_equal(back["observations"], small["observations"])
+    vback, _ = data.load(tmp_path / "small" / "views" / "datalight")
+    np.testing.assert_array_equal(vback["observations"], small["observations"] * 2)  # the same rows
+    assert bmeta["subset"]["fraction"] == 0.25 and bmeta["counts"]["transitions"] == 30
+    assert bmeta["subset"]["source"] == str((log / "dataset.npz").resolve())
+    bad = run_cli("tsc_goda.data", "subset", "--dataset", log, "--fraction", "1.5", "--out", tmp_path / "x")
+    assert bad.returncode != 0 and "--fraction must be in (0, 1]" in bad.stderr

@@ -171,6 +171,39 @@ def test_gate_switch_variants_reach_augment_and_their_own_cache_keys(tmp_path):
         load_grid(toml)
 
 
+def test_log_fractions_cut_each_log_and_keep_the_whole_logs_cache_keys(tmp_path):
+    from tsc_goda.experiment import levels, load_grid, plan, slice_grid
+
+    base = (ROOT / "experiments" / "smoke.toml").read_text()
+    plain = tmp_path / "plain.toml"
+    plain.write_text(base)
+    sized = tmp_path / "sized.toml"
+    sized.write_text("log_fractions = [0.25, 1.0]\n" + base)
+    waves_p, rows_p = plan(load_grid(plain), tmp_path / "c")
+    waves_s, rows_s = plan(load_grid(sized), tmp_path / "c")
+    every_p = {t.hash for w in waves_p for t in w}
+    every_s = [t for w in waves_s for t in w]
+    assert every_p <= {t.hash for t in every_s}  # the whole log's runs keep their cache entries
+    subs = [t for t in every_s if t.stage == "subset"]
+    collect = next(t for t in every_s if t.stage == "collect")
+    assert len(subs) == 1 and subs[0].deps == [collect.hash] and subs[0].key["fraction"] == 0.25
+    assert subs[0].args[:2] == ["tsc_goda.data", "subset"]
+    small = [t for t in every_s if t.hash not in every_p and t.stage != "subset"]
+    assert small and all(subs[0].hash in t.deps for t in small if t.stage in ("augment", "train"))
+    assert all(any(f"subset/{subs[0].hash}/log/" in a for a in t.args) for t in small if t.stage == "augment")
+    assert {r["log_fraction"] for r in rows_s} == {0.25, 1.0} and len(rows_s) == 2 * len(rows_p)
+    depth = {t.hash: i for i, lv in enumerate(levels(every_s)) for t in lv}
+    for t in every_s:  # Ray runs level by level: every input a level earlier
+        assert all(depth[d] < depth[t.hash] for d in t.deps)
+    assert depth[subs[0].hash] == 1
+    one = slice_grid(load_grid(sized), "log_fractions=0.25")
+    assert one["log_fractions"] == [0.25]
+    for bad in ("[0.0]", "[1.5]", "[0.5, 0.5]", "[]", '["a"]'):
+        sized.write_text(f"log_fractions = {bad}\n" + base)
+        with pytest.raises(UsageError, match="log_fractions"):
+            load_grid(sized)
+
+
 def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     from tsc_goda.experiment import plan, slice_grid
 

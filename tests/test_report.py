@@ -179,3 +179,26 @@ def test_report_regenerates_from_a_results_csv_whose_runs_are_gone(tmp_path):
     assert any(n.startswith("travel_time_jinan_1") for n in names)
     assert not any(n.startswith(("learning_curves_", "rewards_", "queue_map_")) for n in names)  # nothing to draw
     assert (tmp_path / "rep" / "statistics.md").exists()
+
+
+def test_log_size_study_gets_its_table_and_figure_and_stays_out_of_the_headline(tmp_path):
+    rows = []
+    for f, shift in ((0.1, 40.0), (0.5, 10.0), (1.0, 0.0)):
+        for a, base in (("none", 300.0), ("synther", 290.0), ("goda", 280.0)):
+            for seed in range(3):
+                rows.append({"scenario": "jinan_1", "controller": "fixed_time", "log_fraction": f, "augmentation": a,
+                             "variant": "", "learner": "cql", "seed": seed,
+                             "average_travel_time": base + shift + seed})
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows)
+    rep = make_report(res, tmp_path / "rep")
+    md = (tmp_path / "rep" / "log_size.md").read_text()
+    line = next(ln for ln in md.splitlines() if "| 10% |" in ln)
+    assert "341.0 ± 1.0" in line and "321.0 ± 1.0" in line and "-20.0 [" in line and "-10.0 [" in line
+    assert (tmp_path / "rep" / "log_size_jinan_1_fixed_time.png") in rep["figures"]
+    assert (tmp_path / "rep" / "log_size_jinan_1_fixed_time.png").stat().st_size > 5000
+    head = (tmp_path / "rep" / "travel_time.md").read_text()
+    assert "301.00 ± 1.00" in head and "341.00" not in head  # the headline: whole logs only
+    assert not (make_report(write_results(tmp_path / "r2"), tmp_path / "rep2")["figures"] and
+                (tmp_path / "rep2" / "log_size.md").exists())  # no study, no table

@@ -45,7 +45,8 @@ RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_tr
                   "inserted", "insertion_backlog", "throughput", "teleports", "collisions", "episode_return",
                   "mean_queue")
 BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
-RESULT_COLUMNS = ("scenario", "controller", "augmentation", "variant", "learner", "seed", *RESULT_METRICS,
+RESULT_COLUMNS = ("scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed",
+                  *RESULT_METRICS,
                   "collect_seconds",
                   "augment_seconds", "train_seconds", "evaluate_seconds", "dataset", "augmented_dataset", "policy",
                   "evaluation")
@@ -93,6 +94,12 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
     for a in grid["augmentations"]:
         if a not in AUGMENTATIONS:
             raise unknown("augmentation", a, AUGMENTATIONS)
+    fractions = grid.setdefault("log_fractions", [1.0])  # the log-size study: smaller logs cut from each log
+    if not isinstance(fractions, list) or not fractions or any(
+            isinstance(f, bool) or not isinstance(f, int | float) or not 0 < f <= 1 for f in fractions):
+        raise UsageError(f"{name}: 'log_fractions' must be a non-empty list of shares in (0, 1]; got {fractions!r}")
+    if len(set(map(float, fractions))) != len(fractions):
+        raise UsageError(f"{name}: 'log_fractions' repeats a value")
     for c in grid.setdefault("reference_controllers", []):  # evaluated alongside (table columns), not collected
         if c not in CONTROLLERS:
             raise unknown("controller", c, CONTROLLERS)
@@ -130,7 +137,7 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
     return grid
 
 
-SLICEABLE = ("scenarios", "controllers", "augmentations", "learners", "seeds")
+SLICEABLE = ("scenarios", "controllers", "log_fractions", "augmentations", "learners", "seeds")
 
 
 def slice_grid(grid: dict, only: str) -> dict:
@@ -143,7 +150,7 @@ def slice_grid(grid: dict, only: str) -> dict:
         if key not in SLICEABLE or not values.strip():
             raise UsageError(f"--only '{part}': expected LIST=V1,V2 with LIST one of {', '.join(SLICEABLE)}")
         want = [v.strip() for v in values.split(",") if v.strip()]
-        have = {str(v): v for v in grid[key]}
+        have = {str(v): v for v in grid.get(key, [1.0] if key == "log_fractions" else [])}
         missing = [v for v in want if v not in have]
         if missing:
             raise UsageError(f"--only: {key} {', '.join(missing)} not in the grid (it has "
@@ -209,81 +216,98 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
             if len(views) > 1:
                 c.args += ["--also-observations", ",".join(views[1:])]
             c = add(0, c)
-            for learner in grid["learners"]:
-                obs = observation_for(grid, learner)
-                trn = train_settings(grid, learner)
-                log = out(c) / "log" / ("dataset.npz" if obs == views[0] else f"views/{obs}/dataset.npz")
-                runs = [(a_, {"name": ""}) for a_ in grid["augmentations"]
-                        if a_ != "goda" or not grid["variants"]]
-                if "goda" in grid["augmentations"]:
-                    runs += [("goda", v) for v in grid["variants"]]
-                for augmentation, variant in runs:
-                    over = {k: v for k, v in variant.items() if k != "name"}
-                    trn_over = {k: over.pop(k) for k in ("synthetic_weight",) if k in over}
-                    augv = dict(aug, **over, **(PAPER_GODA if augmentation == "goda_paper" else {}))
-                    datasets, a = [str(log)], None
-                    if augmentation != "none":
-                        ak = {"dataset": c.hash, **({"observation": obs} if len(views) > 1 else {}),
-                              "method": "goda" if augmentation == "goda_paper" else augmentation,
-                              "profile": augv.get("profile", "cpu"),
-                              "samples": int(augv.get("samples", 20000)),
-                              "goal_scale": float(augv.get("goal_scale", 1.2)),
-                              "top_n": augv.get("top_n", 0.1),
-                              "goal_selection": augv.get("goal_selection", "return"),
-                              "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
-                        for k in ("goal_ranking", "conditioning", "count_transform", "validity"):  # only when
-                            if augv.get(k) is not None and ak["method"] == "goda":  # set: old keys keep their
-                                ak[k] = augv[k]  # cache entries
-                        for k in GATE_SWITCHES:  # likewise: only a switch that is on enters the key
-                            if augv.get(k) and ak["method"] == "goda":
-                                ak[k] = True
-                        if augmentation == "synther":  # no goals; its own denoiser configuration
-                            for k in ("goal_scale", "top_n", "goal_selection"):
-                                ak.pop(k)
-                            ak["synther_config"] = aug.get("synther_config",
-                                                           "published" if ak["profile"] == "paper" else "matched")
-                        a = Task("augment", ak, [], [c.hash], uses_torch=True)
-                        a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", ak["method"], "--profile",
-                                  ak["profile"], "--samples", str(ak["samples"]), "--seed", str(ak["seed"]), "--quiet",
-                                  "--out", str(out(a) / "aug")]
-                        if ak["method"] == "goda":
-                            a.args += ["--goal-scale", str(ak["goal_scale"]), "--top-n", str(ak["top_n"]),
-                                       "--goal-selection", ak["goal_selection"]]
-                            for k in ("goal_ranking", "conditioning", "count_transform", "validity"):
-                                if k in ak:
-                                    a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
-                            a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
-                        else:
-                            a.args += ["--synther-config", ak["synther_config"]]
-                        if ak["steps"]:
-                            a.args += ["--steps", str(ak["steps"])]
-                        a = add(1, a)
-                        datasets.append(str(out(a) / "aug" / "dataset.npz"))
-                    for seed in grid["seeds"]:
-                        tk = {"algo": algo_of(grid, learner), "datasets": [c.hash] + ([a.hash] if a else []),
-                              "steps": int(trn.get("steps", 20000)), "seed": int(seed),
-                              "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
-                        t = Task("train", tk, [], [c.hash] + ([a.hash] if a else []), uses_torch=True)
-                        t.args = ["tsc_goda.train", "--algo", tk["algo"], "--steps", str(tk["steps"]), "--seed",
-                                  str(seed), "--quiet", "--out", str(out(t) / "run")]
-                        for d in datasets:
-                            t.args += ["--dataset", d]
-                        for k, v in tk["params"].items():
-                            t.args += [f"--{k.replace('_', '-')}", str(v)]
-                        t = add(2, t)
-                        ek = {"policy": t.hash, "scenario": scenario, "episodes": episodes,
-                              "seed": int(ev.get("seed", 100))}
-                        e = Task("evaluate", ek, [], [t.hash], uses_torch=True)
-                        e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"), "--scenario",
-                                  scenario, "--episodes", str(episodes), "--seed", str(ek["seed"]), "--quiet",
-                                  "--json", str(out(e) / "m.json")]
-                        e = add(3, e)
-                        rows.append({"scenario": scenario, "controller": controller, "augmentation": augmentation,
-                                     "variant": variant["name"], "learner": learner, "log": str(log),
-                                     "seed": seed, "tasks": {
-                                         "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
-                                         "evaluate": e.hash, "behavior": behavior[controller]}})
+            for fraction in grid.get("log_fractions", [1.0]):
+                src = c  # the whole log, or (log-size study) whole trajectories cut from it, nested by seed
+                if float(fraction) < 1:
+                    sub = Task("subset", {"dataset": c.hash, "fraction": float(fraction),
+                                          "seed": int(col.get("subset_seed", 0))}, [], [c.hash])
+                    sub.args = ["tsc_goda.data", "subset", "--dataset", str(out(c) / "log" / "dataset.npz"),
+                                "--fraction", str(float(fraction)), "--seed", str(sub.key["seed"]), "--quiet",
+                                "--overwrite", "--out", str(out(sub) / "log")]
+                    src = add(0, sub)
+                rows += _log_runs(grid, scenario, controller, c, src, float(fraction), views, behavior, aug,
+                                  episodes, ev, add, out)
     return [list(w.values()) for w in waves], rows
+
+
+def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug, episodes, ev, add, out) -> list:
+    """The augment, train and evaluate tasks of one log (`src`: the collection `c` or a subset of it)."""
+    rows = []
+    for learner in grid["learners"]:
+        obs = observation_for(grid, learner)
+        trn = train_settings(grid, learner)
+        log = out(src) / "log" / ("dataset.npz" if obs == views[0] else f"views/{obs}/dataset.npz")
+        runs = [(a_, {"name": ""}) for a_ in grid["augmentations"]
+                if a_ != "goda" or not grid["variants"]]
+        if "goda" in grid["augmentations"]:
+            runs += [("goda", v) for v in grid["variants"]]
+        for augmentation, variant in runs:
+            over = {k: v for k, v in variant.items() if k != "name"}
+            trn_over = {k: over.pop(k) for k in ("synthetic_weight",) if k in over}
+            augv = dict(aug, **over, **(PAPER_GODA if augmentation == "goda_paper" else {}))
+            datasets, a = [str(log)], None
+            if augmentation != "none":
+                ak = {"dataset": src.hash, **({"observation": obs} if len(views) > 1 else {}),
+                      "method": "goda" if augmentation == "goda_paper" else augmentation,
+                      "profile": augv.get("profile", "cpu"),
+                      "samples": int(augv.get("samples", 20000)),
+                      "goal_scale": float(augv.get("goal_scale", 1.2)),
+                      "top_n": augv.get("top_n", 0.1),
+                      "goal_selection": augv.get("goal_selection", "return"),
+                      "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
+                for k in ("goal_ranking", "conditioning", "count_transform", "validity"):  # only when
+                    if augv.get(k) is not None and ak["method"] == "goda":  # set: old keys keep their
+                        ak[k] = augv[k]  # cache entries
+                for k in GATE_SWITCHES:  # likewise: only a switch that is on enters the key
+                    if augv.get(k) and ak["method"] == "goda":
+                        ak[k] = True
+                if augmentation == "synther":  # no goals; its own denoiser configuration
+                    for k in ("goal_scale", "top_n", "goal_selection"):
+                        ak.pop(k)
+                    ak["synther_config"] = aug.get("synther_config",
+                                                   "published" if ak["profile"] == "paper" else "matched")
+                a = Task("augment", ak, [], [src.hash], uses_torch=True)
+                a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", ak["method"], "--profile",
+                          ak["profile"], "--samples", str(ak["samples"]), "--seed", str(ak["seed"]), "--quiet",
+                          "--out", str(out(a) / "aug")]
+                if ak["method"] == "goda":
+                    a.args += ["--goal-scale", str(ak["goal_scale"]), "--top-n", str(ak["top_n"]),
+                               "--goal-selection", ak["goal_selection"]]
+                    for k in ("goal_ranking", "conditioning", "count_transform", "validity"):
+                        if k in ak:
+                            a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
+                    a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
+                else:
+                    a.args += ["--synther-config", ak["synther_config"]]
+                if ak["steps"]:
+                    a.args += ["--steps", str(ak["steps"])]
+                a = add(1, a)
+                datasets.append(str(out(a) / "aug" / "dataset.npz"))
+            for seed in grid["seeds"]:
+                tk = {"algo": algo_of(grid, learner), "datasets": [src.hash] + ([a.hash] if a else []),
+                      "steps": int(trn.get("steps", 20000)), "seed": int(seed),
+                      "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
+                t = Task("train", tk, [], [src.hash] + ([a.hash] if a else []), uses_torch=True)
+                t.args = ["tsc_goda.train", "--algo", tk["algo"], "--steps", str(tk["steps"]), "--seed",
+                          str(seed), "--quiet", "--out", str(out(t) / "run")]
+                for d in datasets:
+                    t.args += ["--dataset", d]
+                for k, v in tk["params"].items():
+                    t.args += [f"--{k.replace('_', '-')}", str(v)]
+                t = add(2, t)
+                ek = {"policy": t.hash, "scenario": scenario, "episodes": episodes,
+                      "seed": int(ev.get("seed", 100))}
+                e = Task("evaluate", ek, [], [t.hash], uses_torch=True)
+                e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"), "--scenario",
+                          scenario, "--episodes", str(episodes), "--seed", str(ek["seed"]), "--quiet",
+                          "--json", str(out(e) / "m.json")]
+                e = add(3, e)
+                rows.append({"scenario": scenario, "controller": controller, "log_fraction": fraction,
+                             "augmentation": augmentation, "variant": variant["name"], "learner": learner,
+                             "log": str(log), "seed": seed, "tasks": {
+                                 "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
+                                 "evaluate": e.hash, "behavior": behavior[controller]}})
+    return rows
 
 
 def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
@@ -313,7 +337,7 @@ def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
     return info
 
 
-COST_GUESS = {"collect": 150.0, "augment": 300.0, "train": 45.0, "evaluate": 30.0}
+COST_GUESS = {"collect": 150.0, "subset": 5.0, "augment": 300.0, "train": 45.0, "evaluate": 30.0}
 """seconds per stage on 2 cores (jinan_1, the cpu budgets; README "Results"): only their order matters"""
 
 
@@ -340,6 +364,22 @@ def priorities(tasks: list[Task]) -> dict[str, float]:
     return {h: path(h) for h in by}
 
 
+def levels(tasks: list[Task]) -> list[list[Task]]:
+    """Tasks grouped by dependency depth (0: no inputs among `tasks`; k: inputs at depths < k)."""
+    by = {t.hash: t for t in tasks}
+    depth: dict[str, int] = {}
+
+    def d(h: str) -> int:
+        if h not in depth:
+            depth[h] = 1 + max((d(x) for x in by[h].deps if x in by), default=-1)
+        return depth[h]
+
+    out: list[list[Task]] = [[] for _ in range(1 + max((d(t.hash) for t in tasks), default=-1))]
+    for t in tasks:
+        out[d(t.hash)].append(t)
+    return out
+
+
 def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, address: str | None = None,
             quiet: bool = False) -> dict:
     threads = max(1, (os.cpu_count() or 1) // max(workers, 1))
@@ -361,7 +401,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                      log_to_driver=False)
         remote = ray.remote(num_cpus=1)(run_task)
         try:
-            for wave in waves:  # a wave's tasks depend only on earlier waves
+            for wave in levels(every):  # a level's tasks depend only on earlier levels
                 wave = sorted((t for t in wave if t.hash not in done), key=lambda t: -prio[t.hash])
                 refs = [remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
                 for r in refs:
@@ -411,7 +451,8 @@ def collect_results(rows: list[dict], cache: Path) -> list[dict]:
 
         m = json.loads((cache / "evaluate" / tk["evaluate"] / "m.json").read_text())
         out.append({
-            "scenario": r["scenario"], "controller": r["controller"], "augmentation": r["augmentation"],
+            "scenario": r["scenario"], "controller": r["controller"], "log_fraction": r["log_fraction"],
+            "augmentation": r["augmentation"],
             "variant": r["variant"], "learner": r["learner"], "seed": r["seed"],
             **{k: m.get(k) for k in RESULT_METRICS},
             "collect_seconds": info("collect", tk["collect"]).get("wall_seconds"),

@@ -398,6 +398,82 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     return "\n".join(lines) + "\n"
 
 
+def full_logs(df: pd.DataFrame) -> pd.DataFrame:
+    """Runs on whole logs (log_fraction 1, or no such column): what every table but the log-size study shows."""
+    if "log_fraction" not in df:
+        return df
+    return df[df["log_fraction"].fillna(1.0).astype(float) >= 1.0]
+
+
+def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str, pd.DataFrame]:
+    """The log-size study: per (scenario, log, learner) and share of the log, each training data's mean +- std over
+    seeds, and GODA - Original and GODA - SynthER with 95 % bootstrap intervals. ('', empty) without subsets."""
+    if "log_fraction" not in df or not (df["log_fraction"].fillna(1.0) < 1).any():
+        return "", pd.DataFrame()
+    df = df.assign(log_fraction=df["log_fraction"].fillna(1.0).astype(float))
+    augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
+    lines = ["| scenario | log | learner | share of the log | transitions | "
+             + " | ".join(AUG_LABELS[a] for a in augs) + " | GODA − Original | GODA − SynthER |",
+             "|---|---|---|---|---|" + "---|" * (len(augs) + 2)]
+    recs = []
+    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        for f, g in sorted(sub.groupby("log_fraction"), key=lambda x: x[0]):
+            x = {a: g[g.augmentation == a][metric].to_numpy(float) for a in augs}
+            cells = [f"{v.mean():.1f} ± {v.std(ddof=1):.1f}" if len(v) > 1 else (f"{v.mean():.1f}" if len(v) else "")
+                     for v in x.values()]
+            diffs = [_ci(_diff([x["goda"]], [x[b]])) if len(x.get("goda", [])) and len(x.get(b, [])) else ""
+                     for b in ("none", "synther")]
+            n = _transitions(g)
+            lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {f:.0%} | {n} | " + " | ".join(cells + diffs) + " |")
+            for a, v in x.items():
+                if len(v):
+                    recs.append({"scenario": scen, "controller": ctrl, "learner": ln, "log_fraction": f,
+                                 "augmentation": a, "transitions": n, "seeds": len(v), "mean": v.mean(),
+                                 "std": v.std(ddof=1) if len(v) > 1 else np.nan})
+    note = ("Logs cut to a share of their whole (episode, intersection) trajectories (`python -m tsc_goda.data "
+            "subset`, nested: each smaller log is part of every larger one); SynthER and GODA draw the same number "
+            "of synthetic samples from every log size. Differences: mean over seeds and 95 % bootstrap interval "
+            "(`*`: excludes 0).\n\n")
+    return note + "\n".join(lines) + "\n", pd.DataFrame(recs)
+
+
+def _transitions(g: pd.DataFrame) -> str:
+    """Transitions of the (real) log a group of runs trained on, read from its metadata where it is at hand."""
+    import json
+
+    for p in g.get("dataset", pd.Series(dtype=str)).dropna().astype(str):
+        meta = Path(p).with_name("metadata.json")
+        if meta.is_file():
+            return str(json.loads(meta.read_text()).get("counts", {}).get("transitions", ""))
+    return ""
+
+
+def plot_log_size(table: pd.DataFrame, out: Path) -> list[Path]:
+    """Travel time against the share of the log: per (scenario, log) one panel per learner, a line per training
+    data (whiskers: std over seeds, only where there are >= 2)."""
+    plt = _plt()
+    paths = []
+    for (scen, ctrl), sub in table.groupby(["scenario", "controller"], sort=False):
+        learners = list(dict.fromkeys(sub["learner"]))
+        fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
+        for ax, ln in zip(axes[0], learners, strict=True):
+            for a in AUG_LABELS:
+                g = sub[(sub.learner == ln) & (sub.augmentation == a)].sort_values("log_fraction")
+                if len(g):
+                    ax.errorbar(100 * g["log_fraction"], g["mean"], yerr=g["std"], marker="o", capsize=3,
+                                label=AUG_LABELS[a])
+            ax.set_xscale("log")
+            ticks = sorted(set(100 * sub["log_fraction"]))
+            ax.set_xticks(ticks, [f"{t:g} %" for t in ticks])
+            ax.minorticks_off()
+            ax.set_xlabel("share of the log")
+            ax.set_ylabel("average travel time (s)")
+            ax.set_title(f"{ln.upper()}: {scen}, {ctrl} log", fontsize=9)
+            ax.legend(title="training data", fontsize=7)
+        _save(fig, out / f"log_size_{scen}_{ctrl}.png", paths)
+    return paths
+
+
 def _cell_draws(cells: list[np.ndarray], rng, n_boot: int) -> np.ndarray:
     """Bootstrap draws of the mean over cells of each cell's seed mean (seeds resampled within each cell)."""
     return np.mean([c[rng.integers(0, len(c), (n_boot, len(c)))].mean(1) for c in cells], axis=0)
@@ -488,8 +564,15 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     if "variant" in df:  # an empty column reads as float NaN
         df["variant"] = df["variant"].astype(object).where(df["variant"].notna(), "").astype(str)
     if "variant" in df and df["variant"].ne("").any():
-        (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(df))
+        (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(full_logs(df)))
         df = df[df["variant"] == ""]  # the headline table: runs without a variant (variants.md has them all)
+    size_md, size_table = log_size(df)
+    size_figs = []
+    if size_md:
+        (out / "log_size.md").write_text("# Travel time against the size of the log\n\n" + size_md)
+        size_table.to_csv(out / "log_size.csv", index=False)
+        size_figs = plot_log_size(size_table, out)
+    df = full_logs(df)  # every other table and figure: whole logs
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
@@ -505,7 +588,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         align.to_csv(out / "alignment.csv", index=False)
         md += "\n" + align_md
     figs = (plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
-            + plot_delay_maps(df, out))
+            + plot_delay_maps(df, out) + size_figs)
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
 
 

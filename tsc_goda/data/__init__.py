@@ -163,6 +163,28 @@ def save(folder: str | Path, data: dict, metadata: dict) -> Path:
     return folder / "dataset.npz"
 
 
+def subset(data: dict, metadata: dict, fraction: float, seed: int = 0) -> tuple[dict, dict]:
+    """A smaller log of whole trajectories (one (episode, intersection) each): the first ceil(fraction x T) of a
+    permutation of the T trajectories drawn with `seed`, so that for one seed a smaller fraction's log is part of
+    every larger one's (nested, as a user's log that grows). Rows keep their order; returns-to-go are unchanged
+    (every kept trajectory is complete). The metadata records what it was taken from."""
+    if not 0 < fraction <= 1:
+        raise UsageError(f"--fraction must be in (0, 1]; got {fraction}")
+    traj = trajectory_keys(data)
+    n_traj = int(traj.max()) + 1
+    k = max(1, int(np.ceil(round(fraction * n_traj, 9))))
+    keep = np.random.default_rng(seed).permutation(n_traj)[:k]
+    rows = np.isin(traj, keep)
+    out = {key: arr[rows] for key, arr in data.items()}
+    meta = dict(metadata)
+    meta["counts"] = dict(metadata.get("counts", {}), transitions=int(rows.sum()), trajectories=k)
+    meta["subset"] = {"fraction": float(fraction), "seed": int(seed), "trajectories": k,
+                      "of_trajectories": n_traj, "transitions": int(rows.sum()), "of_transitions": int(len(rows)),
+                      "source": metadata.get("subset", {}).get("source") or metadata.get("source"),
+                      "note": "whole (episode, intersection) trajectories; behavior_travel_time is the full log's"}
+    return out, meta
+
+
 def to_dataframe(data: dict, metadata: dict | None = None):
     """One row per transition; observation features as columns named from the metadata's feature names."""
     import pandas as pd

@@ -1,7 +1,11 @@
-"""`python -m tsc_goda.data export|import --format minari`: exchange offline logs with the Minari ecosystem.
+"""`python -m tsc_goda.data export|import|subset`: exchange offline logs with the Minari ecosystem; smaller logs.
 
   python -m tsc_goda.data export --format minari --dataset LOG/dataset.npz --out DIR [--dataset-id NS/NAME-v0]
   python -m tsc_goda.data import --format minari --dataset-id NS/NAME-v0 [--root DIR] --out LOG2
+  python -m tsc_goda.data subset --dataset LOG/dataset.npz --fraction 0.25 [--seed 0] --out LOG3
+
+`subset` keeps a share of the log's whole trajectories (nested across fractions for one --seed; the log-size study
+of experiment grids' `log_fractions`), and the same rows of every observation view the log has (LOG/views/).
 
 `--out` of export is a Minari datasets root (Minari's MINARI_DATASETS_PATH); the dataset lands in
 DIR/NS/NAME-v0/. Import writes a tsc_goda log (dataset.npz + metadata.json) that augment and train read.
@@ -10,6 +14,8 @@ DIR/NS/NAME-v0/. Import writes a tsc_goda log (dataset.npz + metadata.json) that
 from __future__ import annotations
 
 from pathlib import Path
+
+import numpy as np
 
 from tsc_goda import cli, data
 from tsc_goda.errors import UsageError
@@ -31,11 +37,46 @@ def parse_args(argv=None):
     im.add_argument("--root", default=None, help="Minari datasets root (default: Minari's own, ~/.minari/datasets)")
     im.add_argument("--out", required=True, help="output folder for dataset.npz + metadata.json")
     im.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+    sb = sub.add_parser("subset", help="a tsc_goda log -> a smaller one (whole trajectories)")
+    sb.add_argument("--dataset", required=True, help="LOG/dataset.npz (or its folder)")
+    sb.add_argument("--fraction", type=float, required=True, help="share of the trajectories to keep, in (0, 1]")
+    sb.add_argument("--seed", type=int, default=0, help="which trajectories (nested across fractions per seed)")
+    sb.add_argument("--out", required=True, help="output folder for dataset.npz + metadata.json (+ views/)")
+    sb.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+    sb.add_argument("--quiet", action="store_true")
     return p.parse_args(argv)
+
+
+def _subset(args) -> int:
+    src = Path(args.dataset)
+    src = src / "dataset.npz" if src.is_dir() else src
+    arrays, meta = data.load(src)
+    meta = dict(meta, source=str(src.resolve()))
+    small, small_meta = data.subset(arrays, meta, args.fraction, args.seed)
+    views = sorted(p.parent.name for p in src.parent.glob("views/*/dataset.npz"))
+    out = cli.check_out_dir(args.out, args.overwrite)
+    with cli.staged_output(out, args.overwrite) as stage:
+        data.save(stage, small, small_meta)
+        for v in views:  # the same transitions through each other observation: the same rows
+            varr, vmeta = data.load(src.parent / "views" / v / "dataset.npz")
+            if len(varr["actions"]) != len(arrays["actions"]) or not np.array_equal(varr["episode_ids"],
+                                                                                   arrays["episode_ids"]):
+                raise UsageError(f"{src.parent / 'views' / v}: not the same transitions as {src}")
+            vsmall, vsmall_meta = data.subset(varr, dict(vmeta, source=str(src.resolve())), args.fraction,
+                                              args.seed)
+            data.save(stage / "views" / v, vsmall, vsmall_meta)
+    s = small_meta["subset"]
+    if not args.quiet:
+        print(f"wrote {s['transitions']} of {s['of_transitions']} transitions ({s['trajectories']} of "
+              f"{s['of_trajectories']} trajectories{', views ' + ', '.join(views) if views else ''}) to "
+              f"{out / 'dataset.npz'}")
+    return 0
 
 
 def main(argv=None) -> int:
     args = parse_args(argv)
+    if args.command == "subset":
+        return _subset(args)
     if args.format not in FORMATS:
         raise UsageError(f"unknown dataset format '{args.format}'; valid: {', '.join(FORMATS)}")
     from tsc_goda.data.minari_io import export_minari, import_minari
