@@ -189,11 +189,13 @@ def test_log_size_study_gets_its_table_and_figure_and_stays_out_of_the_headline(
                 rows.append({"scenario": "jinan_1", "controller": "fixed_time", "log_fraction": f, "augmentation": a,
                              "variant": "", "learner": "cql", "seed": seed,
                              "average_travel_time": base + shift + seed})
+    rows += [dict(rows[-1], learner="bcq", seed=s) for s in range(3)]  # whole logs only: not in the study
     res = tmp_path / "res"
     res.mkdir()
     write_csv(res / "results.csv", rows)
     rep = make_report(res, tmp_path / "rep")
     md = (tmp_path / "rep" / "log_size.md").read_text()
+    assert "| BCQ |" not in md
     line = next(ln for ln in md.splitlines() if "| 10% |" in ln)
     assert "341.0 ± 1.0" in line and "321.0 ± 1.0" in line and "-20.0 [" in line and "-10.0 [" in line
     assert (tmp_path / "rep" / "log_size_jinan_1_fixed_time.png") in rep["figures"]

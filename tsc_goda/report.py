@@ -417,6 +417,8 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
              "|---|---|---|---|---|" + "---|" * (len(augs) + 2)]
     recs = []
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        if not (sub["log_fraction"] < 1).any():  # a learner the study did not cover (whole logs only)
+            continue
         for f, g in sorted(sub.groupby("log_fraction"), key=lambda x: x[0]):
             x = {a: g[g.augmentation == a][metric].to_numpy(float) for a in augs}
             cells = [f"{v.mean():.1f} ± {v.std(ddof=1):.1f}" if len(v) > 1 else (f"{v.mean():.1f}" if len(v) else "")

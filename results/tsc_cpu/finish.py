@@ -1,11 +1,13 @@
 """Commit-ready copy of the evidence grid's results: results.csv, behavior.csv, the report and provenance.json.
 
-Usage: python results/tsc_cpu/finish.py GRID_DIR [--parts PARTS_DIR] [--out results/tsc_cpu]
+Usage: python results/tsc_cpu/finish.py GRID_DIR [--also RESULTS_CSV ...] [--parts PARTS_DIR] [--out results/tsc_cpu]
 
 GRID_DIR is the experiment's --out after a run covering every finished slice (a rerun of the union of the slices
 is all cache hits: `python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only "scenarios=jinan_1;
 controllers=fixed_time,advanced_max_pressure" --out GRID_DIR`); PARTS_DIR holds each slice's grid.json as it was
-when the slice finished (its wall time, CPU utilisation, stage seconds), recorded in provenance.json.
+when the slice finished (its wall time, CPU utilisation, stage seconds), recorded in provenance.json. --also adds
+the rows of other grids' results.csv run into the same cache (the log-size study, experiments/log_size.toml: its
+whole-log runs are the evidence grid's own, so a run appears once).
 """
 
 import argparse
@@ -33,14 +35,24 @@ def version(pkg: str) -> str | None:
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("grid")
+    p.add_argument("--also", action="append", default=[], help="another grid's results.csv to merge")
     p.add_argument("--parts", default=None)
     p.add_argument("--out", default=str(ROOT / "results" / "tsc_cpu"))
     p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    for name in ("results.csv", "behavior.csv"):
-        shutil.copyfile(grid / name, out / name)
+    shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
+    import pandas as pd
+
+    frames = [pd.read_csv(grid / "results.csv")] + [pd.read_csv(f) for f in args.also]
+    merged = pd.concat(frames, ignore_index=True)
+    if "log_fraction" in merged:
+        merged["log_fraction"] = merged["log_fraction"].fillna(1.0)
+    key = [k for k in ("scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed")
+           if k in merged]
+    merged = merged.drop_duplicates(subset=key, keep="first")
+    merged.to_csv(out / "results.csv", index=False)
     run = json.loads((grid / "grid.json").read_text())
     parts = [json.loads(f.read_text()) | {"part": f.stem} for f in sorted(Path(args.parts).glob("*.json"))] \
         if args.parts else []
@@ -48,8 +60,9 @@ def main() -> None:
     prov = {
         "commit": commit.strip(),
         "command": "python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only 'scenarios=...;"
-                   "controllers=...' --executor local --workers 2 --out GRID (one slice per part below), then "
-                   "python results/tsc_cpu/finish.py GRID --parts PARTS",
+                   "controllers=...' --executor local --workers 2 --out GRID (one slice per part below; the log-size "
+                   "study: experiments/log_size.toml into the same GRID), then python results/tsc_cpu/finish.py "
+                   "GRID [--also LOG_SIZE_RESULTS_CSV] --parts PARTS",
         "grid": run["grid"],
         "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],
         "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__, **{k: version(k) for k in (
