@@ -3,8 +3,9 @@
 Per variant: the learners' travel time (mean ± std over seeds, whisker only with >= 2 seeds), GODA − Original and
 GODA − SynthER (95 % bootstrap over seeds), and the synthetic data's r_hat (mean reward from s') and min-L2 to the
 real data (quality.json of each diffusion run). One figure per ablation family (variants named `lambda=...`,
-`select=...`, `cond=...`, `samples=...`, `share=...`, and the gate switches), each with the default GODA (the
-variant named `--default`) beside the family, Original and SynthER as lines; and `ablations.png` with every variant.
+`select=...`, `rank=...`, `cond=...`, `samples=...`, `share=...`, and the gate switches), each with the default
+GODA (the variant named `--default`) beside the family, Original and SynthER as lines; and `ablations.png` with
+every variant.
 
 Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
 """
@@ -22,10 +23,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from tsc_goda.report import mean_diff_ci, spread  # noqa: E402
 
 FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("select=", "goal selection"),
+            "goal_ranking": ("rank=", "goal ranking"),
             "conditioning": ("cond=", "denoiser conditioning"), "gates": ("gate", "AGC gate switches"),
             "samples": ("samples=", "number of synthetic samples"), "share": ("share=", "synthetic share of a batch")}
 """family -> (what its variant names contain, title)"""
-DEFAULT_LABEL = {"goal_scale": None, "goal_selection": "select=return", "conditioning": "cond=agc",
+DEFAULT_LABEL = {"goal_scale": None, "goal_selection": "select=return", "goal_ranking": "rank=global",
+                 "conditioning": "cond=agc",
                  "gates": "all gates on", "samples": "samples=20K", "share": "share=uniform (0.45)"}
 """how the default GODA run is labelled in each family's figure (None: it is one of the family)"""
 
