@@ -1,0 +1,60 @@
+"""Held-out check of the ablations' best GODA variants against SynthER and the original data: each CQL policy
+evaluated again on SUMO seeds 200-202 (the table and the ablations used 100-102), so that a variant picked for
+being best on 100-102 is judged on episodes it was not picked on. jobs.json lists (name, training seed, policy);
+run.sh evaluated them; this writes heldout.csv (one row per policy) and heldout.md (mean ± std over training seeds,
+differences with 95 % bootstrap intervals).
+
+Usage: python results/ablations/heldout/summarize.py EVAL_DIR [--out results/ablations/heldout]
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[3]))
+from tsc_goda.report import mean_diff_ci  # noqa: E402
+
+
+def stem(name: str, seed: int) -> str:
+    return f"{name.replace(' ', '_').replace('=', '')}_seed{seed}"
+
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("evals")
+    p.add_argument("--out", default=str(Path(__file__).resolve().parent))
+    args = p.parse_args()
+    out = Path(args.out)
+    jobs = json.loads((out / "jobs.json").read_text())
+    rows = []
+    for name, seed, policy in jobs:
+        m = json.loads((Path(args.evals) / f"{stem(name, seed)}.json").read_text())
+        rows.append({"data": name, "seed": seed, "policy": policy, "eval_seeds": [e["seed"] for e in m["episodes"]],
+                     "average_travel_time": m["average_travel_time"],
+                     "delay_inclusive_travel_time": m["delay_inclusive_travel_time"],
+                     "episode_return": m.get("episode_return"), "throughput": m["throughput"]})
+    keys = list(rows[0])
+    lines = [",".join(keys)] + [",".join(json.dumps(r[k]).replace(",", ";") if isinstance(r[k], list) else str(r[k])
+                                         for k in keys) for r in rows]
+    (out / "heldout.csv").write_text("\n".join(lines) + "\n")
+    by: dict[str, np.ndarray] = {}
+    for r in rows:
+        by.setdefault(r["data"], []).append(r["average_travel_time"])
+    by = {k: np.asarray(v, float) for k, v in by.items()}
+    md = ["| data (CQL, fixed-time log) | travel time, eval seeds 200-202 (s) | vs Original [95 % CI] | "
+          "vs SynthER [95 % CI] |", "|---|---|---|---|"]
+    for k, v in by.items():
+        cells = []
+        for ref in ("none", "synther"):
+            d, lo, hi = mean_diff_ci(v, by[ref])
+            cells.append("" if k == ref else f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]")
+        md.append(f"| {k} | {v.mean():.1f} ± {v.std(ddof=1):.1f} | {cells[0]} | {cells[1]} |")
+    (out / "heldout.md").write_text("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
