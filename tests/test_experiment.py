@@ -140,9 +140,16 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
     assert {r["variant"] for r in rows_v if r["augmentation"] == "goda"} == {"l1", "l15"}
     trains = [t for t in waves_v[2] if "--synthetic-weight" in t.args]
     assert trains and all(t.args[t.args.index("--synthetic-weight") + 1] == "0.25" for t in trains)
-    bad = tmp_path / "bad.toml"
-    bad.write_text(base + '\n[[variants]]\nname = "x"\nlearning_rate = 1\n')
-    with pytest.raises(UsageError, match="variant 'x' sets learning_rate"):
+    _refused(tmp_path, base + '\n[[variants]]\nname = "x"\nlearning_rate = 1\n', "variant 'x' sets learning_rate")
+
+
+def _refused(tmp_path, text: str, match: str) -> None:
+    """The grid file `text` is refused with a UsageError matching `match`."""
+    from tsc_goda.experiment import load_grid
+
+    bad = tmp_path / "refused.toml"
+    bad.write_text(text)
+    with pytest.raises(UsageError, match=match):
         load_grid(bad)
 
 
@@ -163,12 +170,9 @@ def test_gate_switch_variants_reach_augment_and_their_own_cache_keys(tmp_path):
     plain = next(t for t in goda.values() if "--no-gated-skip" not in t.args and "--residual-without-gate" not in
                  t.args)
     assert not any(k in plain.key for k in ("no_gated_skip", "residual_without_gate"))  # old keys unchanged
-    toml.write_text(base + '\n[[variants]]\nname = "x"\nconditioning = "adaln"\nno_gated_skip = true\n')
-    with pytest.raises(UsageError, match="gate switches apply to conditioning"):
-        load_grid(toml)
-    toml.write_text(base + '\n[[variants]]\nname = "x"\nno_gated_skip = 1\n')
-    with pytest.raises(UsageError, match="must be true or false"):
-        load_grid(toml)
+    _refused(tmp_path, base + '\n[[variants]]\nname = "x"\nconditioning = "adaln"\nno_gated_skip = true\n',
+             "gate switches apply to conditioning")
+    _refused(tmp_path, base + '\n[[variants]]\nname = "x"\nno_gated_skip = 1\n', "must be true or false")
 
 
 def test_log_fractions_cut_each_log_and_keep_the_whole_logs_cache_keys(tmp_path):
@@ -199,9 +203,7 @@ def test_log_fractions_cut_each_log_and_keep_the_whole_logs_cache_keys(tmp_path)
     one = slice_grid(load_grid(sized), "log_fractions=0.25")
     assert one["log_fractions"] == [0.25]
     for bad in ("[0.0]", "[1.5]", "[0.5, 0.5]", "[]", '["a"]'):
-        sized.write_text(f"log_fractions = {bad}\n" + base)
-        with pytest.raises(UsageError, match="log_fractions"):
-            load_grid(sized)
+        _refused(tmp_path, f"log_fractions = {bad}\n" + base, "log_fractions")
 
 
 def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
