@@ -388,7 +388,7 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
         base = sub[sub.augmentation == "none"][metric].to_numpy(float)
         for (aug, var), g in sub.groupby(["augmentation", "variant"], sort=False):
             x = g[metric].to_numpy(float)
-            cell = f"{x.mean():.1f} ± {x.std(ddof=1):.1f}" if len(x) > 1 else f"{x.mean():.1f}"
+            cell = _mean_sd(x)
             diff = ""
             if aug != "none" and len(base) and len(x):
                 d, lo, hi = mean_diff_ci(x, base)
@@ -398,19 +398,27 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     return "\n".join(lines) + "\n"
 
 
+def _log_fraction(df: pd.DataFrame) -> pd.Series:
+    """Each run's share of its log (1 where the column is missing or empty: results from before the study)."""
+    return df["log_fraction"].fillna(1.0).astype(float) if "log_fraction" in df else pd.Series(1.0, index=df.index)
+
+
+def _mean_sd(x: np.ndarray) -> str:
+    """A table cell: mean ± std over seeds, the mean alone for one seed, empty for none."""
+    return f"{x.mean():.1f} ± {x.std(ddof=1):.1f}" if len(x) > 1 else (f"{x.mean():.1f}" if len(x) else "")
+
+
 def full_logs(df: pd.DataFrame) -> pd.DataFrame:
     """Runs on whole logs (log_fraction 1, or no such column): what every table but the log-size study shows."""
-    if "log_fraction" not in df:
-        return df
-    return df[df["log_fraction"].fillna(1.0).astype(float) >= 1.0]
+    return df[_log_fraction(df) >= 1.0]
 
 
 def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str, pd.DataFrame]:
     """The log-size study: per (scenario, log, learner) and share of the log, each training data's mean +- std over
     seeds, and GODA - Original and GODA - SynthER with 95 % bootstrap intervals. ('', empty) without subsets."""
-    if "log_fraction" not in df or not (df["log_fraction"].fillna(1.0) < 1).any():
+    if not (_log_fraction(df) < 1).any():
         return "", pd.DataFrame()
-    df = df.assign(log_fraction=df["log_fraction"].fillna(1.0).astype(float))
+    df = df.assign(log_fraction=_log_fraction(df))
     augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
     lines = ["| scenario | log | learner | share of the log | transitions | "
              + " | ".join(AUG_LABELS[a] for a in augs) + " | GODA − Original | GODA − SynthER |",
@@ -421,8 +429,7 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
             continue
         for f, g in sorted(sub.groupby("log_fraction"), key=lambda x: x[0]):
             x = {a: g[g.augmentation == a][metric].to_numpy(float) for a in augs}
-            cells = [f"{v.mean():.1f} ± {v.std(ddof=1):.1f}" if len(v) > 1 else (f"{v.mean():.1f}" if len(v) else "")
-                     for v in x.values()]
+            cells = [_mean_sd(v) for v in x.values()]
             diffs = [_ci(_diff([x["goda"]], [x[b]])) if len(x.get("goda", [])) and len(x.get(b, [])) else ""
                      for b in ("none", "synther")]
             n = _transitions(g)
