@@ -204,3 +204,23 @@ def test_log_size_study_gets_its_table_and_figure_and_stays_out_of_the_headline(
     assert "301.00 ± 1.00" in head and "341.00" not in head  # the headline: whole logs only
     assert not (make_report(write_results(tmp_path / "r2"), tmp_path / "rep2")["figures"] and
                 (tmp_path / "rep2" / "log_size.md").exists())  # no study, no table
+
+
+def test_city_average_of_a_learner_covers_only_its_complete_rows(tmp_path):
+    # BCQ only on jinan_1, and jinan_2 without SynthER for CQL: each learner's Jinan average must compare its
+    # columns over the same rows (else GODA's average would mix in jinan_2's easy flow that SynthER lacks)
+    rows = [r for r in ROWS if not (r[0] == "jinan_2" and r[2] == "synther")]
+    rows += [("jinan_1", "fixed_time", a, "bcq", 0, v) for a, v in (("none", 400.0), ("synther", 390.0),
+                                                                     ("goda", 380.0))]
+    folder = tmp_path / "res"
+    folder.mkdir()
+    write_csv(folder / "results.csv", rows, HEADER)
+    make_report(folder, tmp_path / "rep")
+    md = (tmp_path / "rep" / "travel_time.md").read_text()
+    avg = next(ln for ln in md.splitlines() if ln.startswith("| Jinan average"))
+    cells = [c.strip() for c in avg.split("|")[1:-1]]
+    assert cells[2:] == ["305.00", "300.00", "**285.00**", "400.00", "390.00", "**380.00**"]  # jinan_1's alone
+    assert "Jinan average (2 rows): CQL 1, BCQ 1" in md
+    hz = next(ln for ln in md.splitlines() if ln.startswith("| Hangzhou average"))
+    assert [c.strip() for c in hz.split("|")[1:-1]][5:] == ["", "", ""]  # no BCQ run in Hangzhou
+    assert "Hangzhou average (1 rows): BCQ 0" in md

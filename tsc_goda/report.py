@@ -88,16 +88,37 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
                 rec[f"{ln}/{a}/std"] = float(s["std"].iloc[0]) if len(s) else np.nan
         records.append(rec)
     table = pd.DataFrame(records)
-    # averages per city
+    # averages per city: the controllers' over every row of the city; a learner's over the rows where each of its
+    # columns was run, so its Original, SynthER and GODA averages cover the same cells ("LEARNER/cells" says how many)
     avg_rows = []
     for c in dict.fromkeys(city(s) for s in table["scenario"]):
         sub = table[table["scenario"].map(city) == c]
-        rec = {"scenario": f"{c} average", "controller": ""}
+        rec = {"scenario": f"{c} average", "controller": "", "rows": len(sub)}
         for col in table.columns[2:]:
-            rec[col] = float(sub[col].mean()) if col.endswith("/mean") or col == "behavior" \
-                or col.startswith("ref/") else np.nan
+            rec[col] = float(sub[col].mean()) if col == "behavior" or col.startswith("ref/") else np.nan
+        for ln in learners:
+            cols = [f"{ln}/{a}/mean" for a in augs if sub[f"{ln}/{a}/mean"].notna().any()]
+            full = sub[cols].notna().all(axis=1) if cols else pd.Series(False, index=sub.index)
+            rec[f"{ln}/cells"] = int(full.sum())
+            for col in cols:
+                rec[col] = float(sub.loc[full, col].mean()) if full.any() else np.nan
         avg_rows.append(rec)
     return pd.concat([table, pd.DataFrame(avg_rows)], ignore_index=True)
+
+
+def _coverage_note(t: pd.DataFrame, learners) -> str:
+    """Which city averages cover fewer than all of the city's rows, and for which learner."""
+    parts = []
+    for _, r in t[t["controller"] == ""].iterrows():
+        short = [f"{ln.upper()} {int(r[f'{ln}/cells'])}" for ln in learners
+                 if f"{ln}/cells" in t and int(r[f"{ln}/cells"]) < int(r["rows"])]
+        if short:
+            parts.append(f"{r['scenario']} ({int(r['rows'])} rows): " + ", ".join(short))
+    if not parts:
+        return ""
+    return ("City averages of a learner cover only the rows where each of its columns was run (the controllers' "
+            "cover every row): " + "; ".join(parts) + ". Compare a learner's average with another's or with the "
+            "controllers' only where they cover the same rows.\n")
 
 
 def _controller_value(beh: pd.DataFrame, scenario: str, controller: str, metric: str) -> float:
@@ -141,7 +162,8 @@ def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool, second: pd.D
                 txt = f"**{txt}**" if best is not None and m == best else txt
                 cells.append(_with_delay(txt, m, second, f"{ln}/{a}/mean", i))
         lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    cover = _coverage_note(t, learners)
+    return "\n".join(lines) + "\n" + ("\n" + cover if cover else "")
 
 
 def _plt():
