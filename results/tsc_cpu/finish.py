@@ -1,19 +1,21 @@
 """Commit-ready copy of the evidence grid's results: results.csv, behavior.csv, the report and provenance.json.
 
-Usage: python results/tsc_cpu/finish.py GRID_DIR [--also RESULTS_CSV ...] [--parts PARTS_DIR] [--out results/tsc_cpu]
+Usage: python results/tsc_cpu/finish.py GRID_DIR [--also RESULTS_CSV_OR_GRID_DIR ...] [--parts PARTS_DIR]
+       [--out results/tsc_cpu]
 
 GRID_DIR is the experiment's --out after a run covering every finished slice (a rerun of the union of the slices
 is all cache hits: `python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only "scenarios=jinan_1;
 controllers=fixed_time,advanced_max_pressure" --out GRID_DIR`); PARTS_DIR holds each slice's grid.json as it was
 when the slice finished (its wall time, CPU utilisation, stage seconds), recorded in provenance.json. --also adds
 the rows of other grids' results.csv run into the same cache (the log-size study, experiments/log_size.toml: its
-whole-log runs are the evidence grid's own, so a run appears once).
+whole-log runs are the evidence grid's own, so a run appears once); an --also folder is a slice run into its own
+--out over the same cache (slices that do not make one rectangle: e.g. other scenarios with fewer learners), whose
+behavior.csv merges too.
 """
 
 import argparse
 import json
 import platform
-import shutil
 import subprocess
 import sys
 from importlib import metadata
@@ -35,17 +37,24 @@ def version(pkg: str) -> str | None:
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("grid")
-    p.add_argument("--also", action="append", default=[], help="another grid's results.csv to merge")
+    p.add_argument("--also", action="append", default=[],
+                   help="another grid's results.csv, or its --out folder (results.csv and behavior.csv), to merge")
     p.add_argument("--parts", default=None)
     p.add_argument("--out", default=str(ROOT / "results" / "tsc_cpu"))
     p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
     import pandas as pd
 
-    frames = [pd.read_csv(grid / "results.csv")] + [pd.read_csv(f) for f in args.also]
+    also = [Path(f) for f in args.also]
+    # a folder is another grid's --out (run into the same cache): its results.csv and behavior.csv both merge
+    behs = [pd.read_csv(grid / "behavior.csv")] + [pd.read_csv(f / "behavior.csv") for f in also
+                                                    if f.is_dir() and (f / "behavior.csv").is_file()]
+    pd.concat(behs, ignore_index=True).drop_duplicates(subset=["scenario", "controller"], keep="first") \
+        .to_csv(out / "behavior.csv", index=False)
+    frames = [pd.read_csv(grid / "results.csv")] + [pd.read_csv(f / "results.csv" if f.is_dir() else f)
+                                                     for f in also]
     merged = pd.concat(frames, ignore_index=True)
     if "log_fraction" in merged:
         merged["log_fraction"] = merged["log_fraction"].fillna(1.0)
@@ -62,7 +71,7 @@ def main() -> None:
         "command": "python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only 'scenarios=...;"
                    "controllers=...' --executor local --workers 2 --out GRID (one slice per part below; the log-size "
                    "study: experiments/log_size.toml into the same GRID), then python results/tsc_cpu/finish.py "
-                   "GRID [--also LOG_SIZE_RESULTS_CSV] --parts PARTS",
+                   "GRID [--also LOG_SIZE_RESULTS_CSV] [--also OTHER_SLICE_GRID_DIR ...] --parts PARTS",
         "grid": run["grid"],
         "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],
         "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__, **{k: version(k) for k in (
