@@ -9,7 +9,8 @@ learners x 3 seeds x 4 training sets, each policy on 3 episodes) into a fresh fo
 
 cpu_utilisation = busy core-seconds (the stage processes' CPU time, from wait4) / (wall x cores). Pass `--out DIR`
 to keep the cell (a folder already holding part of it resumes, and then the figures are not the cell's cost);
-`--seeds 0` to time one seed. About 45 min on 2 cores.
+`--seeds 0` to time one seed, `--learners cql` one learner's column (a learner slice still collects every view).
+About 45 min on 2 cores for BCQ, BCQ tau 0.1 and CQL; DataLight's 12 trainings add about 70 min.
 """
 
 from __future__ import annotations
@@ -31,15 +32,18 @@ def main(argv=None) -> int:
     p.add_argument("--scenario", default="jinan_1")
     p.add_argument("--controller", default="fixed_time")
     p.add_argument("--seeds", default=None, help="comma list (default: the grid's)")
+    p.add_argument("--learners", default=None, help="comma list (default: the grid's; e.g. cql for the CQL column)")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", default=None, help="cell folder (default: a fresh temporary one)")
     args = p.parse_args(argv)
     only = f"scenarios={args.scenario};controllers={args.controller}"
     if args.seeds:
         only += f";seeds={args.seeds}"
+    if args.learners:
+        only += f";learners={args.learners}"
     grid = slice_grid(load_grid(args.grid), only)
     out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="bench_grid_"))
-    stats = run_grid(grid, out, "local", workers=args.workers, quiet=False)
+    stats = run_grid(grid, out, "local", workers=args.workers, quiet=False, only=only)
     print(f"cell_wall_s={stats['wall_seconds']:.0f} cpu_utilisation={stats['cpu_utilisation']} "
           f"tasks={stats['computed']} (cached {stats['cached']}) workers={args.workers} cores={stats['cores']}")
     print("stage_s " + " ".join(f"{k}={v:.0f}" for k, v in stats["stage_seconds"].items()))
