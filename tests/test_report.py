@@ -224,3 +224,14 @@ def test_city_average_of_a_learner_covers_only_its_complete_rows(tmp_path):
     hz = next(ln for ln in md.splitlines() if ln.startswith("| Hangzhou average"))
     assert [c.strip() for c in hz.split("|")[1:-1]][5:] == ["", "", ""]  # no BCQ run in Hangzhou
     assert "Hangzhou average (1 rows): BCQ 0" in md
+
+
+def test_cell_table_has_one_row_per_cell_with_the_best_in_bold(tmp_path):
+    make_report(write_results(tmp_path / "res"), tmp_path / "rep")
+    rows = [ln for ln in (tmp_path / "rep" / "cells.md").read_text().splitlines() if ln.startswith("| ")][1:]
+    cells = {r.split("|")[1].strip(): [c.strip() for c in r.split("|")[1:-1]] for r in rows}
+    assert list(cells) == ["jinan_1", "jinan_2", "hangzhou_1"]
+    assert cells["jinan_1"][1:] == ["fixed_time (442.7)", "fixed_time 442.7", "CQL", "305.0 ± 7.1", "300.0 ± 7.1",
+                                    "**285.0 ± 7.1**"]
+    assert cells["jinan_2"][4:] == ["**250.0**", "255.0", "260.0"]  # one seed: the mean alone
+    assert cells["hangzhou_1"][4:] == ["320.0", "330.0", "**300.0**"]

@@ -401,6 +401,33 @@ def controllers_table(beh: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def cell_table(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = "average_travel_time") -> str:
+    """Markdown, one row per (scenario, log, learner): the log's controller, the best reference controller, and
+    each training set's mean +- std over seeds (best in bold) -- the wide table's cells in a form that reads on a
+    page (and that a README can carry)."""
+    augs = [a for a in AUG_LABELS if a in set(df["augmentation"])]
+    head = ["scenario", "log (its controller)", "best controller", "learner"] + [AUG_LABELS[a] for a in augs]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+        by = {a: sub[sub.augmentation == a][metric].dropna().to_numpy(float) for a in augs}
+        means = {a: x.mean() for a, x in by.items() if len(x)}
+        best = min(means.values()) if means else None
+        log, ref = ctrl, ""
+        if beh is not None and metric in beh:
+            own = _controller_value(beh, scen, ctrl, metric)
+            log = ctrl if pd.isna(own) else f"{ctrl} ({own:.1f})"
+            b = beh[beh["scenario"] == scen].dropna(subset=[metric])
+            if len(b):
+                r = b.loc[b[metric].idxmin()]
+                ref = f"{r['controller']} {r[metric]:.1f}"
+        cells = [scen, log, ref, ln.upper()]
+        for a in augs:
+            txt = _mean_sd(by[a]) if len(by[a]) else ""
+            cells.append(f"**{txt}**" if txt and means[a] == best else txt)
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     """Markdown: every (scenario, log, learner) x training data, GODA variants (ablations) on their own rows, mean
     +- std over seeds, and the difference from the original data with a 95 % bootstrap interval."""
@@ -607,6 +634,8 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
+    (out / "cells.md").write_text("# Travel time per (scenario, log, learner)\n\n" + METRIC_NOTE + "\n\n"
+                                  + cell_table(df, beh))
     stats_md = statistics(df, beh)
     if stats_md:
         (out / "statistics.md").write_text("# GODA against the original data and SynthER\n\n" + stats_md)
