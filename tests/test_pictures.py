@@ -131,3 +131,39 @@ def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tm
     assert summary["SynthER"]["r_hat"] == pytest.approx(-7.0) and "vs_synther" not in summary["SynthER"]
     assert summary["GODA no gated skip"]["family"] == "gates"
     assert "| fixed_time | CQL | GODA share=0.75 | 3 | 276.0 ± 1.0 | -25.0" in (out / "table.md").read_text()
+
+
+def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
+    """results/tsc_cpu/finish.py: a slice in its own --out folder (another scenario) adds its runs and its
+    controllers; a run already in the main grid appears once; the parts' grid.json go to provenance."""
+    def grid(folder, scenario, att, behaviour):
+        folder.mkdir()
+        write_csv(folder / "results.csv", [{"scenario": s, "controller": "fixed_time", "augmentation": a,
+                                            "learner": "cql", "seed": k, "average_travel_time": att + 10 * i + k}
+                                           for s in scenario for i, a in enumerate(("none", "synther", "goda"))
+                                           for k in range(2)])
+        write_csv(folder / "behavior.csv", [{"scenario": s, "controller": "fixed_time", "average_travel_time": b}
+                                            for s, b in zip(scenario, behaviour, strict=True)])
+        (folder / "grid.json").write_text(json.dumps({"grid": {"evaluate": {"seed": 100, "episodes": 3}},
+                                                      "cores": 2, "wall_seconds": 9.0}))
+        return folder
+
+    main = grid(tmp_path / "main", ["jinan_1"], 300.0, [400.0])
+    other = grid(tmp_path / "other", ["jinan_1", "jinan_2"], 200.0, [999.0, 350.0])  # jinan_1: a duplicate
+    parts = tmp_path / "parts"
+    parts.mkdir()
+    (parts / "0_a.json").write_text((main / "grid.json").read_text())
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "finish.py"), main, "--also", other,
+                          "--parts", parts, "--out", out], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    with open(out / "results.csv") as f:
+        runs = list(csv.DictReader(f))
+    assert len(runs) == 12
+    assert {float(r["average_travel_time"]) for r in runs if r["scenario"] == "jinan_1"} == {300, 301, 310, 311, 320,
+                                                                                              321}
+    with open(out / "behavior.csv") as f:
+        beh = {r["scenario"]: float(r["average_travel_time"]) for r in csv.DictReader(f)}
+    assert beh == {"jinan_1": 400.0, "jinan_2": 350.0}
+    assert [p["part"] for p in json.loads((out / "provenance.json").read_text())["parts"]] == ["0_a"]
+    assert "jinan_2" in (out / "report" / "cells.md").read_text()
