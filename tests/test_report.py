@@ -235,3 +235,20 @@ def test_cell_table_has_one_row_per_cell_with_the_best_in_bold(tmp_path):
                                     "**285.0 ± 7.1**"]
     assert cells["jinan_2"][4:] == ["**250.0**", "255.0", "260.0"]  # one seed: the mean alone
     assert cells["hangzhou_1"][4:] == ["320.0", "330.0", "**300.0**"]
+
+
+def test_report_of_cut_logs_only_gives_the_log_size_and_variant_tables(tmp_path):
+    """A grid whose every run trained on a share of its log (an ablation grid on a subset) has no headline table;
+    the report says so and still writes the variants (with the share beside the log) and the log-size table."""
+    rows = [("jinan_1", "advanced_max_pressure", 0.25, a, v, "cql", k, t + k)
+            for a, v, t in (("none", "", 240.0), ("synther", "", 230.0), ("goda", "lambda=1.2", 228.0),
+                            ("goda", "cond=none", 231.0)) for k in range(2)]
+    folder = tmp_path / "res"
+    folder.mkdir()
+    write_csv(folder / "results.csv", rows, ["scenario", "controller", "log_fraction", "augmentation", "variant",
+                                             "learner", "seed", "average_travel_time"])
+    rep = make_report(folder, tmp_path / "rep")
+    assert "No runs on whole logs" in (tmp_path / "rep" / "travel_time.md").read_text()
+    variants = (tmp_path / "rep" / "variants.md").read_text()
+    assert "| jinan_1 | advanced_max_pressure (25%) | CQL | GODA (cond=none) | 2 | 231.5 ± 0.7 |" in variants
+    assert (tmp_path / "rep" / "log_size.md").is_file() and rep["csv"] is None

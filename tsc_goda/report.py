@@ -433,7 +433,10 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
     +- std over seeds, and the difference from the original data with a 95 % bootstrap interval."""
     lines = ["| scenario | log | learner | data | n | travel time (s) | vs Original [95 % CI] |",
              "|---|---|---|---|---|---|---|"]
-    for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
+    df = df.assign(_share=_log_fraction(df))
+    for (scen, ctrl, share, ln), sub in df.groupby(["scenario", "controller", "_share", "learner"], sort=False):
+        if share < 1:  # a cut log (log-size study): its share beside the log's name
+            ctrl = f"{ctrl} ({share:.0%})"
         base = sub[sub.augmentation == "none"][metric].to_numpy(float)
         for (aug, var), g in sub.groupby(["augmentation", "variant"], sort=False):
             x = g[metric].to_numpy(float)
@@ -622,7 +625,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     if "variant" in df:  # an empty column reads as float NaN
         df["variant"] = df["variant"].astype(object).where(df["variant"].notna(), "").astype(str)
     if "variant" in df and df["variant"].ne("").any():
-        (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(full_logs(df)))
+        (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(df))
         df = df[df["variant"] == ""]  # the headline table: runs without a variant (variants.md has them all)
     size_md, size_table = log_size(df)
     size_figs = []
@@ -631,6 +634,16 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         size_table.to_csv(out / "log_size.csv", index=False)
         size_figs = plot_log_size(size_table, out)
     df = full_logs(df)  # every other table and figure: whole logs
+    if df.empty:  # a grid of cut logs only (a log-size or ablation grid on a subset): its own tables above
+        md = ("No runs on whole logs here: every run trained on a share of its log"
+              + (" (log_size.md" + (", variants.md" if (out / "variants.md").is_file() else "") + ")"
+                 if size_md else "") + ".\n")
+        (out / "travel_time.md").write_text("# Travel time\n\n" + md)
+        align, align_md = alignment(everything, beh)
+        if align_md:
+            (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
+            align.to_csv(out / "alignment.csv", index=False)
+        return {"table": out / "travel_time.md", "csv": None, "figures": size_figs, "markdown": md}
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
     table.to_csv(out / "travel_time.csv", index=False)
@@ -665,7 +678,8 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     rep = make_report(args.results, args.out)
     print(rep["markdown"])
-    print(f"wrote {rep['table']}, {rep['csv']} and {len(rep['figures'])} figure(s) in {args.out}")
+    tables = ", ".join(str(t) for t in (rep["table"], rep["csv"]) if t is not None)
+    print(f"wrote {tables} and {len(rep['figures'])} figure(s) in {args.out}")
     return 0
 
 

@@ -121,6 +121,16 @@ def _panel(axes, df, rows, labels, refs, title):
     ax2.set_title("synthetic data (r_hat: higher is better-controlled)", fontsize=9)
 
 
+def _number(variant: str) -> float | None:
+    """The value of a `name=VALUE` variant when VALUE is a number (5K -> 5000), else None."""
+    value = variant.partition("=")[2].strip().upper()
+    scale = 1000.0 if value.endswith("K") else 1.0
+    try:
+        return float(value.rstrip("K")) * scale
+    except ValueError:
+        return None
+
+
 def figures(df, summary, out: Path, name: str, default: str) -> None:
     import matplotlib
 
@@ -143,6 +153,8 @@ def figures(df, summary, out: Path, name: str, default: str) -> None:
         rows = [r for r in goda if r["family"] == fam]
         if not rows:
             continue
+        if all(_number(r["variant"]) is not None for r in rows):  # lambda=..., samples=...: in value order
+            rows = sorted(rows, key=lambda r: _number(r["variant"]))
         labels = [r["variant"] for r in rows]
         if base is not None and base not in rows:
             rows, labels = [base, *rows], [DEFAULT_LABEL[fam] or default, *labels]
