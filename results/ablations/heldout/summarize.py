@@ -26,6 +26,7 @@ def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("evals")
     p.add_argument("--out", default=str(Path(__file__).resolve().parent))
+    p.add_argument("--what", default="CQL, fixed-time log", help="what the policies are, for the table's head")
     args = p.parse_args()
     out = Path(args.out)
     jobs = json.loads((out / "jobs.json").read_text())
@@ -44,7 +45,7 @@ def main() -> None:
     for r in rows:
         by.setdefault(r["data"], []).append(r["average_travel_time"])
     by = {k: np.asarray(v, float) for k, v in by.items()}
-    md = ["| data (CQL, fixed-time log) | travel time, eval seeds 200-202 (s) | vs Original [95 % CI] | "
+    md = [f"| data ({args.what}) | travel time, eval seeds 200-202 (s) | vs Original [95 % CI] | "
           "vs SynthER [95 % CI] |", "|---|---|---|---|"]
     for k, v in by.items():
         cells = []
