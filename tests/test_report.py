@@ -252,3 +252,24 @@ def test_report_of_cut_logs_only_gives_the_log_size_and_variant_tables(tmp_path)
     variants = (tmp_path / "rep" / "variants.md").read_text()
     assert "| jinan_1 | advanced_max_pressure (25%) | CQL | GODA (cond=none) | 2 | 231.5 ± 0.7 |" in variants
     assert (tmp_path / "rep" / "log_size.md").is_file() and rep["csv"] is None
+
+
+def test_statistics_average_each_behaviour_log_over_its_scenarios(tmp_path):
+    # GODA 4 s better than SynthER on every Advanced-MP cell and 6 s worse on every fixed-time cell: the per-log
+    # rows must keep the two apart (a city average would mix them)
+    rows = []
+    for scen in ("jinan_1", "hangzhou_1"):
+        for ctrl, goda in (("fixed_time", 6.0), ("advanced_max_pressure", -4.0)):
+            for seed, noise in enumerate((-1.0, 0.0, 1.0)):
+                rows += [(scen, ctrl, "none", "cql", seed, 300.0 + noise), (scen, ctrl, "synther", "cql", seed,
+                                                                              290.0 + noise),
+                         (scen, ctrl, "goda", "cql", seed, 290.0 + goda + noise)]
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows, HEADER)
+    make_report(res, tmp_path / "rep")
+    st = (tmp_path / "rep" / "statistics.md").read_text()
+    ft = next(ln for ln in st.splitlines() if ln.startswith("| fixed_time | CQL"))
+    amp = next(ln for ln in st.splitlines() if ln.startswith("| advanced_max_pressure | CQL"))
+    assert [c.strip() for c in ft.split("|")[1:-1]][2] == "2"
+    assert "| +6.0 [" in ft and "| -4.0 [" in amp

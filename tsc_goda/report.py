@@ -567,6 +567,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
     head = ["scenario", "log", "learner", "best"] + [f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     cells: dict[tuple, dict[str, list]] = {}
+    logs: dict[tuple, dict[str, list]] = {}  # the same, per behaviour log over every scenario
     n_best = n_cells = 0
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
         by = {a: g[metric].dropna().to_numpy(float) for a, g in sub.groupby("augmentation")}
@@ -580,9 +581,11 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         for a, b in pairs:
             row.append(_ci(_diff([by[a]], [by[b]])) if a in by and b in by else "")
             cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []})
+            logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})
             if a in by and b in by:
-                cells[(city(scen), ln, a, b)]["a"].append(by[a])
-                cells[(city(scen), ln, a, b)]["b"].append(by[b])
+                for group in (cells[(city(scen), ln, a, b)], logs[(ctrl, ln, a, b)]):
+                    group["a"].append(by[a])
+                    group["b"].append(by[b])
         lines.append("| " + " | ".join(row) + " |")
     out = [f"Differences in {metric.replace('_', ' ')} (s; negative = the first is better), mean over training "
            "seeds with a 95 % percentile bootstrap interval (seeds resampled within each cell) and the difference "
@@ -599,6 +602,18 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         city_rows.append("| " + " | ".join(row) + " |")
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
             "interval resamples seeds within every cell):", "", *city_rows, ""]
+    if len({k[0] for k in logs}) > 1 or len({s for s in df["scenario"]}) > 1:
+        log_rows = ["| behaviour log | learner | scenarios | " + " | ".join(f"{AUG_LABELS[a]} − {AUG_LABELS[b]}"
+                                                                     for a, b in pairs) + " |",
+                    "|" + "---|" * (3 + len(pairs))]
+        for ctrl, ln in dict.fromkeys((k[0], k[1]) for k in logs):
+            row = [ctrl, ln.upper(), str(len(logs[(ctrl, ln, *pairs[0])]["a"]))]
+            for a, b in pairs:
+                v = logs.get((ctrl, ln, a, b))
+                row.append(_ci(_diff(v["a"], v["b"])) if v and v["a"] else "")
+            log_rows.append("| " + " | ".join(row) + " |")
+        out += ["Per behaviour log (the mean over the scenarios with that log; whether GODA helps depends on what "
+                "the log's controller did well):", "", *log_rows, ""]
     if beh is not None and len(beh):
         rows = ["| scenario | best behaviour / reference controller | its travel time | best GODA-trained policy "
                 "(mean over its evaluation episodes) | difference |", "|---|---|---|---|---|"]
