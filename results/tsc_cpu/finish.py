@@ -18,6 +18,7 @@ import json
 import platform
 import subprocess
 import sys
+import tomllib
 from importlib import metadata
 from pathlib import Path
 
@@ -32,6 +33,16 @@ def version(pkg: str) -> str | None:
         return metadata.version(pkg)
     except metadata.PackageNotFoundError:
         return None
+
+
+def paper_order(df) -> list[int]:
+    """Row positions in the paper grid's order of scenarios (Jinan 1-3, then Hangzhou 1-2) and of behaviour logs
+    (fixed time, Advanced-MP, Advanced-CoLight, max pressure), others after; stable within."""
+    grid = tomllib.loads((ROOT / "experiments" / "paper_tsc_cpu.toml").read_text())
+    scen = {s: i for i, s in enumerate(grid["scenarios"])}
+    ctrl = {c: i for i, c in enumerate(dict.fromkeys(grid["controllers"] + grid["reference_controllers"]))}
+    return sorted(range(len(df)), key=lambda i: (scen.get(df["scenario"].iloc[i], len(scen)),
+                                                 ctrl.get(df["controller"].iloc[i], len(ctrl))))
 
 
 def main() -> None:
@@ -51,8 +62,8 @@ def main() -> None:
     # a folder is another grid's --out (run into the same cache): its results.csv and behavior.csv both merge
     behs = [pd.read_csv(grid / "behavior.csv")] + [pd.read_csv(f / "behavior.csv") for f in also
                                                     if f.is_dir() and (f / "behavior.csv").is_file()]
-    pd.concat(behs, ignore_index=True).drop_duplicates(subset=["scenario", "controller"], keep="first") \
-        .to_csv(out / "behavior.csv", index=False)
+    beh = pd.concat(behs, ignore_index=True).drop_duplicates(subset=["scenario", "controller"], keep="first")
+    beh.iloc[paper_order(beh)].to_csv(out / "behavior.csv", index=False)
     frames = [pd.read_csv(grid / "results.csv")] + [pd.read_csv(f / "results.csv" if f.is_dir() else f)
                                                      for f in also]
     merged = pd.concat(frames, ignore_index=True)
@@ -61,6 +72,7 @@ def main() -> None:
     key = [k for k in ("scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed")
            if k in merged]
     merged = merged.drop_duplicates(subset=key, keep="first")
+    merged = merged.iloc[paper_order(merged)]
     merged.to_csv(out / "results.csv", index=False)
     run = json.loads((grid / "grid.json").read_text())
     parts = [json.loads(f.read_text()) | {"part": f.stem} for f in sorted(Path(args.parts).glob("*.json"))] \
