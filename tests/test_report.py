@@ -19,6 +19,15 @@ ROWS = [
 ]
 
 
+def report_of(tmp_path, rows, header=HEADER):
+    """The report folder made from a results.csv of `rows`."""
+    folder = tmp_path / "res"
+    folder.mkdir()
+    write_csv(folder / "results.csv", rows, header)
+    make_report(folder, tmp_path / "rep")
+    return tmp_path / "rep"
+
+
 def write_results(folder):
     folder.mkdir(parents=True, exist_ok=True)
     write_csv(folder / "results.csv", ROWS, HEADER)
@@ -212,11 +221,7 @@ def test_city_average_of_a_learner_covers_only_its_complete_rows(tmp_path):
     rows = [r for r in ROWS if not (r[0] == "jinan_2" and r[2] == "synther")]
     rows += [("jinan_1", "fixed_time", a, "bcq", 0, v) for a, v in (("none", 400.0), ("synther", 390.0),
                                                                      ("goda", 380.0))]
-    folder = tmp_path / "res"
-    folder.mkdir()
-    write_csv(folder / "results.csv", rows, HEADER)
-    make_report(folder, tmp_path / "rep")
-    md = (tmp_path / "rep" / "travel_time.md").read_text()
+    md = (report_of(tmp_path, rows) / "travel_time.md").read_text()
     avg = next(ln for ln in md.splitlines() if ln.startswith("| Jinan average"))
     cells = [c.strip() for c in avg.split("|")[1:-1]]
     assert cells[2:] == ["305.00", "300.00", "**285.00**", "400.00", "390.00", "**380.00**"]  # jinan_1's alone
@@ -264,11 +269,7 @@ def test_statistics_average_each_behaviour_log_over_its_scenarios(tmp_path):
                 rows += [(scen, ctrl, "none", "cql", seed, 300.0 + noise), (scen, ctrl, "synther", "cql", seed,
                                                                               290.0 + noise),
                          (scen, ctrl, "goda", "cql", seed, 290.0 + goda + noise)]
-    res = tmp_path / "res"
-    res.mkdir()
-    write_csv(res / "results.csv", rows, HEADER)
-    make_report(res, tmp_path / "rep")
-    st = (tmp_path / "rep" / "statistics.md").read_text()
+    st = (report_of(tmp_path, rows) / "statistics.md").read_text()
     ft = next(ln for ln in st.splitlines() if ln.startswith("| fixed_time | CQL"))
     amp = next(ln for ln in st.splitlines() if ln.startswith("| advanced_max_pressure | CQL"))
     assert [c.strip() for c in ft.split("|")[1:-1]][2] == "2"

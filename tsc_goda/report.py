@@ -555,6 +555,19 @@ def _ci(d: tuple) -> str:
     return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
 
 
+def _pooled_rows(groups: dict, pairs, what: str, count: str) -> list[str]:
+    """Markdown rows of differences pooled over cells: `groups` maps (group, learner, a, b) to the cells' seeds."""
+    rows = [f"| {what} | learner | {count} | " + " | ".join(f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs)
+            + " |", "|" + "---|" * (3 + len(pairs))]
+    for g, ln in dict.fromkeys((k[0], k[1]) for k in groups):
+        row = [g, ln.upper(), str(len(groups[(g, ln, *pairs[0])]["a"]))]
+        for a, b in pairs:
+            v = groups.get((g, ln, a, b))
+            row.append(_ci(_diff(v["a"], v["b"])) if v and v["a"] else "")
+        rows.append("| " + " | ".join(row) + " |")
+    return rows
+
+
 def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = "average_travel_time") -> str:
     """Markdown: per (scenario, log, learner) and per (city, learner) GODA - Original and GODA - SynthER (and
     GODA-paper - Original) with 95 % bootstrap intervals over training seeds; the number of cells where GODA is
@@ -592,28 +605,11 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            "in % of the second; * = the interval excludes 0. With 3 seeds an interval is wide: it says how "
            "little 3 seeds pin down.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
-    city_rows = ["| city | learner | cells | " + " | ".join(f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs)
-                 + " |", "|" + "---|" * (3 + len(pairs))]
-    for c, ln in dict.fromkeys((k[0], k[1]) for k in cells):
-        row = [c, ln.upper(), str(len(cells[(c, ln, *pairs[0])]["a"]))]
-        for a, b in pairs:
-            v = cells.get((c, ln, a, b))
-            row.append(_ci(_diff(v["a"], v["b"])) if v and v["a"] else "")
-        city_rows.append("| " + " | ".join(row) + " |")
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
-            "interval resamples seeds within every cell):", "", *city_rows, ""]
+            "interval resamples seeds within every cell):", "", *_pooled_rows(cells, pairs, "city", "cells"), ""]
     if len({k[0] for k in logs}) > 1 or len({s for s in df["scenario"]}) > 1:
-        log_rows = ["| behaviour log | learner | scenarios | " + " | ".join(f"{AUG_LABELS[a]} − {AUG_LABELS[b]}"
-                                                                     for a, b in pairs) + " |",
-                    "|" + "---|" * (3 + len(pairs))]
-        for ctrl, ln in dict.fromkeys((k[0], k[1]) for k in logs):
-            row = [ctrl, ln.upper(), str(len(logs[(ctrl, ln, *pairs[0])]["a"]))]
-            for a, b in pairs:
-                v = logs.get((ctrl, ln, a, b))
-                row.append(_ci(_diff(v["a"], v["b"])) if v and v["a"] else "")
-            log_rows.append("| " + " | ".join(row) + " |")
         out += ["Per behaviour log (the mean over the scenarios with that log; whether GODA helps depends on what "
-                "the log's controller did well):", "", *log_rows, ""]
+                "the log's controller did well):", "", *_pooled_rows(logs, pairs, "behaviour log", "scenarios"), ""]
     if beh is not None and len(beh):
         rows = ["| scenario | best behaviour / reference controller | its travel time | best GODA-trained policy "
                 "(mean over its evaluation episodes) | difference |", "|---|---|---|---|---|"]
