@@ -607,7 +607,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
             "interval resamples seeds within every cell):", "", *_pooled_rows(cells, pairs, "city", "cells"), ""]
-    if len({k[0] for k in logs}) > 1 or len({s for s in df["scenario"]}) > 1:
+    if len({k[0] for k in logs}) > 1 or df["scenario"].nunique() > 1:
         out += ["Per behaviour log (the mean over the scenarios with that log; whether GODA helps depends on what "
                 "the log's controller did well):", "", *_pooled_rows(logs, pairs, "behaviour log", "scenarios"), ""]
     if beh is not None and len(beh):
@@ -635,9 +635,14 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     everything = df
     if "variant" in df:  # an empty column reads as float NaN
         df["variant"] = df["variant"].astype(object).where(df["variant"].notna(), "").astype(str)
-    if "variant" in df and df["variant"].ne("").any():
+    has_variants = "variant" in df and df["variant"].ne("").any()
+    if has_variants:
         (out / "variants.md").write_text("# Variants (ablations)\n\n" + variant_table(df))
         df = df[df["variant"] == ""]  # the headline table: runs without a variant (variants.md has them all)
+    align, align_md = alignment(everything, beh)  # every evaluated policy, variants and cut logs included
+    if align_md:
+        (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
+        align.to_csv(out / "alignment.csv", index=False)
     size_md, size_table = log_size(df)
     size_figs = []
     if size_md:
@@ -647,13 +652,8 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     df = full_logs(df)  # every other table and figure: whole logs
     if df.empty:  # a grid of cut logs only (a log-size or ablation grid on a subset): its own tables above
         md = ("No runs on whole logs here: every run trained on a share of its log"
-              + (" (log_size.md" + (", variants.md" if (out / "variants.md").is_file() else "") + ")"
-                 if size_md else "") + ".\n")
+              + (" (log_size.md" + (", variants.md" if has_variants else "") + ")" if size_md else "") + ".\n")
         (out / "travel_time.md").write_text("# Travel time\n\n" + md)
-        align, align_md = alignment(everything, beh)
-        if align_md:
-            (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
-            align.to_csv(out / "alignment.csv", index=False)
         return {"table": out / "travel_time.md", "csv": None, "figures": size_figs, "markdown": md}
     table, md = travel_time_table(df, beh)
     (out / "travel_time.md").write_text("# Travel time\n\n" + md)
@@ -666,10 +666,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         md += "\n" + stats_md
     if beh is not None and len(beh):
         (out / "controllers.md").write_text("# Controllers on the evaluation seeds\n\n" + controllers_table(beh))
-    align, align_md = alignment(everything, beh)  # every evaluated policy, variants included
     if align_md:
-        (out / "alignment.md").write_text("# Reward vs travel time\n\n" + align_md)
-        align.to_csv(out / "alignment.csv", index=False)
         md += "\n" + align_md
     figs = (plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
             + plot_delay_maps(df, out) + size_figs)
