@@ -43,7 +43,8 @@ def main(argv=None) -> int:
         only += f";learners={args.learners}"
     grid = slice_grid(load_grid(args.grid), only)
     out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="bench_grid_"))
-    stats = run_grid(grid, out, "local", workers=args.workers, quiet=False, only=only)
+    stats = run_grid(grid, out, "local", workers=args.workers, quiet=False, only=only,
+                     command=["python", "benchmarks/bench_grid.py", *sys.argv[1:]])
     print(f"cell_wall_s={stats['wall_seconds']:.0f} cpu_utilisation={stats['cpu_utilisation']} "
           f"tasks={stats['computed']} (cached {stats['cached']}) workers={args.workers} cores={stats['cores']}")
     print("stage_s " + " ".join(f"{k}={v:.0f}" for k, v in stats["stage_seconds"].items()))

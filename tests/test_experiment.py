@@ -1,5 +1,6 @@
 import csv
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -46,6 +47,21 @@ def test_grid_results_have_one_row_per_run(local_run):
                                                      abs=1e-3)
     assert set(stats["stage_seconds"]) == {"collect", "augment", "train", "evaluate"}
     assert len(_rows(out / "behavior.csv")) == 1
+
+
+def test_grid_json_records_what_produced_the_results(local_run):
+    """grid.json carries the provenance a committed result needs: the code's commit, the package versions that decide
+    the numbers, the machine."""
+    import subprocess
+
+    import torch
+
+    out, _ = local_run
+    prov = json.loads((out / "grid.json").read_text())["provenance"]
+    head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True)
+    assert prov["commit"] == (head.stdout.strip() if head.returncode == 0 else None)
+    assert prov["versions"]["torch"] == torch.__version__ and prov["versions"]["libsumo"]
+    assert f"{os.cpu_count()} cores" in prov["machine"]
 
 
 def test_grid_reports_what_the_stages_measure_on_its_evaluation_seeds(local_run, tmp_path):

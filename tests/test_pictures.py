@@ -120,9 +120,12 @@ def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tm
                          "learner": "cql", "seed": seed, "average_travel_time": t + seed,
                          "delay_inclusive_travel_time": t + 10, "augmented_dataset": "" if aug == "none" else q})
     write_csv(grid / "results.csv", rows)
+    (grid / "grid.json").write_text(json.dumps({"grid": {"evaluate": {"seed": 100, "episodes": 3}}, "wall_seconds": 9.0,
+                                                "provenance": {"commit": "abc", "command": ["python", "-m", "x"],
+                                                               "versions": {"torch": "9"}, "machine": "m"}}))
     out = tmp_path / "out"
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out],
-                         capture_output=True, text=True, cwd=ROOT)
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out,
+                          "--grid-file", "experiments/a.toml"], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     assert sorted(p.name for p in out.glob("*.png")) == ["ablations.png", "gates.png", "goal_scale.png", "share.png"]
     summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
@@ -131,6 +134,10 @@ def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tm
     assert summary["SynthER"]["r_hat"] == pytest.approx(-7.0) and "vs_synther" not in summary["SynthER"]
     assert summary["GODA no gated skip"]["family"] == "gates"
     assert "| fixed_time | CQL | GODA share=0.75 | 3 | 276.0 ± 1.0 | -25.0" in (out / "table.md").read_text()
+    prov = json.loads((out / "provenance.json").read_text())  # the grid run's, not the summarising checkout's
+    assert (prov["commit"], prov["versions"], prov["grid"], prov["run"]["wall_seconds"]) == ("abc", {"torch": "9"},
+                                                                                           "experiments/a.toml", 9.0)
+    assert prov["commands"][0] == ["python", "-m", "x"] and prov["evaluation_seeds"] == [100, 101, 102]
 
 
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):

@@ -17,12 +17,14 @@ import hashlib
 import io
 import json
 import os
+import platform
 import subprocess
 import sys
 import time
 import tomllib
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
+from importlib import metadata
 from pathlib import Path
 
 import tsc_goda
@@ -486,8 +488,39 @@ def write_csv(path: Path, rows: list[dict], columns) -> None:
     atomic_write_bytes(path, lambda f: f.write(buf.getvalue().encode()))
 
 
+PROVENANCE_PACKAGES = ("torch", "numpy", "pandas", "eclipse-sumo", "libsumo", "sumolib", "pettingzoo")
+
+
+def provenance(command: list[str] | None = None) -> dict:
+    """What produced a result: the code's git commit (and whether the checkout had uncommitted changes), the
+    versions of Python, tsc_goda and the packages that decide the numbers, the machine, and the command line."""
+    def version(pkg: str) -> str | None:
+        try:
+            return metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            return None
+
+    root = Path(tsc_goda.__file__).resolve().parents[1]
+    git = ["git", "-C", str(root)]
+    head = subprocess.run([*git, "rev-parse", "HEAD"], capture_output=True, text=True)
+    commit = head.stdout.strip() if head.returncode == 0 else None
+    dirty = None
+    if commit:
+        status = subprocess.run([*git, "status", "--porcelain", "--untracked-files=no"], capture_output=True,
+                                text=True)
+        dirty = bool(status.stdout.strip()) if status.returncode == 0 else None
+    gpu = None
+    if "torch" in sys.modules and sys.modules["torch"].cuda.is_available():
+        gpu = sys.modules["torch"].cuda.get_device_name(0)
+    return {"commit": commit, "uncommitted_changes": dirty,
+            "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__,
+                         **{k: version(k) for k in PROVENANCE_PACKAGES}},
+            "machine": f"{platform.machine()}, {os.cpu_count() or 1} cores, " + (gpu or "no GPU"),
+            "command": command}
+
+
 def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, address: str | None = None,
-             quiet: bool = False, only: str | None = None) -> dict:
+             quiet: bool = False, only: str | None = None, command: list[str] | None = None) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     cache = out / "cache"
     waves, rows = plan(grid, cache)
@@ -502,7 +535,7 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     stats["cpu_utilisation"] = round(stats["cpu_seconds"] / max(stats["wall_seconds"] * stats["cores"], 1e-9), 3) \
         if stats["computed"] else None
     atomic_write_json(out / "grid.json", {"grid": grid, "only": only, "executor": executor, "workers": workers,
-                                          **stats})
+                                          **stats, "provenance": provenance(command)})
     return stats
 
 
@@ -522,7 +555,8 @@ def main(argv=None) -> int:
     grid = load_grid(args.grid)
     if args.only:
         grid = slice_grid(grid, args.only)
-    stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet, args.only)
+    stats = run_grid(grid, Path(args.out), args.executor, args.workers, args.address, args.quiet, args.only,
+                     ["python", "-m", "tsc_goda.experiment", *(sys.argv[1:] if argv is None else argv)])
     print(f"{stats['tasks']} tasks: {stats['computed']} computed, {stats['cached']} from cache, "
           f"{stats['wall_seconds']} s; results in {Path(args.out) / 'results.csv'}")
     if stats["computed"]:

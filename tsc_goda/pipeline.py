@@ -11,6 +11,7 @@ phases appears in the log while the log stays a fixed-time log (about 90 % of it
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
 
@@ -62,7 +63,8 @@ def main(argv=None) -> int:
     grid = pipeline_grid(args.profile, args.scenario, args.controller, args.epsilon)
     out = Path(args.out)
     t0 = time.perf_counter()
-    stats = run_grid(grid, out / "experiment", args.executor, args.workers, quiet=args.quiet)
+    stats = run_grid(grid, out / "experiment", args.executor, args.workers, quiet=args.quiet,
+                     command=["python", "-m", "tsc_goda.pipeline", *(sys.argv[1:] if argv is None else argv)])
     rep = make_report(out / "experiment", out / "report")
     print(rep["markdown"])
     print(f"pipeline ({args.profile}): {stats['tasks']} tasks ({stats['cached']} cached) in "

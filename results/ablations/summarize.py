@@ -7,7 +7,11 @@ real data (quality.json of each diffusion run). One figure per ablation family (
 GODA (the variant named `--default`) beside the family, Original and SynthER as lines; and `ablations.png` with
 every variant.
 
+Also provenance.json: the grid file, the commands, the grid run's wall time, CPU utilisation and stage seconds
+(GRID_DIR/grid.json), the commit and package versions.
+
 Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
+       [--grid-file experiments/X.toml] [--note TEXT]
 """
 
 import argparse
@@ -20,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+from tsc_goda.experiment import provenance  # noqa: E402
 from tsc_goda.report import mean_diff_ci, spread  # noqa: E402
 
 FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("select=", "goal selection"),
@@ -43,6 +48,8 @@ def main() -> None:
     p.add_argument("out")
     p.add_argument("--name", default="ablations")
     p.add_argument("--default", default="lambda=1.2", help="the variant that is GODA's default configuration")
+    p.add_argument("--grid-file", default=None, help="the grid's TOML file, recorded in provenance.json")
+    p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -77,6 +84,27 @@ def main() -> None:
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     write_table(summary, out / "table.md")
     figures(df, summary, out, args.name, args.default)
+    write_provenance(grid, out, args.grid_file, args.note)
+
+
+def write_provenance(grid: Path, out: Path, grid_file: str | None, note: str | None) -> None:
+    run = json.loads((grid / "grid.json").read_text()) if (grid / "grid.json").is_file() else {}
+    here = provenance(["python", *sys.argv])
+    ran = run.pop("provenance", None) or {}
+    spec = run.pop("grid", None)
+    prov = {"commit": ran.get("commit") or here["commit"], "grid": grid_file,
+            "commands": [c for c in (ran.get("command"), here["command"]) if c],
+            "run": run, "versions": ran.get("versions") or here["versions"],
+            "machine": ran.get("machine") or here["machine"]}
+    if not ran:
+        prov["note_on_versions"] = "the grid's grid.json records no provenance: commit and versions are the " \
+                                   "summarising checkout's"
+    if spec:
+        prov["evaluation_seeds"] = [spec["evaluate"]["seed"] + k for k in range(spec["evaluate"]["episodes"])]
+    if note:
+        prov["note"] = note
+    (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
+    print(f"wrote {out / 'provenance.json'}")
 
 
 def _ci(r: dict, key: str) -> str:

@@ -16,23 +16,14 @@ behavior.csv merges too.
 import argparse
 import json
 import platform
-import subprocess
 import sys
 import tomllib
-from importlib import metadata
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
-import tsc_goda  # noqa: E402
+from tsc_goda.experiment import provenance  # noqa: E402
 from tsc_goda.report import make_report  # noqa: E402
-
-
-def version(pkg: str) -> str | None:
-    try:
-        return metadata.version(pkg)
-    except metadata.PackageNotFoundError:
-        return None
 
 
 def paper_order(df) -> list[int]:
@@ -77,17 +68,16 @@ def main() -> None:
     run = json.loads((grid / "grid.json").read_text())
     parts = [json.loads(f.read_text()) | {"part": f.stem} for f in sorted(Path(args.parts).glob("*.json"))] \
         if args.parts else []
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout
+    here = provenance()
     prov = {
-        "commit": commit.strip(),
+        "commit": here["commit"],
         "command": "python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only 'scenarios=...;"
                    "controllers=...' --executor local --workers 2 --out GRID (one slice per part below; the log-size "
                    "study: experiments/log_size.toml into the same GRID), then python results/tsc_cpu/finish.py "
                    "GRID [--also LOG_SIZE_RESULTS_CSV] [--also OTHER_SLICE_GRID_DIR ...] --parts PARTS",
         "grid": run["grid"],
         "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],
-        "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__, **{k: version(k) for k in (
-            "torch", "numpy", "pandas", "eclipse-sumo", "libsumo", "sumolib", "pettingzoo")}},
+        "versions": here["versions"],
         "machine": f"{platform.machine()}, {run.get('cores')} cores, no GPU",
         "evaluation_seeds": [run["grid"]["evaluate"]["seed"] + k for k in range(run["grid"]["evaluate"]["episodes"])],
     }
