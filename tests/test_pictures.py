@@ -174,3 +174,48 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     assert beh == {"jinan_1": 400.0, "jinan_2": 350.0}
     assert [p["part"] for p in json.loads((out / "provenance.json").read_text())["parts"]] == ["0_a"]
     assert "jinan_2" in (out / "report" / "cells.md").read_text()
+
+
+def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path):
+    """results/tsc_cpu/why/analyse.py --cells: per whole log, the summed pressure of the real / SynthER / GODA states
+    and the share of max-pressure actions, beside GODA - SynthER; the rank correlation across logs."""
+    from tsc_goda import data
+
+    phases = ["A", "B"]
+    meta = {"observation_features": ["phase_A", "phase_B", "efficient_pressure_A", "efficient_pressure_B",
+                                     "running_A"], "action_phases": phases}
+
+    def dataset(folder, pressure, mp_share):
+        n = 100
+        obs = np.zeros((n, 5), np.float32)
+        obs[:, 0] = 1.0
+        obs[:, 2] = pressure  # movement A carries all the pressure: phase A is the max-pressure phase
+        act = np.where(np.arange(n) < mp_share * n, 0, 1).astype(np.int64)
+        arrays = {"observations": obs, "actions": act, "rewards": -np.full(n, pressure, np.float32),
+                  "next_observations": obs, "terminations": np.zeros(n, bool), "truncations": np.zeros(n, bool),
+                  "episode_ids": np.zeros(n, np.int32), "timesteps": np.arange(n, dtype=np.int32),
+                  "intersection_ids": np.zeros(n, np.int16), "returns_to_go": np.zeros(n, np.float32)}
+        return data.save(folder, arrays, meta)
+
+    rows = []
+    # (GODA pressure / SynthER pressure, GODA - SynthER): the lighter GODA's states, the larger its gap
+    for scen, ratio, gap in (("s1", 0.25, 9.0), ("s2", 0.5, 2.0), ("s3", 1.0, -1.0)):
+        real = dataset(tmp_path / scen / "real", 4.0, 0.5)
+        aug = {"synther": dataset(tmp_path / scen / "synther", 4.0, 0.4),
+               "goda": dataset(tmp_path / scen / "goda", 4.0 * ratio, 0.3)}
+        for a, t in (("none", 300.0), ("synther", 280.0), ("goda", 280.0 + gap)):
+            rows += [{"scenario": scen, "controller": "fixed_time", "augmentation": a, "variant": "", "learner": "cql",
+                      "seed": k, "average_travel_time": t, "dataset": real, "augmented_dataset": aug.get(a, "")}
+                     for k in range(2)]
+    rows.append(dict(rows[0], learner="bcq", average_travel_time=1.0))  # another learner: not in the CQL table
+    write_csv(tmp_path / "results.csv", rows)
+    out = tmp_path / "why"
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "why" / "analyse.py"), "--cells",
+                          tmp_path / "results.csv", "--out", out], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    cells = json.loads((out / "cells.json").read_text())
+    assert [r["goda_minus_synther_s"] for r in cells["rows"]] == pytest.approx([9.0, 2.0, -1.0])
+    assert [r["goda_pressure_vs_synther"] for r in cells["rows"]] == pytest.approx([0.25, 0.5, 1.0])
+    assert cells["spearman_pressure_ratio_vs_gap"] == pytest.approx(-1.0)
+    table = (out / "cells.md").read_text()
+    assert "| s1 | fixed_time | 4.0 / 4.0 / 1.0 | 0.25 | 0.500 / 0.400 / 0.300 | +9.0 |" in table

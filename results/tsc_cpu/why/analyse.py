@@ -8,6 +8,12 @@ highest). No SUMO, no training: it reads the datasets.
 
 Usage: python results/tsc_cpu/why/analyse.py --real LOG/dataset.npz --synthetic SynthER=AUG/dataset.npz
        --synthetic GODA=AUG2/dataset.npz [--out results/tsc_cpu/why] [--name synthetic_data]
+       python results/tsc_cpu/why/analyse.py --cells results/tsc_cpu/results.csv [--learner cql] [--out ...]
+
+--cells: every whole (scenario, log) of a grid's results.csv whose datasets are on this machine -- one row per log
+with the real log's and each synthetic set's demand (summed pressure) and share of max-pressure actions, beside the
+learner's GODA - SynthER travel time, and the rank correlation across logs between how much lighter GODA's states
+are than SynthER's and how much GODA trails SynthER (cells.md / cells.json).
 """
 
 import argparse
@@ -50,13 +56,68 @@ def describe(d: dict, meta: dict) -> dict:
             "max_pressure_action": float((act == mp).mean())}
 
 
+def cells(results: Path, learner: str, out: Path) -> None:
+    import pandas as pd
+
+    df = pd.read_csv(results)
+    if "log_fraction" in df:
+        df = df[df["log_fraction"].fillna(1.0) == 1.0]
+    df = df[(df["learner"] == learner) & (df["variant"].isna() | (df["variant"].astype(str) == ""))]
+    rows = []
+    for (scen, ctrl), g in df.groupby(["scenario", "controller"], sort=False):
+        tt = g.groupby("augmentation")["average_travel_time"].mean()
+        if not {"none", "synther", "goda"} <= set(tt.index) or not Path(g["dataset"].iloc[0]).is_file():
+            continue
+        real, meta = data.load(g["dataset"].iloc[0])
+        rec = {"scenario": scen, "log": ctrl, "real": describe(real, meta),
+               "travel_time": {a: float(v) for a, v in tt.items()}}
+        for aug in ("synther", "goda"):
+            path = g[g["augmentation"] == aug]["augmented_dataset"].iloc[0]
+            rec[aug] = describe(data.load(path)[0], meta)
+        rec["goda_minus_synther_s"] = rec["travel_time"]["goda"] - rec["travel_time"]["synther"]
+        rec["goda_pressure_vs_synther"] = rec["goda"]["pressure_sum_mean"] / rec["synther"]["pressure_sum_mean"]
+        rows.append(rec)
+    if not rows:
+        raise SystemExit(f"no whole log in {results} with its datasets on this machine")
+    lines = [f"| scenario | log | pressure: real / SynthER / GODA | GODA / SynthER pressure | max-pressure actions: "
+             f"real / SynthER / GODA | {learner.upper()} GODA − SynthER (s) |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        pr = " / ".join(f"{r[k]['pressure_sum_mean']:.1f}" for k in ("real", "synther", "goda"))
+        mp = " / ".join(f"{r[k]['max_pressure_action']:.3f}" for k in ("real", "synther", "goda"))
+        lines.append(f"| {r['scenario']} | {r['log']} | {pr} | {r['goda_pressure_vs_synther']:.2f} | {mp} | "
+                     f"{r['goda_minus_synther_s']:+.1f} |")
+    x = pd.Series([r["goda_pressure_vs_synther"] for r in rows]).rank().to_numpy()
+    y = pd.Series([r["goda_minus_synther_s"] for r in rows]).rank().to_numpy()
+    rho = float(np.corrcoef(x, y)[0, 1])
+    # two-sided permutation p-value of the rank correlation (10 000 shuffles, seed 0)
+    rng = np.random.default_rng(0)
+    null = np.array([np.corrcoef(x, rng.permutation(y))[0, 1] for _ in range(10_000)])
+    pval = float((np.abs(null) >= abs(rho) - 1e-12).mean())
+    summary = {"logs": len(rows), "spearman_pressure_ratio_vs_gap": rho, "permutation_p_value": pval}
+    lines += ["", f"Spearman rank correlation across the {len(rows)} logs between GODA's pressure relative to "
+              f"SynthER's and GODA − SynthER: {rho:+.2f} (permutation p = {pval:.3f}; negative: the more GODA "
+              "lightens the states relative to SynthER's, the more it trails SynthER)"]
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "cells.json").write_text(json.dumps({"results": str(results), "learner": learner, **summary,
+                                                "rows": rows}, indent=2) + "\n")
+    (out / "cells.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
 def main() -> None:
     p = argparse.ArgumentParser()
-    p.add_argument("--real", required=True)
+    p.add_argument("--cells", default=None, help="a grid's results.csv: analyse every whole log in it")
+    p.add_argument("--learner", default="cql")
+    p.add_argument("--real", default=None)
     p.add_argument("--synthetic", action="append", default=[], metavar="NAME=PATH")
     p.add_argument("--out", default=str(Path(__file__).resolve().parent))
     p.add_argument("--name", default="synthetic_data", help="file stem of the table (.md) and numbers (.json)")
     args = p.parse_args()
+    if args.cells:
+        cells(Path(args.cells), args.learner, Path(args.out))
+        return
+    if not args.real:
+        p.error("--real (or --cells) is required")
     real, meta = data.load(args.real)
     rows = {"real log": describe(real, meta)}
     for spec in args.synthetic:
