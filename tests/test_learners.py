@@ -173,3 +173,21 @@ def test_union_with_synthetic_weight(tmp_path):
     rd = ReplayData([real, syn], synthetic_weight=0.5)
     b = rd.sample(4000, torch.Generator().manual_seed(0))
     assert b.obs[:, 0].mean().item() == pytest.approx(0.5, abs=0.05)
+
+
+def test_batched_seeds_train_what_separate_runs_train():
+    """benchmarks/bench_seeds.py (issue "Throughput", lever 3): K CQL seeds as one vmapped model end with each
+    separate run's weights (its own initialisation, batch order, clipping, Adam and target)."""
+    from benchmarks.bench_seeds import BatchedCQL, fake_log, separate
+    from tsc_goda.algos.common import LearnerConfig, ReplayData
+
+    cfg = LearnerConfig(batch_size=32, hidden=32)
+    replay = ReplayData([fake_log(n=500, obs_dim=6, n_actions=4)])
+    batched = BatchedCQL(replay, [0, 1], cfg, 4)
+    for _ in range(20):
+        batched.update()
+    for i, seed in enumerate((0, 1)):
+        ref = separate(replay, seed, 20, cfg, 4).q.state_dict()
+        for k, v in batched.params.items():
+            assert torch.allclose(v[i].detach(), ref[k], atol=1e-5), (seed, k)
+    assert not torch.allclose(batched.params[k][0], batched.params[k][1])  # the seeds differ
