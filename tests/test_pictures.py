@@ -199,8 +199,8 @@ def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path)
 
     rows = []
     # (GODA pressure / SynthER pressure, GODA - SynthER): the lighter GODA's states, the larger its gap
-    for scen, ratio, gap in (("s1", 0.25, 9.0), ("s2", 0.5, 2.0), ("s3", 1.0, -1.0)):
-        real = dataset(tmp_path / scen / "real", 4.0, 0.5)
+    for scen, ratio, gap, mp in (("s1", 0.25, 9.0, 0.2), ("s2", 0.5, 2.0, 0.4), ("s3", 1.0, -1.0, 0.5)):
+        real = dataset(tmp_path / scen / "real", 4.0, mp)
         aug = {"synther": dataset(tmp_path / scen / "synther", 4.0, 0.4),
                "goda": dataset(tmp_path / scen / "goda", 4.0 * ratio, 0.3)}
         for a, t in (("none", 300.0), ("synther", 280.0), ("goda", 280.0 + gap)):
@@ -217,5 +217,6 @@ def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path)
     assert [r["goda_minus_synther_s"] for r in cells["rows"]] == pytest.approx([9.0, 2.0, -1.0])
     assert [r["goda_pressure_vs_synther"] for r in cells["rows"]] == pytest.approx([0.25, 0.5, 1.0])
     assert cells["spearman_pressure_ratio_vs_gap"] == pytest.approx(-1.0)
+    assert cells["spearman_real_max_pressure_share_vs_gap"] == pytest.approx(-1.0)
     table = (out / "cells.md").read_text()
-    assert "| s1 | fixed_time | 4.0 / 4.0 / 1.0 | 0.25 | 0.500 / 0.400 / 0.300 | +9.0 |" in table
+    assert "| s1 | fixed_time | 4.0 / 4.0 / 1.0 | 0.25 | 0.200 / 0.400 / 0.300 | +9.0 |" in table

@@ -56,6 +56,17 @@ def describe(d: dict, meta: dict) -> dict:
             "max_pressure_action": float((act == mp).mean())}
 
 
+def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
+    """Spearman's rho and its two-sided permutation p-value (seed 0)."""
+    import pandas as pd
+
+    rx, ry = (pd.Series(v, dtype=float).rank().to_numpy() for v in (x, y))  # average ranks for ties
+    rho = float(np.corrcoef(rx, ry)[0, 1])
+    rng = np.random.default_rng(0)
+    null = np.array([np.corrcoef(rx, rng.permutation(ry))[0, 1] for _ in range(shuffles)])
+    return rho, float((np.abs(null) >= abs(rho) - 1e-12).mean())
+
+
 def cells(results: Path, learner: str, out: Path) -> None:
     import pandas as pd
 
@@ -86,17 +97,19 @@ def cells(results: Path, learner: str, out: Path) -> None:
         mp = " / ".join(f"{r[k]['max_pressure_action']:.3f}" for k in ("real", "synther", "goda"))
         lines.append(f"| {r['scenario']} | {r['log']} | {pr} | {r['goda_pressure_vs_synther']:.2f} | {mp} | "
                      f"{r['goda_minus_synther_s']:+.1f} |")
-    x = pd.Series([r["goda_pressure_vs_synther"] for r in rows]).rank().to_numpy()
-    y = pd.Series([r["goda_minus_synther_s"] for r in rows]).rank().to_numpy()
-    rho = float(np.corrcoef(x, y)[0, 1])
-    # two-sided permutation p-value of the rank correlation (10 000 shuffles, seed 0)
-    rng = np.random.default_rng(0)
-    null = np.array([np.corrcoef(x, rng.permutation(y))[0, 1] for _ in range(10_000)])
-    pval = float((np.abs(null) >= abs(rho) - 1e-12).mean())
-    summary = {"logs": len(rows), "spearman_pressure_ratio_vs_gap": rho, "permutation_p_value": pval}
-    lines += ["", f"Spearman rank correlation across the {len(rows)} logs between GODA's pressure relative to "
-              f"SynthER's and GODA − SynthER: {rho:+.2f} (permutation p = {pval:.3f}; negative: the more GODA "
-              "lightens the states relative to SynthER's, the more it trails SynthER)"]
+    gap = [r["goda_minus_synther_s"] for r in rows]
+    summary = {"logs": len(rows)}
+    lines.append("")
+    for key, x, what in (
+            ("pressure_ratio", [r["goda_pressure_vs_synther"] for r in rows],
+             "GODA's pressure relative to SynthER's (negative: the more GODA lightens the states, the more it trails)"),
+            ("real_max_pressure_share", [r["real"]["max_pressure_action"] for r in rows],
+             "the real log's share of max-pressure actions (negative: the more the log's controller follows the "
+             "pressure, the more GODA gains on SynthER)")):
+        rho, pval = rank_correlation(x, gap)
+        summary[f"spearman_{key}_vs_gap"], summary[f"permutation_p_{key}"] = rho, pval
+        lines.append(f"- Spearman rank correlation across the {len(rows)} logs of GODA − SynthER with {what}: "
+                     f"{rho:+.2f} (permutation p = {pval:.3f})")
     out.mkdir(parents=True, exist_ok=True)
     (out / "cells.json").write_text(json.dumps({"results": str(results), "learner": learner, **summary,
                                                 "rows": rows}, indent=2) + "\n")
