@@ -159,7 +159,8 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     other = grid(tmp_path / "other", ["jinan_1", "jinan_2"], 200.0, [999.0, 350.0])  # jinan_1: a duplicate
     parts = tmp_path / "parts"
     parts.mkdir()
-    (parts / "0_a.json").write_text((main / "grid.json").read_text())
+    for name in ("10_c", "0_a", "2_b"):
+        (parts / f"{name}.json").write_text((main / "grid.json").read_text())
     out = tmp_path / "out"
     res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "finish.py"), main, "--also", other,
                           "--parts", parts, "--out", out], capture_output=True, text=True, cwd=ROOT)
@@ -172,7 +173,7 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     with open(out / "behavior.csv") as f:
         beh = {r["scenario"]: float(r["average_travel_time"]) for r in csv.DictReader(f)}
     assert beh == {"jinan_1": 400.0, "jinan_2": 350.0}
-    assert [p["part"] for p in json.loads((out / "provenance.json").read_text())["parts"]] == ["0_a"]
+    assert [p["part"] for p in json.loads((out / "provenance.json").read_text())["parts"]] == ["0_a", "2_b", "10_c"]
     assert "jinan_2" in (out / "report" / "cells.md").read_text()
 
 

@@ -66,8 +66,12 @@ def main() -> None:
     merged = merged.iloc[paper_order(merged)]
     merged.to_csv(out / "results.csv", index=False)
     run = json.loads((grid / "grid.json").read_text())
-    parts = [json.loads(f.read_text()) | {"part": f.stem} for f in sorted(Path(args.parts).glob("*.json"))] \
-        if args.parts else []
+    def part_order(f: Path) -> tuple:  # 0_..., 1_..., 10_...: by the number the part's name starts with
+        head = f.stem.split("_")[0]
+        return (int(head) if head.isdigit() else float("inf"), f.stem)
+
+    parts = [json.loads(f.read_text()) | {"part": f.stem}
+             for f in sorted(Path(args.parts).glob("*.json"), key=part_order)] if args.parts else []
     here = provenance()
     prov = {
         "commit": here["commit"],
