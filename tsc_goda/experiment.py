@@ -509,9 +509,12 @@ def provenance(command: list[str] | None = None) -> dict:
         status = subprocess.run([*git, "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                                 text=True)
         dirty = bool(status.stdout.strip()) if status.returncode == 0 else None
-    gpu = None
-    if "torch" in sys.modules and sys.modules["torch"].cuda.is_available():
-        gpu = sys.modules["torch"].cuda.get_device_name(0)
+    try:  # the grid's parent process does not load torch; its stage processes do, on this machine's device
+        import torch
+
+        gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else None
+    except ImportError:
+        gpu = None
     return {"commit": commit, "uncommitted_changes": dirty,
             "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__,
                          **{k: version(k) for k in PROVENANCE_PACKAGES}},

@@ -82,7 +82,8 @@ def main() -> None:
         "grid": run["grid"],
         "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],
         "versions": here["versions"],
-        "machine": f"{platform.machine()}, {run.get('cores')} cores, no GPU",
+        "machine": (run.get("provenance") or {}).get("machine") or \
+            f"{platform.machine()}, {run.get('cores')} cores, no GPU",  # grids before provenance in grid.json
         "evaluation_seeds": [run["grid"]["evaluate"]["seed"] + k for k in range(run["grid"]["evaluate"]["episodes"])],
     }
     if args.note:
