@@ -22,6 +22,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[3]))
 from tsc_goda import data  # noqa: E402
@@ -58,8 +59,6 @@ def describe(d: dict, meta: dict) -> dict:
 
 def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
     """Spearman's rho and its two-sided permutation p-value (seed 0)."""
-    import pandas as pd
-
     rx, ry = (pd.Series(v, dtype=float).rank().to_numpy() for v in (x, y))  # average ranks for ties
     rho = float(np.corrcoef(rx, ry)[0, 1])
     rng = np.random.default_rng(0)
@@ -68,8 +67,6 @@ def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
 
 
 def cells(results: Path, learner: str, out: Path) -> None:
-    import pandas as pd
-
     df = pd.read_csv(results)
     if "log_fraction" in df:
         df = df[df["log_fraction"].fillna(1.0) == 1.0]
