@@ -176,6 +176,26 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     assert [p["part"] for p in json.loads((out / "provenance.json").read_text())["parts"]] == ["0_a", "2_b", "10_c"]
     assert "jinan_2" in (out / "report" / "cells.md").read_text()
 
+    # a later machine without these grid folders: a new slice merged onto the committed copy
+    new = grid(tmp_path / "new", ["jinan_1", "jinan_3"], 100.0, [111.0, 333.0])  # jinan_1 repeats committed runs
+    (parts / "0_a.json").unlink()
+    (parts / "16_new.json").write_text((new / "grid.json").read_text())
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "finish.py"), new, "--onto", out,
+                          "--parts", parts, "--out", out], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    with open(out / "results.csv") as f:
+        runs = list(csv.DictReader(f))
+    assert len(runs) == 18  # the committed 12 (kept where repeated) and jinan_3's 6
+    assert {float(r["average_travel_time"]) for r in runs if r["scenario"] == "jinan_1"} == {300, 301, 310, 311, 320,
+                                                                                              321}
+    with open(out / "behavior.csv") as f:
+        beh = {r["scenario"]: float(r["average_travel_time"]) for r in csv.DictReader(f)}
+    assert beh == {"jinan_1": 400.0, "jinan_2": 350.0, "jinan_3": 333.0}
+    # the committed parts stay (0_a though its file is gone), the new part after them, none twice
+    assert [p["part"] for p in json.loads((out / "provenance.json").read_text())["parts"]] == ["0_a", "2_b", "10_c",
+                                                                                                "16_new"]
+    assert "jinan_3" in (out / "report" / "cells.md").read_text()
+
 
 def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path):
     """results/tsc_cpu/why/analyse.py --cells: per whole log, the summed pressure of the real / SynthER / GODA states

@@ -10,7 +10,10 @@ when the slice finished (its wall time, CPU utilisation, stage seconds), recorde
 the rows of other grids' results.csv run into the same cache (the log-size study, experiments/log_size.toml: its
 whole-log runs are the evidence grid's own, so a run appears once); an --also folder is a slice run into its own
 --out over the same cache (slices that do not make one rectangle: e.g. other scenarios with fewer learners), whose
-behavior.csv merges too.
+behavior.csv merges too. --onto DIR merges onto results committed before (DIR/results.csv, behavior.csv and the
+parts in DIR/provenance.json, e.g. results/tsc_cpu on a machine whose grid folders are gone): its rows come first
+and are kept where a new run repeats one (the behaviour controllers' evaluations), its parts stay in provenance.json
+ahead of the new ones, and its note is kept unless --note replaces it.
 """
 
 import argparse
@@ -44,19 +47,31 @@ def main() -> None:
     p.add_argument("--parts", default=None)
     p.add_argument("--out", default=str(ROOT / "results" / "tsc_cpu"))
     p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
+    p.add_argument("--onto", default=None,
+                   help="committed results folder (results.csv, behavior.csv, provenance.json) to merge onto")
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     import pandas as pd
 
     also = [Path(f) for f in args.also]
+    onto, onto_prov = None, {}
+    if args.onto:
+        onto = Path(args.onto)
+        # read everything now: --out may be the same folder, rewritten below
+        onto_prov = json.loads((onto / "provenance.json").read_text())
+        onto_frames = (pd.read_csv(onto / "results.csv"), pd.read_csv(onto / "behavior.csv"))
     # a folder is another grid's --out (run into the same cache): its results.csv and behavior.csv both merge
     behs = [pd.read_csv(grid / "behavior.csv")] + [pd.read_csv(f / "behavior.csv") for f in also
                                                     if f.is_dir() and (f / "behavior.csv").is_file()]
+    if onto is not None:
+        behs.insert(0, onto_frames[1])
     beh = pd.concat(behs, ignore_index=True).drop_duplicates(subset=["scenario", "controller"], keep="first")
     beh.iloc[paper_order(beh)].to_csv(out / "behavior.csv", index=False)
     frames = [pd.read_csv(grid / "results.csv")] + [pd.read_csv(f / "results.csv" if f.is_dir() else f)
                                                      for f in also]
+    if onto is not None:
+        frames.insert(0, onto_frames[0])
     merged = pd.concat(frames, ignore_index=True)
     if "log_fraction" in merged:
         merged["log_fraction"] = merged["log_fraction"].fillna(1.0)
@@ -72,6 +87,8 @@ def main() -> None:
 
     parts = [json.loads(f.read_text()) | {"part": f.stem}
              for f in sorted(Path(args.parts).glob("*.json"), key=part_order)] if args.parts else []
+    kept = onto_prov.get("parts", [])
+    parts = kept + [x for x in parts if x["part"] not in {k["part"] for k in kept}]
     here = provenance()
     prov = {
         "commit": here["commit"],
@@ -86,8 +103,8 @@ def main() -> None:
             f"{platform.machine()}, {run.get('cores')} cores, no GPU",  # grids before provenance in grid.json
         "evaluation_seeds": [run["grid"]["evaluate"]["seed"] + k for k in range(run["grid"]["evaluate"]["episodes"])],
     }
-    if args.note:
-        prov["note"] = args.note
+    if args.note or onto_prov.get("note"):
+        prov["note"] = args.note or onto_prov["note"]
     (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
     make_report(out, out / "report")
     print(f"wrote {out}/results.csv, behavior.csv, provenance.json and report/")
