@@ -3,10 +3,16 @@
 (a) raw SUMO: the `sumo` binary with the same fixed-time program as a static TLS program, no queries, the same
     metric outputs as the env (vehroute/tripinfo/statistics), and plain (no outputs): `env_vs_raw_sumo=` and
     `env_vs_plain_sumo=` are the env's wall over each, `outputs_vs_plain_sumo=` what the outputs cost SUMO;
-(b) tsc_goda's env: the same plan, observations (amp) and rewards computed every 15 s;
+(b) tsc_goda's env: the same plan, observations (amp) and rewards computed every 15 s, as a collection episode
+    (no trip outputs: `collect --no-travel-time`, what the grid collects with) and as an evaluation episode (the
+    outputs its travel-time metrics are read from): `env_vs_plain_sumo=` is the collection episode over plain SUMO
+    (the issue's target, <= 1.10), `eval_env_vs_raw_sumo=` the evaluation episode over SUMO with the same outputs,
+    `eval_env_vs_plain_sumo=` the evaluation episode over plain SUMO (what `env_vs_plain_sumo=` measured before
+    collections dropped the outputs);
 (c) sumo-rl's `SumoEnvironment` (plain multi-agent env, fixed_ts, libsumo) if installed.
-Then collection throughput with 1 and 2 worker processes. Each part runs in its own process (libsumo: one
-simulation per process). Usage: `python benchmarks/bench_env.py [--scenario jinan_1] [--repeats 2]`.
+Then collection throughput (as the grid collects: no trip outputs) with 1 and 2 worker processes. Each part runs
+in its own process (libsumo: one simulation per process).
+Usage: `python benchmarks/bench_env.py [--scenario jinan_1] [--repeats 2]`.
 """
 
 from __future__ import annotations
@@ -64,12 +70,12 @@ def part_raw(scenario: str, add_file: str, outputs: bool) -> float:
     return wall
 
 
-def part_env(scenario: str) -> float:
+def part_env(scenario: str, outputs: bool = True) -> float:
     from behavior_policies import FixedTime
     from tsc_goda.env import parallel_env
 
     t0 = time.perf_counter()
-    env = parallel_env(scenario, seed=0)
+    env = parallel_env(scenario, seed=0, travel_time_outputs=outputs)
     ctrl = FixedTime()
     obs, infos = env.reset(seed=0)
     ctrl.reset(env.agents, env.n_phases)
@@ -106,7 +112,8 @@ def part_collect(scenario: str, workers: int, episodes: int) -> float:
 
     env_kwargs = {"scenario": scenario}
     t0 = time.perf_counter()
-    res = run_episodes(env_kwargs, {"controller": "fixed_time"}, list(range(episodes)), workers=workers)
+    res = run_episodes(env_kwargs, {"controller": "fixed_time"}, list(range(episodes)), workers=workers,
+                       travel_time=False)
     wall = time.perf_counter() - t0
     return sum(len(r["transitions"]["actions"]) for r in res) / wall
 
@@ -126,7 +133,8 @@ def main() -> None:
     args = p.parse_args()
     if args.part:
         kind, *rest = args.part
-        fn = {"raw": lambda s, a, o: part_raw(s, a, o == "1"), "env": part_env, "sumo_rl": part_sumo_rl,
+        fn = {"raw": lambda s, a, o: part_raw(s, a, o == "1"), "env": lambda s, o: part_env(s, o == "1"),
+              "sumo_rl": part_sumo_rl,
               "collect": lambda s, w, e: part_collect(s, int(w), int(e))}[kind]
         print(json.dumps(fn(*rest)))
         return
@@ -135,7 +143,8 @@ def main() -> None:
         best = {}
         for _ in range(args.repeats):
             parts = (("raw", ("raw", args.scenario, add, 1)), ("raw_no_outputs", ("raw", args.scenario, add, 0)),
-                     ("env", ("env", args.scenario)), ("sumo_rl", ("sumo_rl", args.scenario, add)))
+                     ("env", ("env", args.scenario, 1)), ("env_collect", ("env", args.scenario, 0)),
+                     ("sumo_rl", ("sumo_rl", args.scenario, add)))
             for key, call in parts:
                 v = _sub(*call)
                 if v is not None:
@@ -144,12 +153,14 @@ def main() -> None:
         sps2 = _sub("collect", args.scenario, 2, args.episodes)
     print(f"scenario {args.scenario}, fixed-time, 3600 s, best of {args.repeats}")
     print(f"(a) raw sumo, same outputs      : {best['raw']:.2f} s   (no outputs: {best['raw_no_outputs']:.2f} s)")
-    print(f"(b) tsc_goda env (amp, 15 s)    : {best['env']:.2f} s")
+    print(f"(b) tsc_goda env (amp, 15 s)    : {best['env_collect']:.2f} s collecting (no outputs), "
+          f"{best['env']:.2f} s evaluating (outputs)")
     if "sumo_rl" in best:
         print(f"(c) sumo-rl SumoEnvironment     : {best['sumo_rl']:.2f} s")
     print(f"collection: {sps1:.0f} samples/s with 1 worker, {sps2:.0f} samples/s with 2 workers")
-    print(f"env_vs_raw_sumo={best['env'] / best['raw']:.3f}")
-    print(f"env_vs_plain_sumo={best['env'] / best['raw_no_outputs']:.3f}")
+    print(f"env_vs_plain_sumo={best['env_collect'] / best['raw_no_outputs']:.3f}")
+    print(f"eval_env_vs_raw_sumo={best['env'] / best['raw']:.3f}")
+    print(f"eval_env_vs_plain_sumo={best['env'] / best['raw_no_outputs']:.3f}")
     print(f"outputs_vs_plain_sumo={best['raw'] / best['raw_no_outputs']:.3f}")
     print(f"env_vs_sumo_rl={best['env'] / best['sumo_rl']:.3f}" if "sumo_rl" in best else "env_vs_sumo_rl=unavailable")
     print(f"collect_samples_per_s_1w={sps1:.1f}")

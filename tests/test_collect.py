@@ -45,6 +45,32 @@ def test_parallel_workers_give_the_same_log(tmp_path, single_log):
         np.testing.assert_array_equal(a[k], b[k])
 
 
+def test_collecting_without_trip_outputs_gives_the_same_log_and_counts(tmp_path, single_log):
+    """--no-travel-time: SUMO writes no vehroute / tripinfo / statistics, the transitions are the same, and the
+    per-episode counts read each second equal those SUMO's own files give."""
+    out = tmp_path / "plain"
+    res = run_cli("tsc_goda.collect", "--scenario", "single_intersection", "--controller", "fixed_time", "--epsilon",
+                  "0.2", "--samples", "96", "--seed", "3", "--no-travel-time", "--out", out, "--quiet", check=True)
+    assert "vehicles arrived (no travel time" in res.stdout
+    a, meta_a = data.load(single_log)
+    b, meta_b = data.load(out)
+    for k in data.SCHEMA:
+        np.testing.assert_array_equal(a[k], b[k])
+    assert meta_b["behavior_travel_time"]["average_travel_time"] is None
+    counts = ("inserted", "arrived", "throughput", "teleports")
+    with_files = [{k: e[k] for k in counts} for e in meta_a["behavior_travel_time"]["episodes"]]
+    without = [{k: e[k] for k in counts} for e in meta_b["behavior_travel_time"]["episodes"]]
+    assert without == with_files and all(e["arrived"] > 0 for e in without)
+    assert "average_travel_time" not in meta_b["behavior_travel_time"]["episodes"][0]
+    from tsc_goda.env import parallel_env
+
+    env = parallel_env("single_intersection", travel_time_outputs=False)
+    env.reset(seed=0)
+    env.step(dict.fromkeys(env.agents, 0))
+    assert env._outdir.is_dir() and not list(env._outdir.iterdir())  # SUMO opened no output file
+    env.close()
+
+
 def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
     """Interrupt once at least one finished episode sits in the staging folder: nothing of it may remain."""
     out = tmp_path / "interrupted"

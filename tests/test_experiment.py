@@ -151,6 +151,9 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
     # one collection per (scenario, controller) records both observations its learners read
     collects = [t for t in waves_p[0] if t.stage == "collect"]
     assert len(collects) == 1 and collects[0].args[collects[0].args.index("--also-observations") + 1] == "datalight"
+    # the behaviour controller is evaluated on its own: collecting skips SUMO's trip outputs, outside the cache key
+    assert "--no-travel-time" in collects[0].args and set(collects[0].key) == {
+        "scenario", "controller", "observations", "samples", "epsilon", "seed"}
     dl = next(t for t in waves_p[2] if t.key["algo"] == "datalight")
     assert any(a.endswith("log/views/datalight/dataset.npz") for a in dl.args)
     assert {r["variant"] for r in rows_v if r["augmentation"] == "goda"} == {"l1", "l15"}

@@ -38,6 +38,9 @@ def parse_args(argv=None):
                    "collection serves learners that read different views")
     p.add_argument("--seed", type=int, default=0, help="episode k runs with SUMO seed `seed + k`")
     p.add_argument("--workers", type=int, default=1, help="parallel episode processes")
+    p.add_argument("--no-travel-time", action="store_true",
+                   help="SUMO writes no trip outputs (about a quarter faster; the same transitions): the metadata's "
+                        "behavior_travel_time then holds counts only - evaluate the controller for its travel time")
     p.add_argument("--out", default=None, help="output folder (dataset.npz + metadata.json); default "
                    "runs/collect/<scenario>__<controller>__eps<E>__seed<S> (a new one if that exists)")
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
@@ -67,7 +70,8 @@ def controller_spec(args) -> dict:
 
 
 def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers: int = 1,
-            quiet: bool = False, episode_dir: Path | None = None, views: tuple[str, ...] = ()) -> tuple[dict, dict]:
+            quiet: bool = False, episode_dir: Path | None = None, views: tuple[str, ...] = (),
+            travel_time: bool = True) -> tuple[dict, dict]:
     """Collect episodes; returns (arrays, metadata). With `episode_dir`, each episode's transitions are written
     there (`episode_KKKK.npz`) as soon as it finishes. With `views`, metadata["views"][VIEW] = (arrays, metadata) of
     the same transitions seen through each other observation."""
@@ -91,11 +95,14 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         done_samples[0] += res["steps"] * n_agents
         if workers > 1:
             bar.update(probe.num_seconds)
-        bar.set_postfix(samples=done_samples[0], travel_time=f"{res['metrics']['average_travel_time']:.1f}")
+        if travel_time:
+            bar.set_postfix(samples=done_samples[0], travel_time=f"{res['metrics']['average_travel_time']:.1f}")
+        else:
+            bar.set_postfix(samples=done_samples[0], arrived=res["metrics"]["arrived"])
 
     t0 = time.perf_counter()
     results = run_episodes(env_kwargs, controller, seeds, workers=workers, record=True, on_done=on_done,
-                           on_step=on_step if workers <= 1 else None, views=tuple(views))
+                           on_step=on_step if workers <= 1 else None, views=tuple(views), travel_time=travel_time)
     bar.close()
     wall = time.perf_counter() - t0
     parts = []
@@ -137,7 +144,9 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         "counts": {"episodes": n_episodes, "intersections": n_agents, "steps_per_episode": steps,
                    "transitions": int(len(arrays["actions"]))},
         "behavior_travel_time": {
-            "average_travel_time": float(np.mean([e["average_travel_time"] for e in episodes])),
+            # None: collected without SUMO's trip outputs (--no-travel-time); the episodes hold counts only
+            "average_travel_time": float(np.mean([e["average_travel_time"] for e in episodes])) if travel_time
+            else None,
             "episodes": episodes},
         "wall_seconds": round(wall, 2),
         "host": {"python": platform.python_version(), "machine": platform.machine()},
@@ -185,7 +194,7 @@ def main(argv=None) -> int:
     print(f"collecting into {out}", flush=True)
     with cli.staged_output(out, args.overwrite) as stage:
         arrays, meta = collect(env_kwargs, controller, args.samples, args.seed, args.workers, args.quiet,
-                               episode_dir=stage / "episodes", views=views)
+                               episode_dir=stage / "episodes", views=views, travel_time=not args.no_travel_time)
         view_logs = meta.pop("views", {})
         if view_logs:
             meta["view_logs"] = {v: f"views/{v}/dataset.npz" for v in view_logs}
@@ -194,9 +203,11 @@ def main(argv=None) -> int:
             data.save(stage / "views" / v, varrays, dict(vmeta, primary_log="../../dataset.npz"))
         shutil.rmtree(stage / "episodes", ignore_errors=True)
     bt = meta["behavior_travel_time"]
+    measured = bt["average_travel_time"] is not None
+    travel = (f"behaviour average travel time {bt['average_travel_time']:.1f} s" if measured
+              else f"{sum(e['arrived'] for e in bt['episodes'])} vehicles arrived (no travel time: --no-travel-time)")
     print(f"wrote {out / 'dataset.npz'}: {meta['counts']['transitions']} transitions from "
-          f"{meta['counts']['episodes']} episode(s) x {meta['counts']['intersections']} intersection(s); "
-          f"behaviour average travel time {bt['average_travel_time']:.1f} s")
+          f"{meta['counts']['episodes']} episode(s) x {meta['counts']['intersections']} intersection(s); {travel}")
     return 0
 
 

@@ -28,10 +28,11 @@ def build_controller(spec: dict, env, seed: int):
 
 def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = True,
                 on_step: Callable[[int, int], None] | None = None, threads: int | None = None,
-                views: tuple[str, ...] = ()) -> dict:
+                views: tuple[str, ...] = (), travel_time: bool = True) -> dict:
     """One full episode seeded `seed`. Returns {"metrics": ..., "transitions": {...} or None}; with `views`, the
     transitions also hold `observations@VIEW` / `next_observations@VIEW` for each other observation (computed from
-    the same measurements, so one episode serves every learner's view)."""
+    the same measurements, so one episode serves every learner's view). `travel_time=False`: SUMO writes no trip
+    outputs and the metrics hold counts only (the same transitions, about a quarter less wall time)."""
     threads = threads or int(os.environ.get("TSC_GODA_TORCH_THREADS", "0"))
     if threads:
         try:
@@ -42,7 +43,7 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
             pass
     from tsc_goda.env import parallel_env
 
-    env = parallel_env(**env_kwargs)
+    env = parallel_env(**(env_kwargs if travel_time else dict(env_kwargs, travel_time_outputs=False)))
     ctrl = build_controller(controller, env, seed)
     obs, infos = env.reset(seed=seed)
     ctrl.reset(list(env.agents), env.n_phases, seed)
@@ -113,18 +114,19 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
 
 def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: int = 1, record: bool = True,
                  on_done: Callable[[int, dict], None] | None = None,
-                 on_step: Callable[[int, int], None] | None = None, views: tuple[str, ...] = ()) -> list[dict]:
+                 on_step: Callable[[int, int], None] | None = None, views: tuple[str, ...] = (),
+                 travel_time: bool = True) -> list[dict]:
     """Episodes for `seeds`, in order; `workers` > 1 runs them in spawned processes."""
     results: list[dict | None] = [None] * len(seeds)
     if workers <= 1 or len(seeds) == 1:
         for i, s in enumerate(seeds):
-            results[i] = run_episode(env_kwargs, controller, s, record, on_step, views=views)
+            results[i] = run_episode(env_kwargs, controller, s, record, on_step, views=views, travel_time=travel_time)
             if on_done:
                 on_done(i, results[i])
         return results
     threads = max(1, (os.cpu_count() or 1) // workers)
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
-        futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads, views): i
+        futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads, views, travel_time): i
                    for i, s in enumerate(seeds)}
         for fut in as_completed(futures):
             i = futures[fut]

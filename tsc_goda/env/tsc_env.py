@@ -3,6 +3,12 @@
 Each decision step lasts `delta_time` simulated seconds. When an agent changes phase, the links that lose their
 green show yellow for the first `yellow_time` seconds of the step; right turns are always permitted (`g`).
 The episode ends by time: all agents are truncated at `num_seconds`, terminations are always False.
+
+At the end of an episode `last_episode_metrics` holds the travel-time metrics of `tsc_goda.env.metrics`, computed
+from the vehroute / tripinfo / statistics files SUMO writes. Those outputs cost SUMO about a third of its run; with
+`travel_time_outputs=False` SUMO writes none (nothing else changes: the same simulation, the same transitions) and
+the metrics are the counts the env reads every second anyway (inserted, arrived, teleports) - what a collection
+run needs, whose behaviour controller is evaluated on its own.
 """
 
 from __future__ import annotations
@@ -43,7 +49,7 @@ class TrafficSignalEnv(ParallelEnv):
                  seed: int = 0, backend: str = "libsumo", gui: bool = False, tls_ids: list[str] | None = None,
                  depart_offset: float = 10.0, time_to_teleport: int = 300, partial_tls: str = "reject",
                  sumo_args: tuple[str, ...] = (), warnings_log: str | None = None,
-                 render_mode: str | None = None):
+                 render_mode: str | None = None, travel_time_outputs: bool = True):
         if not 0 <= yellow_time < delta_time:
             raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
         self.scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir)
@@ -61,6 +67,7 @@ class TrafficSignalEnv(ParallelEnv):
         self.depart_offset, self.time_to_teleport = float(depart_offset), int(time_to_teleport)
         self.sumo_args = tuple(sumo_args)
         self.warnings_log = warnings_log
+        self.travel_time_outputs = bool(travel_time_outputs)
         self.render_mode = render_mode
         self.maps = build_maps(self.scenario.net_file, self.n_phases, tls_ids, partial_tls)
         self.map_of = {m.tls_id: m for m in self.maps}
@@ -110,11 +117,13 @@ class TrafficSignalEnv(ParallelEnv):
                "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
                "--end", str(self.num_seconds), "--step-length", "1", "--no-step-log", "true",
                "--time-to-teleport", str(self.time_to_teleport), "--collision.check-junctions", "true",
-               "--vehroute-output", str(self._outdir / "vehroute.xml"), "--vehroute-output.exit-times", "true",
-               "--vehroute-output.write-unfinished", "true",
-               "--tripinfo-output", str(self._outdir / "tripinfo.xml"), "--tripinfo-output.write-unfinished", "true",
-               "--tripinfo-output.write-undeparted", "true",
-               "--statistic-output", str(self._outdir / "statistics.xml"), "--duration-log.disable", "true"]
+               "--duration-log.disable", "true"]
+        if self.travel_time_outputs:
+            cmd += ["--vehroute-output", str(self._outdir / "vehroute.xml"), "--vehroute-output.exit-times", "true",
+                    "--vehroute-output.write-unfinished", "true",
+                    "--tripinfo-output", str(self._outdir / "tripinfo.xml"),
+                    "--tripinfo-output.write-unfinished", "true", "--tripinfo-output.write-undeparted", "true",
+                    "--statistic-output", str(self._outdir / "statistics.xml")]
         # warnings are off unless asked for: then they go to `warnings_log` (and stderr) so unsafe greens show
         cmd += ["--error-log", str(self.warnings_log)] if self.warnings_log else ["--no-warnings", "true"]
         if self.depart_offset > 0:
@@ -149,8 +158,12 @@ class TrafficSignalEnv(ParallelEnv):
         self._sim.close()
         self._sim = None
         _ACTIVE.remove(self)
-        metrics = episode_metrics(outdir / "vehroute.xml", outdir / "tripinfo.xml", outdir / "statistics.xml",
-                                  sim_time, self._controlled_edges)
+        if self.travel_time_outputs:
+            metrics = episode_metrics(outdir / "vehroute.xml", outdir / "tripinfo.xml", outdir / "statistics.xml",
+                                      sim_time, self._controlled_edges)
+        else:  # no outputs were written: the counts read every second (the same numbers SUMO's files would give)
+            metrics = {"inserted": int(self.departed), "arrived": int(self.arrived),
+                       "throughput": int(self.arrived), "teleports": int(self.teleports)}
         metrics["seed"] = self._episode_seed
         metrics["observations_out_of_bounds"] = self.out_of_bounds
         shutil.rmtree(outdir, ignore_errors=True)
