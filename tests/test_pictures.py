@@ -197,6 +197,36 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     assert "jinan_3" in (out / "report" / "cells.md").read_text()
 
 
+def test_reproduced_compare_finds_every_difference_from_the_committed_runs(tmp_path):
+    """results/tsc_cpu/reproduced/compare.py: a rerun's runs and controllers beside the committed ones; a changed
+    value shows as its difference, a rerun row the committed results lack is refused."""
+    def write(folder, att, beh, seeds=(0, 1)):
+        folder.mkdir()
+        write_csv(folder / "results.csv", [{"scenario": "jinan_1", "controller": "fixed_time", "log_fraction": 1.0,
+                                            "augmentation": "none", "variant": "", "learner": "cql", "seed": k,
+                                            "average_travel_time": att + k, "throughput": 100} for k in seeds])
+        write_csv(folder / "behavior.csv", [{"scenario": "jinan_1", "controller": "fixed_time",
+                                             "average_travel_time": beh}])
+        (folder / "grid.json").write_text(json.dumps({"provenance": {"command": ["python"], "commit": "abc"}}))
+        return folder
+
+    committed = write(tmp_path / "committed", 270.0, 378.9)
+    script = str(ROOT / "results" / "tsc_cpu" / "reproduced" / "compare.py")
+    for rerun, expect in ((write(tmp_path / "same", 270.0, 378.9), "| learned policies (results.csv) | 2 | 0 |"),
+                          (write(tmp_path / "off", 270.5, 379.9), "| learned policies (results.csv) | 2 | 0.5 |")):
+        res = subprocess.run([sys.executable, script, rerun, "--committed", committed, "--out", rerun / "cmp"],
+                             capture_output=True, text=True, cwd=ROOT)
+        assert res.returncode == 0, res.stderr
+        text = (rerun / "cmp" / "comparison.md").read_text()
+        assert expect in text and "| jinan_1 | fixed_time | none | cql | 1 | 271.000000 | 271.000000 |" in text \
+            or "271.500000 | 271.000000" in text
+    assert "| controllers (behavior.csv) | 1 | 1 |" in (tmp_path / "off" / "cmp" / "comparison.md").read_text()
+    extra = write(tmp_path / "extra", 270.0, 378.9, seeds=(0, 1, 2))
+    res = subprocess.run([sys.executable, script, extra, "--committed", committed, "--out", extra / "cmp"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode != 0 and "not in the committed results" in res.stderr
+
+
 def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path):
     """results/tsc_cpu/why/analyse.py --cells: per whole log, the summed pressure of the real / SynthER / GODA states
     and the share of max-pressure actions, beside GODA - SynthER; the rank correlation across logs."""
