@@ -40,6 +40,9 @@ def test_grid_results_have_one_row_per_run(local_run):
     for r in rows:
         assert float(r["average_travel_time"]) > 0 and float(r["train_seconds"]) > 0
         assert r["policy"].endswith("policy.pt")
+        # the log's size travels with the results (the report needs it once the cache is gone)
+        meta = json.loads(Path(r["dataset"]).with_name("metadata.json").read_text())
+        assert int(r["transitions"]) == meta["counts"]["transitions"] > 0
     assert stats["computed"] == stats["tasks"] == 7  # behaviour eval, collect, augment, 2 train, 2 evaluate
     # utilisation = busy core-seconds (the stage processes' CPU time) / available core-seconds
     assert stats["cpu_seconds"] > 0 and 0 < stats["cpu_utilisation"] <= 1.05

@@ -190,6 +190,40 @@ def test_report_regenerates_from_a_results_csv_whose_runs_are_gone(tmp_path):
     assert (tmp_path / "rep" / "statistics.md").exists()
 
 
+def test_figures_are_drawn_only_when_every_runs_files_are_at_hand(tmp_path):
+    """Learning curves and reward histograms read the runs' files: where some are gone (new runs merged onto a
+    committed CSV) the figure is not redrawn, so a committed one is not replaced by a partial one."""
+    from tsc_goda import data
+
+    n = 50
+    arrays = {"observations": np.zeros((n, 2), np.float32), "actions": np.zeros(n, np.int64),
+              "rewards": -np.linspace(0, 5, n).astype(np.float32), "next_observations": np.zeros((n, 2), np.float32),
+              "terminations": np.zeros(n, bool), "truncations": np.zeros(n, bool),
+              "episode_ids": np.zeros(n, np.int32), "timesteps": np.arange(n, dtype=np.int32),
+              "intersection_ids": np.zeros(n, np.int16), "returns_to_go": np.zeros(n, np.float32)}
+    real = data.save(tmp_path / "real", arrays, {"observation_features": ["a", "b"]})
+    aug = data.save(tmp_path / "aug", dict(arrays, rewards=arrays["rewards"] - 1), {"observation_features": ["a", "b"]})
+    rows = []
+    for a, learner in (("none", "cql"), ("goda", "cql"), ("none", "bcq")):
+        run = tmp_path / f"{a}_{learner}"
+        run.mkdir()
+        write_csv(run / "metrics.csv", [{"step": st, "loss": 1.0 / st} for st in (1, 2, 3)])
+        rows.append({"scenario": "jinan_1", "controller": "fixed_time", "augmentation": a, "learner": learner,
+                     "seed": 0, "average_travel_time": 300.0, "dataset": real,
+                     "augmented_dataset": aug if a == "goda" else "", "policy": run / "policy.pt"})
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows)
+    names = {p.name for p in make_report(res, tmp_path / "all")["figures"]}
+    assert {"learning_curves_jinan_1_fixed_time.png", "rewards_jinan_1_fixed_time.png"} <= names
+    (tmp_path / "none_bcq" / "metrics.csv").unlink()  # one run's curve is gone
+    write_csv(res / "results.csv", [dict(r, augmented_dataset=tmp_path / "gone.npz") if r["augmentation"] == "goda"
+                                    else r for r in rows])  # and one synthetic set
+    names = {p.name for p in make_report(res, tmp_path / "some")["figures"]}
+    assert not {"learning_curves_jinan_1_fixed_time.png", "rewards_jinan_1_fixed_time.png"} & names
+    assert "travel_time_jinan_1_fixed_time.png" in names
+
+
 def test_log_size_study_gets_its_table_and_figure_and_stays_out_of_the_headline(tmp_path):
     rows = []
     for f, shift in ((0.1, 40.0), (0.5, 10.0), (1.0, 0.0)):
@@ -197,7 +231,8 @@ def test_log_size_study_gets_its_table_and_figure_and_stays_out_of_the_headline(
             for seed in range(3):
                 rows.append({"scenario": "jinan_1", "controller": "fixed_time", "log_fraction": f, "augmentation": a,
                              "variant": "", "learner": "cql", "seed": seed,
-                             "average_travel_time": base + shift + seed})
+                             "average_travel_time": base + shift + seed, "transitions": int(2400 * f),
+                             "dataset": str(tmp_path / "gone" / "dataset.npz")})  # the cache is not there
     rows += [dict(rows[-1], learner="bcq", seed=s) for s in range(3)]  # whole logs only: not in the study
     res = tmp_path / "res"
     res.mkdir()
@@ -207,6 +242,7 @@ def test_log_size_study_gets_its_table_and_figure_and_stays_out_of_the_headline(
     assert "| BCQ |" not in md
     line = next(ln for ln in md.splitlines() if "| 10% |" in ln)
     assert "341.0 ± 1.0" in line and "321.0 ± 1.0" in line and "-20.0 [" in line and "-10.0 [" in line
+    assert "| 10% | 240 |" in line  # the log's size from results.csv
     assert (tmp_path / "rep" / "log_size_jinan_1_fixed_time.png") in rep["figures"]
     assert (tmp_path / "rep" / "log_size_jinan_1_fixed_time.png").stat().st_size > 5000
     head = (tmp_path / "rep" / "travel_time.md").read_text()

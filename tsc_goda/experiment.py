@@ -49,9 +49,8 @@ RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_tr
 BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
 RESULT_COLUMNS = ("scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed",
                   *RESULT_METRICS,
-                  "collect_seconds",
-                  "augment_seconds", "train_seconds", "evaluate_seconds", "dataset", "augmented_dataset", "policy",
-                  "evaluation")
+                  "collect_seconds", "augment_seconds", "train_seconds", "evaluate_seconds", "transitions", "dataset",
+                  "augmented_dataset", "policy", "evaluation")
 
 
 @dataclass
@@ -446,6 +445,15 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
     return stats
 
 
+def _log_transitions(log: str) -> int | None:
+    """Transitions of a real log, from its metadata (recorded in results.csv: the cache it sits in may be gone when
+    the report is regenerated)."""
+    meta = Path(log).with_name("metadata.json")
+    if not meta.is_file():
+        return None
+    return json.loads(meta.read_text()).get("counts", {}).get("transitions")
+
+
 def collect_results(rows: list[dict], cache: Path) -> list[dict]:
     out = []
     for r in rows:
@@ -465,6 +473,7 @@ def collect_results(rows: list[dict], cache: Path) -> list[dict]:
             "augment_seconds": info("augment", tk["augment"]).get("wall_seconds"),
             "train_seconds": info("train", tk["train"]).get("wall_seconds"),
             "evaluate_seconds": info("evaluate", tk["evaluate"]).get("wall_seconds"),
+            "transitions": _log_transitions(r["log"]),
             "dataset": r["log"],
             "augmented_dataset": str(cache / "augment" / tk["augment"] / "aug" / "dataset.npz")
             if tk["augment"] else "",

@@ -218,6 +218,10 @@ def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
         sets = {}
+        files = [p for col in ("dataset", "augmented_dataset") if col in sub for p in sub[col].dropna()
+                 if isinstance(p, str) and p]
+        if any(not Path(p).exists() for p in files):
+            continue  # some of its runs' files are gone (a committed CSV, or merged onto one): leave it be
         real = sub["dataset"].dropna().iloc[0] if "dataset" in sub and sub["dataset"].notna().any() else None
         if real and Path(real).exists():
             sets["real"] = data.load(real, metadata=False)[0]["rewards"]
@@ -335,8 +339,10 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
         learners = list(dict.fromkeys(sub["learner"]))
-        if not any(Path(str(x)).with_name("metrics.csv").exists() for x in sub["policy"]):
-            continue  # e.g. a committed results.csv without the grid's cache: no empty figure
+        if not all(Path(str(x)).with_name("metrics.csv").exists() for x in sub["policy"]):
+            # e.g. a committed results.csv without the grid's cache, or new runs merged onto one: no empty or
+            # partial figure (one drawn where every run's curve was at hand is left as it is)
+            continue
         fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
         for ax, ln in zip(axes[0], learners, strict=True):
             for a in AUG_LABELS:
@@ -499,9 +505,12 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
 
 
 def _transitions(g: pd.DataFrame) -> str:
-    """Transitions of the (real) log a group of runs trained on, read from its metadata where it is at hand."""
+    """Transitions of the (real) log a group of runs trained on: results.csv's column, else read from the log's
+    metadata where it is at hand."""
     import json
 
+    if "transitions" in g and g["transitions"].notna().any():
+        return str(int(g["transitions"].dropna().iloc[0]))
     for p in g.get("dataset", pd.Series(dtype=str)).dropna().astype(str):
         meta = Path(p).with_name("metadata.json")
         if meta.is_file():
