@@ -1,8 +1,8 @@
 """Environment overhead on jinan_1, fixed-time control, one full hour, all measured side by side in one run.
 
 (a) raw SUMO: the `sumo` binary with the same fixed-time program as a static TLS program, no queries, the same
-    metric outputs as the env (vehroute/tripinfo/statistics), and plain (no outputs): `env_vs_raw_sumo=` and
-    `env_vs_plain_sumo=` are the env's wall over each, `outputs_vs_plain_sumo=` what the outputs cost SUMO;
+    metric outputs as the env (vehroute/tripinfo/statistics), and plain (no outputs); `outputs_vs_plain_sumo=` is
+    what the outputs cost SUMO;
 (b) tsc_goda's env: the same plan, observations (amp) and rewards computed every 15 s, as a collection episode
     (no trip outputs: `collect --no-travel-time`, what the grid collects with) and as an evaluation episode (the
     outputs its travel-time metrics are read from): `env_vs_plain_sumo=` is the collection episode over plain SUMO

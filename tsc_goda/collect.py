@@ -39,7 +39,7 @@ def parse_args(argv=None):
     p.add_argument("--seed", type=int, default=0, help="episode k runs with SUMO seed `seed + k`")
     p.add_argument("--workers", type=int, default=1, help="parallel episode processes")
     p.add_argument("--no-travel-time", action="store_true",
-                   help="SUMO writes no trip outputs (about a quarter faster; the same transitions): the metadata's "
+                   help="SUMO writes no trip outputs (about 10 %% faster; the same transitions): the metadata's "
                         "behavior_travel_time then holds counts only - evaluate the controller for its travel time")
     p.add_argument("--out", default=None, help="output folder (dataset.npz + metadata.json); default "
                    "runs/collect/<scenario>__<controller>__eps<E>__seed<S> (a new one if that exists)")

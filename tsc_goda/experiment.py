@@ -216,8 +216,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                       "--out", str(out(c) / "log")]
             # the behaviour controller's travel time comes from its own evaluation (`beh`), so SUMO need not write
             # trip outputs while collecting; the transitions are the same either way, hence not in the key
-            if not col.get("travel_time", False):
-                c.args.append("--no-travel-time")
+            c.args.append("--no-travel-time")
             if len(views) > 1:
                 c.args += ["--also-observations", ",".join(views[1:])]
             c = add(0, c)

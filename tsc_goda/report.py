@@ -223,12 +223,12 @@ def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
         if any(not Path(p).exists() for p in files):
             continue  # some of its runs' files are gone (a committed CSV, or merged onto one): leave it be
         real = sub["dataset"].dropna().iloc[0] if "dataset" in sub and sub["dataset"].notna().any() else None
-        if real and Path(real).exists():
+        if real:  # every file named exists (above)
             sets["real"] = data.load(real, metadata=False)[0]["rewards"]
         for a in ("synther", "goda"):
             paths_a = sub[(sub.augmentation == a)]["augmented_dataset"].dropna() if "augmented_dataset" in sub \
                 else []
-            paths_a = [p for p in paths_a if isinstance(p, str) and p and Path(p).exists()]
+            paths_a = [p for p in paths_a if isinstance(p, str) and p]
             if paths_a:
                 sets[AUG_LABELS[a]] = data.load(paths_a[0], metadata=False)[0]["rewards"]
         if len(sets) < 1:
@@ -348,10 +348,7 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
             for a in AUG_LABELS:
                 rows = sub[(sub.learner == ln) & (sub.augmentation == a)]
                 for k, (_, r) in enumerate(rows.iterrows()):
-                    mpath = Path(str(r["policy"])).with_name("metrics.csv")
-                    if not mpath.exists():
-                        continue
-                    m = pd.read_csv(mpath)
+                    m = pd.read_csv(Path(str(r["policy"])).with_name("metrics.csv"))  # all there (above)
                     ax.plot(m["step"], m["loss"], color=f"C{list(AUG_LABELS).index(a)}", alpha=0.8,
                             label=AUG_LABELS[a] if k == 0 else None)
             ax.set_title(ln.upper())

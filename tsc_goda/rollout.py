@@ -32,7 +32,8 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
     """One full episode seeded `seed`. Returns {"metrics": ..., "transitions": {...} or None}; with `views`, the
     transitions also hold `observations@VIEW` / `next_observations@VIEW` for each other observation (computed from
     the same measurements, so one episode serves every learner's view). `travel_time=False`: SUMO writes no trip
-    outputs and the metrics hold counts only (the same transitions, about a quarter less wall time)."""
+    outputs and the metrics hold counts only (the same transitions; bench_env: 9 % less wall time on
+    jinan_1)."""
     threads = threads or int(os.environ.get("TSC_GODA_TORCH_THREADS", "0"))
     if threads:
         try:

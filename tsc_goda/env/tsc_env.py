@@ -5,7 +5,7 @@ green show yellow for the first `yellow_time` seconds of the step; right turns a
 The episode ends by time: all agents are truncated at `num_seconds`, terminations are always False.
 
 At the end of an episode `last_episode_metrics` holds the travel-time metrics of `tsc_goda.env.metrics`, computed
-from the vehroute / tripinfo / statistics files SUMO writes. Those outputs cost SUMO about a third of its run; with
+from the vehroute / tripinfo / statistics files SUMO writes. Those outputs cost SUMO 11-29 % of its run; with
 `travel_time_outputs=False` SUMO writes none (nothing else changes: the same simulation, the same transitions) and
 the metrics are the counts the env reads every second anyway (inserted, arrived, teleports) - what a collection
 run needs, whose behaviour controller is evaluated on its own.
