@@ -310,3 +310,30 @@ def test_statistics_average_each_behaviour_log_over_its_scenarios(tmp_path):
     amp = next(ln for ln in st.splitlines() if ln.startswith("| advanced_max_pressure | CQL"))
     assert [c.strip() for c in ft.split("|")[1:-1]][2] == "2"
     assert "| +6.0 [" in ft and "| -4.0 [" in amp
+
+
+def test_reward_histogram_has_one_set_per_synthetic_file_labelled_by_its_learners(tmp_path):
+    """A cell mixing observation views has a GODA file per view (CQL's amp view, DataLight's own): the figure shows
+    each, not the first row's only."""
+    import pandas as pd
+
+    from tsc_goda import data
+    from tsc_goda.report import _reward_sets
+
+    n = 20
+    arrays = {"observations": np.zeros((n, 2), np.float32), "actions": np.zeros(n, np.int64),
+              "rewards": -np.ones(n, np.float32), "next_observations": np.zeros((n, 2), np.float32),
+              "terminations": np.zeros(n, bool), "truncations": np.zeros(n, bool),
+              "episode_ids": np.zeros(n, np.int32), "timesteps": np.arange(n, dtype=np.int32),
+              "intersection_ids": np.zeros(n, np.int16), "returns_to_go": np.zeros(n, np.float32)}
+    meta = {"observation_features": ["a", "b"]}
+    real = data.save(tmp_path / "real", arrays, meta)
+    amp = data.save(tmp_path / "amp", dict(arrays, rewards=arrays["rewards"] * 2), meta)
+    dl = data.save(tmp_path / "dl", dict(arrays, rewards=arrays["rewards"] * 3), meta)
+    rows = [{"learner": ln, "augmentation": a, "dataset": str(real), "augmented_dataset": str(f) if f else ""}
+            for ln, a, f in (("cql", "none", None), ("cql", "goda", amp), ("bcq", "goda", amp),
+                             ("datalight", "goda", dl), ("cql", "synther", amp))]
+    sets = _reward_sets(pd.DataFrame(rows))
+    assert set(sets) == {"real", "GODA (cql, bcq)", "GODA (datalight)", "SynthER"}
+    assert sets["GODA (datalight)"].mean() == pytest.approx(-3.0) and sets["GODA (cql, bcq)"].mean() == -2.0
+    assert sets["real"].mean() == -1.0

@@ -211,27 +211,39 @@ def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
     return paths
 
 
-def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
+def _reward_sets(sub: pd.DataFrame) -> dict | None:
+    """{label: rewards} for one (scenario, log): the real log and each synthetic file, or None if a file named in
+    the rows is gone (a committed CSV, or one merged onto it). Learners reading another observation view
+    (DataLight) have their own augmentation with its own rewards: one histogram per file, labelled by the learners
+    trained on it when an augmentation has several."""
     from tsc_goda import data
 
+    files = [p for col in ("dataset", "augmented_dataset") if col in sub for p in sub[col].dropna()
+             if isinstance(p, str) and p]
+    if any(not Path(p).exists() for p in files):
+        return None
+    sets = {}
+    real = sub["dataset"].dropna().iloc[0] if "dataset" in sub and sub["dataset"].notna().any() else None
+    if real:
+        sets["real"] = data.load(real, metadata=False)[0]["rewards"]
+    if "augmented_dataset" not in sub:
+        return sets
+    named = sub[sub["augmented_dataset"].map(lambda p: isinstance(p, str) and bool(p))]
+    for a in ("synther", "goda", "goda_paper"):
+        by_file = named[named.augmentation == a].groupby("augmented_dataset", sort=False)["learner"] \
+            .agg(lambda s: list(dict.fromkeys(s)))
+        for path, learners in by_file.items():
+            label = AUG_LABELS[a] if len(by_file) == 1 else f"{AUG_LABELS[a]} ({', '.join(learners)})"
+            sets[label] = data.load(path, metadata=False)[0]["rewards"]
+    return sets
+
+
+def plot_reward_distributions(df: pd.DataFrame, out: Path) -> list[Path]:
     plt = _plt()
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
-        sets = {}
-        files = [p for col in ("dataset", "augmented_dataset") if col in sub for p in sub[col].dropna()
-                 if isinstance(p, str) and p]
-        if any(not Path(p).exists() for p in files):
-            continue  # some of its runs' files are gone (a committed CSV, or merged onto one): leave it be
-        real = sub["dataset"].dropna().iloc[0] if "dataset" in sub and sub["dataset"].notna().any() else None
-        if real:  # every file named exists (above)
-            sets["real"] = data.load(real, metadata=False)[0]["rewards"]
-        for a in ("synther", "goda"):
-            paths_a = sub[(sub.augmentation == a)]["augmented_dataset"].dropna() if "augmented_dataset" in sub \
-                else []
-            paths_a = [p for p in paths_a if isinstance(p, str) and p]
-            if paths_a:
-                sets[AUG_LABELS[a]] = data.load(paths_a[0], metadata=False)[0]["rewards"]
-        if len(sets) < 1:
+        sets = _reward_sets(sub)
+        if not sets:
             continue
         fig, ax = plt.subplots(figsize=(6, 4))
         allr = np.concatenate(list(sets.values()))
