@@ -140,6 +140,36 @@ def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tm
     assert prov["commands"][0] == ["python", "-m", "x"] and prov["evaluation_seeds"] == [100, 101, 102]
 
 
+def test_ablation_summary_of_a_view_without_r_hat_uses_the_model_reward_and_its_own_uniform_share(tmp_path):
+    """DataLight's view has no reward function of s' (quality.json has no mean_rhat): the summary takes the model's
+    r and says so, and the share figure labels the default with this log's own uniform share."""
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    rows = []
+    for aug, var, t in (("none", "", 250.0), ("synther", "", 260.0), ("goda", "lambda=1.2", 259.0),
+                        ("goda", "share=0.25", 252.0)):
+        q = tmp_path / "q" / f"{aug}{var}" / "dataset.npz"
+        q.parent.mkdir(parents=True)
+        (q.parent / "quality.json").write_text(json.dumps({
+            "real": {"samples": 30000}, aug: {"samples": 10000, "mean_reward": -t / 50,
+                                              "mean_reward_is": "the model's r", "min_l2": 1.0,
+                                              "dynamics_error": 0.2}}))
+        rows += [{"scenario": "jinan_1", "controller": "fixed_time", "augmentation": aug, "variant": var,
+                  "learner": "datalight", "seed": k, "average_travel_time": t + k, "delay_inclusive_travel_time": t,
+                  "augmented_dataset": "" if aug == "none" else q} for k in range(3)]
+    write_csv(grid / "results.csv", rows)
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    assert summary["GODA share=0.25"]["r_hat"] == pytest.approx(-252.0 / 50)
+    assert summary["GODA share=0.25"]["reward_is"] == "the model's r"
+    assert summary["GODA lambda=1.2"]["uniform_share"] == pytest.approx(0.25)
+    assert "share=uniform (0.25)" in res.stdout
+    assert (out / "share.png").is_file()
+
+
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     """results/tsc_cpu/finish.py: a slice in its own --out folder (another scenario) adds its runs and its
     controllers; a run already in the main grid appears once; the parts' grid.json go to provenance."""

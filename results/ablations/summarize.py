@@ -79,7 +79,14 @@ def main() -> None:
                 q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
                 if q.is_file():
                     qq = json.loads(q.read_text())[aug]
-                    rec.update(r_hat=qq["mean_rhat"], min_l2=qq["min_l2"], dynamics_error=qq["dynamics_error"])
+                    # r_hat(s') where the view's reward is a function of s' (amp); else (DataLight's view) the
+                    # synthetic r column itself, said in `reward_is`
+                    rec.update(r_hat=qq["mean_rhat"] if "mean_rhat" in qq else qq["mean_reward"],
+                               min_l2=qq["min_l2"], dynamics_error=qq["dynamics_error"],
+                               reward_is="r_hat(s')" if "mean_rhat" in qq else qq.get("mean_reward_is", "r"))
+                    real_n = json.loads(q.read_text()).get("real", {}).get("samples")
+                    if real_n and qq.get("samples"):  # a batch drawn uniformly over real + synthetic rows
+                        rec["uniform_share"] = qq["samples"] / (qq["samples"] + real_n)
             summary.append(rec)
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     write_table(summary, out / "table.md")
@@ -141,7 +148,9 @@ def _panel(axes, df, rows, labels, refs, title):
     axes[0].set_title(title, fontsize=9)
     ax2 = axes[1]
     ax2.plot(xs, [r.get("r_hat", np.nan) for r in rows], "o-", color="C3")
-    ax2.set_ylabel("mean r_hat of the synthetic data", color="C3")
+    model_r = any(r.get("reward_is", "r_hat(s')") != "r_hat(s')" for r in rows)
+    ax2.set_ylabel("mean r of the synthetic data (the model's)" if model_r else "mean r_hat of the synthetic data",
+                   color="C3")
     ax3 = ax2.twinx()
     ax3.plot(xs, [r.get("min_l2", np.nan) for r in rows], "s--", color="C4")
     ax3.set_ylabel("min-L2 to the real data", color="C4")
@@ -185,13 +194,16 @@ def figures(df, summary, out: Path, name: str, default: str) -> None:
             rows = sorted(rows, key=lambda r: _number(r["variant"]))
         labels = [r["variant"] for r in rows]
         if base is not None and base not in rows:
-            rows, labels = [base, *rows], [DEFAULT_LABEL[fam] or default, *labels]
+            label = DEFAULT_LABEL[fam] or default
+            if fam == "share" and base.get("uniform_share"):  # this log's own uniform share, not the CQL log's
+                label = f"share=uniform ({base['uniform_share']:.2f})"
+            rows, labels = [base, *rows], [label, *labels]
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
         _panel(axes, df, rows, labels, refs, f"{title}: {where}")
         fig.tight_layout()
         fig.savefig(out / f"{fam}.png", dpi=110)
         plt.close(fig)
-        print(f"wrote {out / (fam + '.png')}")
+        print(f"wrote {out / (fam + '.png')}: {', '.join(labels)}")
 
 
 if __name__ == "__main__":
