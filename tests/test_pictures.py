@@ -167,7 +167,7 @@ def test_ablation_summary_of_a_view_without_r_hat_uses_the_model_reward_and_its_
     assert summary["GODA share=0.25"]["reward_is"] == "the model's r"
     assert summary["GODA lambda=1.2"]["uniform_share"] == pytest.approx(0.25)
     assert "share=uniform (0.25)" in res.stdout
-    assert (out / "share.png").is_file()
+    assert sorted(p.name for p in out.glob("*.png")) == ["ablations.png", "share.png"]  # lambda=1.2 alone: none
 
 
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):

@@ -155,7 +155,7 @@ def _panel(axes, df, rows, labels, refs, title):
     ax3.plot(xs, [r.get("min_l2", np.nan) for r in rows], "s--", color="C4")
     ax3.set_ylabel("min-L2 to the real data", color="C4")
     ax2.set_xticks(xs, labels, rotation=20, fontsize=8)
-    ax2.set_title("synthetic data (r_hat: higher is better-controlled)", fontsize=9)
+    ax2.set_title(f"synthetic data ({'mean r' if model_r else 'r_hat'}: higher is better-controlled)", fontsize=9)
 
 
 def _number(variant: str) -> float | None:
@@ -188,7 +188,7 @@ def figures(df, summary, out: Path, name: str, default: str) -> None:
     base = next((r for r in goda if r["variant"] == default), None)
     for fam, (_, title) in FAMILIES.items():
         rows = [r for r in goda if r["family"] == fam]
-        if not rows:
+        if not rows or rows == [base]:  # no family, or only the default named as one of it: nothing ablated
             continue
         if all(_number(r["variant"]) is not None for r in rows):  # lambda=..., samples=...: in value order
             rows = sorted(rows, key=lambda r: _number(r["variant"]))
