@@ -78,13 +78,14 @@ def main() -> None:
             if aug != "none":
                 q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
                 if q.is_file():
-                    qq = json.loads(q.read_text())[aug]
+                    quality = json.loads(q.read_text())
+                    qq = quality[aug]
                     # r_hat(s') where the view's reward is a function of s' (amp); else (DataLight's view) the
                     # synthetic r column itself, said in `reward_is`
                     rec.update(r_hat=qq["mean_rhat"] if "mean_rhat" in qq else qq["mean_reward"],
                                min_l2=qq["min_l2"], dynamics_error=qq["dynamics_error"],
                                reward_is="r_hat(s')" if "mean_rhat" in qq else qq.get("mean_reward_is", "r"))
-                    real_n = json.loads(q.read_text()).get("real", {}).get("samples")
+                    real_n = quality.get("real", {}).get("samples")
                     if real_n and qq.get("samples"):  # a batch drawn uniformly over real + synthetic rows
                         rec["uniform_share"] = qq["samples"] / (qq["samples"] + real_n)
             summary.append(rec)
