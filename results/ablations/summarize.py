@@ -34,8 +34,9 @@ FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("
 """family -> (what its variant names contain, title)"""
 DEFAULT_LABEL = {"goal_scale": None, "goal_selection": "select=return", "goal_ranking": "rank=global",
                  "conditioning": "cond=agc",
-                 "gates": "all gates on", "samples": "samples=20K", "share": "share=uniform (0.45)"}
-"""how the default GODA run is labelled in each family's figure (None: it is one of the family)"""
+                 "gates": "all gates on", "samples": "samples=20K", "share": "share=uniform"}
+"""how the default GODA run is labelled in each family's figure (None: it is one of the family); the share family's
+label gets the log's own uniform share where quality.json gives the sample counts"""
 
 
 def family_of(variant: str) -> str | None:
@@ -82,9 +83,10 @@ def main() -> None:
                     qq = quality[aug]
                     # r_hat(s') where the view's reward is a function of s' (amp); else (DataLight's view) the
                     # synthetic r column itself, said in `reward_is`
-                    rec.update(r_hat=qq["mean_rhat"] if "mean_rhat" in qq else qq["mean_reward"],
-                               min_l2=qq["min_l2"], dynamics_error=qq["dynamics_error"],
-                               reward_is="r_hat(s')" if "mean_rhat" in qq else qq.get("mean_reward_is", "r"))
+                    has_rhat = "mean_rhat" in qq
+                    rec.update(r_hat=qq["mean_rhat" if has_rhat else "mean_reward"], min_l2=qq["min_l2"],
+                               dynamics_error=qq["dynamics_error"],
+                               reward_is="r_hat(s')" if has_rhat else qq.get("mean_reward_is", "r"))
                     real_n = quality.get("real", {}).get("samples")
                     if real_n and qq.get("samples"):  # a batch drawn uniformly over real + synthetic rows
                         rec["uniform_share"] = qq["samples"] / (qq["samples"] + real_n)
@@ -196,8 +198,8 @@ def figures(df, summary, out: Path, name: str, default: str) -> None:
         labels = [r["variant"] for r in rows]
         if base is not None and base not in rows:
             label = DEFAULT_LABEL[fam] or default
-            if fam == "share" and base.get("uniform_share"):  # this log's own uniform share, not the CQL log's
-                label = f"share=uniform ({base['uniform_share']:.2f})"
+            if fam == "share" and base.get("uniform_share"):
+                label += f" ({base['uniform_share']:.2f})"
             rows, labels = [base, *rows], [label, *labels]
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
         _panel(axes, df, rows, labels, refs, f"{title}: {where}")
