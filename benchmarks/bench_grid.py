@@ -4,10 +4,12 @@ Runs `experiments/paper_tsc_cpu.toml` sliced to one scenario and one behaviour l
 the collection, the behaviour and reference evaluations, SynthER / GODA / GODA-paper per observation view, 3
 learners x 3 seeds x 4 training sets, each policy on 3 episodes) into a fresh folder, and prints
 
-    cell_wall_s=...  cpu_utilisation=...  tasks=...
+    cell_wall_s=...  cpu_utilisation=...  machine_utilisation=...  tasks=...
     stage_s collect=... augment=... train=... evaluate=...   (summed wall seconds of each stage's tasks)
 
-cpu_utilisation = busy core-seconds (the stage processes' CPU time, from wait4) / (wall x cores). Pass `--out DIR`
+cpu_utilisation = busy core-seconds (the stage processes' CPU time, from wait4) / (wall x cores);
+machine_utilisation = the share of the machine's core-time busy meanwhile, whoever used it (/proc/stat): well above
+cpu_utilisation, another job shared the cores and cell_wall_s is not the cell's cost. Pass `--out DIR`
 to keep the cell (a folder already holding part of it resumes, and then the figures are not the cell's cost);
 `--seeds 0` to time one seed, `--learners cql` one learner's column (a learner slice still collects every view).
 About 45 min on 2 cores for BCQ, BCQ tau 0.1 and CQL; DataLight's 12 trainings add about 70 min.
@@ -46,6 +48,7 @@ def main(argv=None) -> int:
     stats = run_grid(grid, out, "local", workers=args.workers, quiet=False, only=only,
                      command=["python", "benchmarks/bench_grid.py", *sys.argv[1:]])
     print(f"cell_wall_s={stats['wall_seconds']:.0f} cpu_utilisation={stats['cpu_utilisation']} "
+          f"machine_utilisation={stats['machine_utilisation']} "
           f"tasks={stats['computed']} (cached {stats['cached']}) workers={args.workers} cores={stats['cores']}")
     print("stage_s " + " ".join(f"{k}={v:.0f}" for k, v in stats["stage_seconds"].items()))
     print(f"results: {out / 'results.csv'}")

@@ -48,8 +48,22 @@ def test_grid_results_have_one_row_per_run(local_run):
     assert stats["cpu_seconds"] > 0 and 0 < stats["cpu_utilisation"] <= 1.05
     assert stats["cpu_utilisation"] == pytest.approx(stats["cpu_seconds"] / (stats["wall_seconds"] * stats["cores"]),
                                                      abs=1e-3)
+    # the machine's cores were at least as busy as the grid kept them (its stage processes ran on them)
+    assert stats["cpu_utilisation"] - 0.05 <= stats["machine_utilisation"] <= 1.0
+    assert json.loads((out / "grid.json").read_text())["machine_utilisation"] == stats["machine_utilisation"]
     assert set(stats["stage_seconds"]) == {"collect", "augment", "train", "evaluate"}
     assert len(_rows(out / "behavior.csv")) == 1
+
+
+def test_machine_utilisation_reads_busy_and_idle_ticks():
+    from tsc_goda.experiment import machine_cpu_times, machine_utilisation
+
+    # /proc/stat: user nice system idle iowait irq softirq steal guest guest_nice
+    before = machine_cpu_times("cpu  100 0 50 800 50 0 0 0 0 0\ncpu0 50 0 25 400 25 0 0 0 0 0\n")
+    after = machine_cpu_times("cpu  400 0 150 900 50 0 0 0 0 0\ncpu0 200 0 75 450 25 0 0 0 0 0\n")
+    assert before == (150, 1000) and after == (550, 1500)
+    assert machine_utilisation(before, after) == 0.8  # 400 busy ticks of 500
+    assert machine_utilisation(None, after) is None and machine_cpu_times("") is None
 
 
 def test_grid_json_records_what_produced_the_results(local_run):

@@ -534,13 +534,39 @@ def provenance(command: list[str] | None = None) -> dict:
             "command": command}
 
 
+def machine_cpu_times(stat: str | None = None) -> tuple[int, int] | None:
+    """(busy, total) clock ticks of all this machine's cores since boot, from /proc/stat's first line (Linux), or
+    None where there is none. Busy = total - idle - iowait; guest time is already inside user/nice."""
+    if stat is None:
+        try:
+            stat = Path("/proc/stat").read_text()
+        except OSError:
+            return None
+    fields = stat.splitlines()[0].split() if stat.strip() else []
+    if not fields or fields[0] != "cpu":
+        return None
+    ticks = [int(v) for v in fields[1:9]]  # user nice system idle iowait irq softirq steal
+    total = sum(ticks)
+    return total - ticks[3] - ticks[4], total
+
+
+def machine_utilisation(before: tuple[int, int] | None, after: tuple[int, int] | None) -> float | None:
+    """Share of the machine's core-time busy between two `machine_cpu_times` readings, whoever used it: beside the
+    grid's own cpu_utilisation it tells a grid that shared the cores (both low: the cores idled; the machine's
+    high: another job held them) from one that left them idle."""
+    if before is None or after is None or after[1] <= before[1]:
+        return None
+    return round((after[0] - before[0]) / (after[1] - before[1]), 3)
+
+
 def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, address: str | None = None,
              quiet: bool = False, only: str | None = None, command: list[str] | None = None) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     cache = out / "cache"
     waves, rows = plan(grid, cache)
-    t0 = time.perf_counter()
+    t0, ticks0 = time.perf_counter(), machine_cpu_times()
     stats = execute(waves, cache, executor, workers, address, quiet)
+    stats["machine_utilisation"] = machine_utilisation(ticks0, machine_cpu_times()) if stats["computed"] else None
     results = collect_results(rows, cache)
     write_csv(out / "results.csv", results, RESULT_COLUMNS)
     write_csv(out / "behavior.csv", behavior_results(grid, waves, cache), BEHAVIOR_COLUMNS)
@@ -576,7 +602,8 @@ def main(argv=None) -> int:
           f"{stats['wall_seconds']} s; results in {Path(args.out) / 'results.csv'}")
     if stats["computed"]:
         print(f"cpu_utilisation={stats['cpu_utilisation']} ({stats['cpu_seconds']} busy core-seconds of "
-              f"{stats['wall_seconds'] * stats['cores']:.0f} on {stats['cores']} cores); stage seconds: "
+              f"{stats['wall_seconds'] * stats['cores']:.0f} on {stats['cores']} cores; the machine's cores "
+              f"{stats['machine_utilisation']} busy, whoever used them); stage seconds: "
               + ", ".join(f"{k} {v}" for k, v in stats["stage_seconds"].items()))
     return 0
 
