@@ -100,6 +100,40 @@ def test_bootstrap_interval_of_a_difference():
     assert d == 0.0 and lo < 0 < hi  # spread swamps it
 
 
+def test_t_quantiles_match_the_tables():
+    from tsc_goda.report import t_quantile
+
+    for df, q in ((1, 12.706), (2, 4.303), (3, 3.182), (10, 2.228), (30, 2.042), (1e6, 1.960)):
+        assert t_quantile(0.975, df) == pytest.approx(q, abs=2e-3)
+    assert t_quantile(0.95, 5) == pytest.approx(2.015, abs=2e-3)
+
+
+def test_welch_interval_covers_a_null_difference_at_its_level():
+    """With 3 seeds a side the percentile bootstrap's "95 %" interval misses a true zero difference about a fifth of
+    the time; Welch's t interval, the report's †, holds it ~95 % of the time, for one cell and for a city's mean."""
+    from tsc_goda.report import _ci, _diff, welch_diff
+
+    rng = np.random.default_rng(0)
+    for k in (1, 4):
+        hit_t = hit_b = 0
+        for i in range(400):
+            sd = rng.uniform(0.5, 10.0, (2, k))
+            a = [rng.normal(0.0, sd[0, j], 3) for j in range(k)]
+            b = [rng.normal(0.0, sd[1, j], 3) for j in range(k)]
+            d, lo, hi = welch_diff(a, b)
+            assert d == pytest.approx(np.mean([x.mean() for x in a]) - np.mean([x.mean() for x in b]))
+            hit_t += lo <= 0 <= hi
+            _, lo, hi, _ = _diff(a, b, n_boot=1000, seed=i)
+            hit_b += lo <= 0 <= hi
+        assert 0.92 <= hit_t / 400 <= 0.98 and hit_b / 400 < 0.9
+    assert np.isnan(welch_diff([np.array([1.0])], [np.array([2.0, 3.0])])[1])  # one seed: no variance, no interval
+    # a bootstrap star Welch does not back: one seed of three far off (the bootstrap sees only 10 resamples)
+    a, b = np.array([10.0, 11.0, 15.0]), np.array([8.0, 8.5, 9.0])
+    assert _ci(_diff([a], [b]), [a], [b]).endswith("%) *")
+    a, b = np.array([9.0, 10.0, 11.0]), np.array([0.0, 1.0, 2.0])
+    assert _ci(_diff([a], [b]), [a], [b]).endswith("%) *†")
+
+
 def test_alignment_of_reward_and_travel_time(tmp_path):
     import pandas as pd
 
@@ -156,10 +190,11 @@ def test_statistics_give_differences_with_intervals_cities_and_the_best_controll
     assert cols[3] == "GODA"
     def parse(txt):
         d, lo, hi = (float(x) for x in txt.replace("[", " ").replace(",", " ").replace("]", " ").split()[:3])
-        return d, lo, hi, txt.endswith("*")
+        return d, lo, hi, "*" in txt
 
     d, lo, hi, sig = parse(cols[4])  # GODA - Original: -10 on every seed, seeds resampled independently
     assert d == -10.0 and -12.0 < lo < -10.0 < hi < -8.0 and sig
+    assert cols[4].endswith("*†")  # Welch's interval (spread 1 a side, 4 df: +-2.3) excludes 0 too
     assert parse(cols[5])[0] == -8.0 and parse(cols[5])[3]
     d, lo, hi, sig = parse(cols[6])  # GODA-paper - Original: noise around the original
     assert d == 0.0 and lo < 0 < hi and not sig

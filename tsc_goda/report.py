@@ -8,6 +8,7 @@ controllers' own travel times alongside) and PNG figures.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -497,8 +498,8 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
         for f, g in sorted(sub.groupby("log_fraction"), key=lambda x: x[0]):
             x = {a: g[g.augmentation == a][metric].to_numpy(float) for a in augs}
             cells = [_mean_sd(v) for v in x.values()]
-            diffs = [_ci(_diff([x["goda"]], [x[b]])) if len(x.get("goda", [])) and len(x.get(b, [])) else ""
-                     for b in ("none", "synther")]
+            diffs = [_ci(_diff([x["goda"]], [x[b]]), [x["goda"]], [x[b]])
+                     if len(x.get("goda", [])) and len(x.get(b, [])) else "" for b in ("none", "synther")]
             n = _transitions(g)
             lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {f:.0%} | {n} | " + " | ".join(cells + diffs) + " |")
             for a, v in x.items():
@@ -509,7 +510,7 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
     note = ("Logs cut to a share of their whole (episode, intersection) trajectories (`python -m tsc_goda.data "
             "subset`, nested: each smaller log is part of every larger one); SynthER and GODA draw the same number "
             "of synthetic samples from every log size. Differences: mean over seeds and 95 % bootstrap interval "
-            "(`*`: excludes 0).\n\n")
+            "(`*`: excludes 0; `†`: Welch's t interval excludes 0 too).\n\n")
     return note + "\n".join(lines) + "\n", pd.DataFrame(recs)
 
 
@@ -568,8 +569,50 @@ def _diff(a_cells, b_cells, n_boot: int = 10_000, level: float = 0.95,
     return float(ma - mb), float(lo), float(hi), float(100 * (ma - mb) / mb)
 
 
-def _ci(d: tuple) -> str:
+def t_quantile(p: float, df: float) -> float:
+    """The p-quantile (p > 0.5) of Student's t with df (> 0, fractional allowed) degrees of freedom: the density
+    integrated by the trapezoid rule on a fine grid, the quantile by bisection (no scipy in the requirements)."""
+    logc = math.lgamma((df + 1) / 2) - math.lgamma(df / 2) - 0.5 * math.log(df * math.pi)
+
+    def cdf(x: float) -> float:
+        t = np.linspace(0.0, x, 20_001)
+        f = np.exp(logc - (df + 1) / 2 * np.log1p(t * t / df))
+        return 0.5 + float(((f[1:] + f[:-1]) / 2).sum() * (t[1] - t[0]))
+
+    lo, hi = 0.0, 1.0
+    while cdf(hi) < p:
+        lo, hi = hi, hi * 2
+    for _ in range(50):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if cdf(mid) < p else (lo, mid)
+    return (lo + hi) / 2
+
+
+def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, float]:
+    """(mean over cells of a - b, Welch's t interval): each cell's seed means are independent with the sample
+    variance over its seeds, the degrees of freedom Welch-Satterthwaite's. NaN bounds where a cell has one seed.
+    Beside the percentile bootstrap, which with 3 seeds a side covers a true difference ~79 % of the time, not 95 %
+    (results/statistics/coverage.py), this interval is the conservative check."""
+    k = len(a_cells)
+    d = float(np.mean([a.mean() for a in a_cells]) - np.mean([b.mean() for b in b_cells]))
+    parts = [(c.var(ddof=1) / len(c) / k ** 2, len(c) - 1) for c in (*a_cells, *b_cells) if len(c)]
+    if any(n < 1 for _, n in parts):
+        return d, float("nan"), float("nan")
+    var = sum(v for v, _ in parts)
+    if var == 0:
+        return d, d, d
+    df = var ** 2 / sum(v ** 2 / n for v, n in parts)
+    half = t_quantile(1 - (1 - level) / 2, df) * math.sqrt(var)
+    return d, d - half, d + half
+
+
+def _ci(d: tuple, a_cells=None, b_cells=None) -> str:
+    """"d [lo, hi] (pct %)" with * where the bootstrap interval excludes 0 and † where Welch's t interval of the same
+    cells does too (given the cells)."""
     mark = " *" if d[1] > 0 or d[2] < 0 else ""
+    if mark and a_cells is not None:
+        _, lo, hi = welch_diff(a_cells, b_cells)
+        mark += "†" if lo > 0 or hi < 0 else ""
     return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
 
 
@@ -581,7 +624,7 @@ def _pooled_rows(groups: dict, pairs, what: str, count: str) -> list[str]:
         row = [g, ln.upper(), str(len(groups[(g, ln, *pairs[0])]["a"]))]
         for a, b in pairs:
             v = groups.get((g, ln, a, b))
-            row.append(_ci(_diff(v["a"], v["b"])) if v and v["a"] else "")
+            row.append(_ci(_diff(v["a"], v["b"]), v["a"], v["b"]) if v and v["a"] else "")
         rows.append("| " + " | ".join(row) + " |")
     return rows
 
@@ -610,7 +653,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         n_best += best == "goda"
         row = [scen, ctrl, ln.upper(), AUG_LABELS.get(best, best)]
         for a, b in pairs:
-            row.append(_ci(_diff([by[a]], [by[b]])) if a in by and b in by else "")
+            row.append(_ci(_diff([by[a]], [by[b]]), [by[a]], [by[b]]) if a in by and b in by else "")
             cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []})
             logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})
             if a in by and b in by:
@@ -620,8 +663,10 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         lines.append("| " + " | ".join(row) + " |")
     out = [f"Differences in {metric.replace('_', ' ')} (s; negative = the first is better), mean over training "
            "seeds with a 95 % percentile bootstrap interval (seeds resampled within each cell) and the difference "
-           "in % of the second; * = the interval excludes 0. With 3 seeds an interval is wide: it says how "
-           "little 3 seeds pin down.", "", *lines, "",
+           "in % of the second; * = the interval excludes 0; † = Welch's t interval (the cells' seed variances, "
+           "Welch-Satterthwaite degrees of freedom) excludes 0 too. With 3 seeds a side the percentile bootstrap "
+           "covers a true difference about 79 % of the time, not 95 % (results/statistics/coverage.py): a * "
+           "without † is a weak claim.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
             "interval resamples seeds within every cell):", "", *_pooled_rows(cells, pairs, "city", "cells"), ""]
