@@ -328,3 +328,18 @@ def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_pa
     assert any(t.stage == "train" and times[h][0] < times[slow][1] for h, t in every.items())
     assert any(t.stage == "evaluate" and "policy" in t.key and times[h][0] < times[slow][1]
                for h, t in every.items())
+
+
+def test_quick_pipeline_trains_each_learner_at_the_evidence_grids_budget(tmp_path):
+    """The budgets came from learning curves (results/tsc_cpu/budgets): CQL needs 10 000 steps where the others
+    plateau at 5 000; the quick pipeline must not train CQL mid-oscillation (it gave 536 s at 5 000, behaviour 378)."""
+    from tsc_goda.experiment import plan
+    from tsc_goda.pipeline import pipeline_grid
+
+    paper = load_grid(ROOT / "experiments" / "paper_tsc_cpu.toml")
+    waves = plan(pipeline_grid("quick", "jinan_1", "fixed_time", 0.1), tmp_path / "c")[0]
+    trains = [t for w in waves for t in w if t.stage == "train"]
+    assert {t.key["algo"] for t in trains} == {"bcq", "cql", "datalight"}
+    for t in trains:
+        want = paper["train"].get(t.key["algo"], {}).get("steps", paper["train"]["steps"])
+        assert t.args[t.args.index("--steps") + 1] == str(want), t.key["algo"]

@@ -134,6 +134,21 @@ def test_welch_interval_covers_a_null_difference_at_its_level():
     assert _ci(_diff([a], [b]), [a], [b]).endswith("%) *†")
 
 
+def test_one_seed_gets_no_interval_and_no_star(tmp_path):
+    """The quick pipeline trains one seed: a bootstrap of one value has zero width and would "exclude" 0."""
+    rows = [("jinan_1", "fixed_time", a, "cql", 0, t) for a, t in (("none", 300.0), ("synther", 290.0),
+                                                                    ("goda", 280.0))]
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows, HEADER)
+    make_report(res, tmp_path / "rep")
+    st = (tmp_path / "rep" / "statistics.md").read_text()
+    cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
+    assert "-20.0 (-6.7 %) (one seed: no interval)" in cell and "*" not in cell and "[" not in cell
+    city_row = next(ln for ln in st.splitlines() if ln.startswith("| Jinan | CQL"))
+    assert "one seed: no interval" in city_row and "*" not in city_row
+
+
 def test_alignment_of_reward_and_travel_time(tmp_path):
     import pandas as pd
 

@@ -20,11 +20,14 @@ from tsc_goda.experiment import run_grid, validate_grid
 from tsc_goda.report import make_report
 
 PROFILES = {
-    "quick": {  # ~15 minutes on 2 CPU cores
+    "quick": {  # ~22 minutes on 2 CPU cores (1 243 s measured with CQL at 5 000 steps; DataLight's trainings most)
         "learners": ["bcq", "cql", "datalight"], "seeds": [0],
         "collect": {"samples": 24000, "workers": 1},  # the grid already runs two tasks at once
         "augment": {"profile": "cpu", "samples": 10000, "steps": 5000},
-        "train": {"steps": 5000},
+        # CQL 10 000 steps as in the evidence grid: at 5 000 its Q-values still oscillate (results/tsc_cpu/budgets:
+        # seed 0 at 497.5 s after 5 000 steps, both seeds within ~1 % of their plateau from 10 000), and the quick
+        # pipeline's one seed showed it (CQL on the original log 536 s, the fixed-time behaviour 378 s)
+        "train": {"steps": 5000, "cql": {"steps": 10000}},
         "evaluate": {"episodes": 1},
     },
     "paper": {

@@ -460,7 +460,8 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
             diff = ""
             if aug != "none" and len(base) and len(x):
                 d, lo, hi = mean_diff_ci(x, base)
-                diff = f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]"
+                diff = f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]" if min(len(x), len(base)) > 1 else \
+                    f"{d:+.1f} (one seed: no interval)"
             label = AUG_LABELS.get(aug, aug) + (f" ({var})" if var else "")
             lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {label} | {len(x)} | {cell} | {diff} |")
     return "\n".join(lines) + "\n"
@@ -608,7 +609,10 @@ def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, flo
 
 def _ci(d: tuple, a_cells=None, b_cells=None) -> str:
     """"d [lo, hi] (pct %)" with * where the bootstrap interval excludes 0 and † where Welch's t interval of the same
-    cells does too (given the cells)."""
+    cells does too (given the cells). A cell with one seed has no spread to resample: its difference is shown
+    without an interval or a mark (a one-seed bootstrap interval has zero width and would always "exclude" 0)."""
+    if a_cells is not None and any(len(c) < 2 for c in (*a_cells, *b_cells)):
+        return f"{d[0]:+.1f} ({d[3]:+.1f} %) (one seed: no interval)"
     mark = " *" if d[1] > 0 or d[2] < 0 else ""
     if mark and a_cells is not None:
         _, lo, hi = welch_diff(a_cells, b_cells)
