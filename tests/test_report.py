@@ -127,6 +127,7 @@ def test_welch_interval_covers_a_null_difference_at_its_level():
             hit_b += lo <= 0 <= hi
         assert 0.92 <= hit_t / 400 <= 0.98 and hit_b / 400 < 0.9
     assert np.isnan(welch_diff([np.array([1.0])], [np.array([2.0, 3.0])])[1])  # one seed: no variance, no interval
+    assert np.isnan(welch_diff([np.full(3, 442.4)], [np.full(3, 442.0)])[1])  # no seed differs: nothing measured
     # a bootstrap star Welch does not back: one seed of three far off (the bootstrap sees only 10 resamples)
     a, b = np.array([10.0, 11.0, 15.0]), np.array([8.0, 8.5, 9.0])
     assert _ci(_diff([a], [b]), [a], [b]).endswith("%) *")

@@ -591,17 +591,18 @@ def t_quantile(p: float, df: float) -> float:
 
 def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, float]:
     """(mean over cells of a - b, Welch's t interval): each cell's seed means are independent with the sample
-    variance over its seeds, the degrees of freedom Welch-Satterthwaite's. NaN bounds where a cell has one seed.
-    Beside the percentile bootstrap, which with 3 seeds a side covers a true difference ~79 % of the time, not 95 %
+    variance over its seeds, the degrees of freedom Welch-Satterthwaite's. NaN bounds where a cell has one seed or
+    no seed differs. Beside the percentile bootstrap, which with 3 seeds a side covers a true difference ~80 % of the
+    time, not 95 %
     (results/statistics/coverage.py), this interval is the conservative check."""
     k = len(a_cells)
     d = float(np.mean([a.mean() for a in a_cells]) - np.mean([b.mean() for b in b_cells]))
     parts = [(c.var(ddof=1) / len(c) / k ** 2, len(c) - 1) for c in (*a_cells, *b_cells) if len(c)]
     if any(n < 1 for _, n in parts):
         return d, float("nan"), float("nan")
+    if all(np.ptp(c) == 0 for c in (*a_cells, *b_cells)):  # every seed alike: no spread measured, no interval
+        return d, float("nan"), float("nan")
     var = sum(v for v, _ in parts)
-    if var == 0:
-        return d, d, d
     df = var ** 2 / sum(v ** 2 / n for v, n in parts)
     half = t_quantile(1 - (1 - level) / 2, df) * math.sqrt(var)
     return d, d - half, d + half
@@ -669,7 +670,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            "seeds with a 95 % percentile bootstrap interval (seeds resampled within each cell) and the difference "
            "in % of the second; * = the interval excludes 0; † = Welch's t interval (the cells' seed variances, "
            "Welch-Satterthwaite degrees of freedom) excludes 0 too. With 3 seeds a side the percentile bootstrap "
-           "covers a true difference about 79 % of the time, not 95 % (results/statistics/coverage.py): a * "
+           "covers a true difference about 80 % of the time, not 95 % (results/statistics/coverage.py): a * "
            "without † is a weak claim.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
