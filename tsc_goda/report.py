@@ -482,6 +482,13 @@ def full_logs(df: pd.DataFrame) -> pd.DataFrame:
     return df[_log_fraction(df) >= 1.0]
 
 
+def headline_runs(df: pd.DataFrame) -> pd.DataFrame:
+    """Runs on whole logs without an ablation variant (an empty or missing variant): the evidence table's runs, for
+    scripts that read a results.csv holding the log-size study's and the ablations' rows too."""
+    df = full_logs(df)
+    return df[df["variant"].isna() | (df["variant"].astype(str) == "")] if "variant" in df else df
+
+
 def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str, pd.DataFrame]:
     """The log-size study: per (scenario, log, learner) and share of the log, each training data's mean +- std over
     seeds, and GODA - Original and GODA - SynthER with 95 % bootstrap intervals. ('', empty) without subsets."""

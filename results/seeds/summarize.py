@@ -21,15 +21,12 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
-from tsc_goda.report import AUG_LABELS, make_report  # noqa: E402
+from tsc_goda.report import AUG_LABELS, headline_runs, make_report  # noqa: E402
 
 
 def reproduced(here: pd.DataFrame, committed: pd.DataFrame) -> str:
     key = ["scenario", "controller", "learner", "augmentation", "seed"]
-    if "log_fraction" in committed:
-        committed = committed[committed["log_fraction"].fillna(1.0) == 1.0]
-    if "variant" in committed:
-        committed = committed[committed["variant"].isna() | (committed["variant"].astype(str) == "")]
+    committed = headline_runs(committed)
     both = here.merge(committed[key + ["average_travel_time"]], on=key, suffixes=("_here", "_committed"))
     if both.empty:
         return "No seed of this grid is in the committed results.\n"

@@ -18,7 +18,7 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
-from tsc_goda.report import full_logs, t_quantile  # noqa: E402
+from tsc_goda.report import headline_runs, t_quantile  # noqa: E402
 
 
 def seeds_for(share: float, s: float, m: float, cap: int = 200) -> int | None:
@@ -33,9 +33,7 @@ def main() -> None:
     p.add_argument("--results", default=str(ROOT / "results" / "tsc_cpu" / "results.csv"))
     p.add_argument("--out", default=str(ROOT / "results" / "statistics"))
     args = p.parse_args()
-    df = full_logs(pd.read_csv(args.results))
-    if "variant" in df:
-        df = df[df["variant"].isna() | (df["variant"].astype(str) == "")]
+    df = headline_runs(pd.read_csv(args.results))
     rows = ["| scenario | log | learner | mean (s) | pooled seed std (s) | seeds for 1 % | seeds for 3 % |",
             "|---|---|---|---|---|---|---|"]
     need = []

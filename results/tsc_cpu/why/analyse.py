@@ -26,6 +26,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[3]))
 from tsc_goda import data  # noqa: E402
+from tsc_goda.report import headline_runs  # noqa: E402
 
 
 def movements_of(phase: str) -> list[str]:
@@ -67,10 +68,8 @@ def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
 
 
 def cells(results: Path, learner: str, out: Path) -> None:
-    df = pd.read_csv(results)
-    if "log_fraction" in df:
-        df = df[df["log_fraction"].fillna(1.0) == 1.0]
-    df = df[(df["learner"] == learner) & (df["variant"].isna() | (df["variant"].astype(str) == ""))]
+    df = headline_runs(pd.read_csv(results))
+    df = df[df["learner"] == learner]
     rows = []
     for (scen, ctrl), g in df.groupby(["scenario", "controller"], sort=False):
         tt = g.groupby("augmentation")["average_travel_time"].mean()
