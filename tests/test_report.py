@@ -130,9 +130,9 @@ def test_welch_interval_covers_a_null_difference_at_its_level():
     assert np.isnan(welch_diff([np.full(3, 442.4)], [np.full(3, 442.0)])[1])  # no seed differs: nothing measured
     # a bootstrap star Welch does not back: one seed of three far off (the bootstrap sees only 10 resamples)
     a, b = np.array([10.0, 11.0, 15.0]), np.array([8.0, 8.5, 9.0])
-    assert _ci(_diff([a], [b]), [a], [b]).endswith("%) *")
+    assert _ci([a], [b]).endswith("%) *")
     a, b = np.array([9.0, 10.0, 11.0]), np.array([0.0, 1.0, 2.0])
-    assert _ci(_diff([a], [b]), [a], [b]).endswith("%) *†")
+    assert _ci([a], [b]).endswith("%) *†")
 
 
 def test_one_seed_gets_no_interval_and_no_star(tmp_path):

@@ -506,7 +506,7 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
         for f, g in sorted(sub.groupby("log_fraction"), key=lambda x: x[0]):
             x = {a: g[g.augmentation == a][metric].to_numpy(float) for a in augs}
             cells = [_mean_sd(v) for v in x.values()]
-            diffs = [_ci(_diff([x["goda"]], [x[b]]), [x["goda"]], [x[b]])
+            diffs = [_ci([x["goda"]], [x[b]])
                      if len(x.get("goda", [])) and len(x.get(b, [])) else "" for b in ("none", "synther")]
             n = _transitions(g)
             lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {f:.0%} | {n} | " + " | ".join(cells + diffs) + " |")
@@ -615,14 +615,15 @@ def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, flo
     return d, d - half, d + half
 
 
-def _ci(d: tuple, a_cells=None, b_cells=None) -> str:
-    """"d [lo, hi] (pct %)" with * where the bootstrap interval excludes 0 and † where Welch's t interval of the same
-    cells does too (given the cells). A cell with one seed has no spread to resample: its difference is shown
-    without an interval or a mark (a one-seed bootstrap interval has zero width and would always "exclude" 0)."""
-    if a_cells is not None and any(len(c) < 2 for c in (*a_cells, *b_cells)):
+def _ci(a_cells, b_cells) -> str:
+    """The mean over cells of a - b as "d [lo, hi] (pct %)": * where the bootstrap interval excludes 0, † where
+    Welch's t interval of the same cells does too. A cell with one seed has no spread to resample: its difference is
+    shown without an interval or a mark (a one-seed bootstrap interval has zero width and would always "exclude" 0)."""
+    d = _diff(a_cells, b_cells)
+    if any(len(c) < 2 for c in (*a_cells, *b_cells)):
         return f"{d[0]:+.1f} ({d[3]:+.1f} %) (one seed: no interval)"
     mark = " *" if d[1] > 0 or d[2] < 0 else ""
-    if mark and a_cells is not None:
+    if mark:
         _, lo, hi = welch_diff(a_cells, b_cells)
         mark += "†" if lo > 0 or hi < 0 else ""
     return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
@@ -636,7 +637,7 @@ def _pooled_rows(groups: dict, pairs, what: str, count: str) -> list[str]:
         row = [g, ln.upper(), str(len(groups[(g, ln, *pairs[0])]["a"]))]
         for a, b in pairs:
             v = groups.get((g, ln, a, b))
-            row.append(_ci(_diff(v["a"], v["b"]), v["a"], v["b"]) if v and v["a"] else "")
+            row.append(_ci(v["a"], v["b"]) if v and v["a"] else "")
         rows.append("| " + " | ".join(row) + " |")
     return rows
 
@@ -665,7 +666,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         n_best += best == "goda"
         row = [scen, ctrl, ln.upper(), AUG_LABELS.get(best, best)]
         for a, b in pairs:
-            row.append(_ci(_diff([by[a]], [by[b]]), [by[a]], [by[b]]) if a in by and b in by else "")
+            row.append(_ci([by[a]], [by[b]]) if a in by and b in by else "")
             cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []})
             logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})
             if a in by and b in by:
