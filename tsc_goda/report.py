@@ -598,13 +598,12 @@ def t_quantile(p: float, df: float) -> float:
 
 def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, float]:
     """(mean over cells of a - b, Welch's t interval): each cell's seed means are independent with the sample
-    variance over its seeds, the degrees of freedom Welch-Satterthwaite's. NaN bounds where a cell has one seed or
-    no seed differs. Beside the percentile bootstrap, which with 3 seeds a side covers a true difference ~80 % of the
-    time, not 95 %
-    (results/statistics/coverage.py), this interval is the conservative check."""
+    variance over its seeds, the degrees of freedom Welch-Satterthwaite's. NaN bounds where a cell has fewer than two
+    seeds or no seed differs. Beside the percentile bootstrap, which with 3 seeds a side covers a true difference
+    ~80 % of the time, not 95 % (results/statistics/coverage.py), this interval is the conservative check."""
     k = len(a_cells)
     d = float(np.mean([a.mean() for a in a_cells]) - np.mean([b.mean() for b in b_cells]))
-    parts = [(c.var(ddof=1) / len(c) / k ** 2, len(c) - 1) for c in (*a_cells, *b_cells) if len(c)]
+    parts = [(c.var(ddof=1) / len(c) / k ** 2, len(c) - 1) for c in (*a_cells, *b_cells)]
     if any(n < 1 for _, n in parts):
         return d, float("nan"), float("nan")
     if all(np.ptp(c) == 0 for c in (*a_cells, *b_cells)):  # every seed alike: no spread measured, no interval
