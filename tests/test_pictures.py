@@ -3,6 +3,7 @@ and the evaluation's per-intersection values and episode return they are drawn f
 
 import csv
 import json
+import shutil
 import subprocess
 import sys
 
@@ -168,6 +169,49 @@ def test_ablation_summary_of_a_view_without_r_hat_uses_the_model_reward_and_its_
     assert summary["GODA lambda=1.2"]["uniform_share"] == pytest.approx(0.25)
     assert "share=uniform (0.25)" in res.stdout
     assert sorted(p.name for p in out.glob("*.png")) == ["ablations.png", "share.png"]  # lambda=1.2 alone: none
+
+
+def test_ablation_summary_marks_welch_and_regenerates_in_place_without_the_caches(tmp_path):
+    """The table marks * where the bootstrap interval excludes 0 and *† where Welch's t interval does too; run with
+    GRID_DIR = OUT_DIR after the diffusion runs' quality.json are gone, it rebuilds table and figures from the
+    committed results.csv, keeps r_hat / min-L2 from the committed summary.json and keeps provenance.json."""
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    runs = {("none", ""): [300.0, 301.0, 302.0], ("synther", ""): [296.0, 299.0, 300.0],
+            ("goda", "lambda=1.2"): [270.0, 271.0, 272.0], ("goda", "lambda=1.5"): [280.0, 290.0, 285.0]}
+    rows = []
+    for (aug, var), tts in runs.items():
+        q = tmp_path / "q" / f"{aug}{var}" / "dataset.npz"
+        q.parent.mkdir(parents=True)
+        (q.parent / "quality.json").write_text(json.dumps({aug: {"mean_rhat": -tts[0] / 40, "min_l2": 1.5,
+                                                                 "dynamics_error": 0.3}}))
+        rows += [{"scenario": "jinan_1", "controller": "fixed_time", "augmentation": aug, "variant": var,
+                  "learner": "cql", "seed": k, "average_travel_time": t, "delay_inclusive_travel_time": t,
+                  "augmented_dataset": "" if aug == "none" else q} for k, t in enumerate(tts)]
+    write_csv(grid / "results.csv", rows)
+    (grid / "grid.json").write_text(json.dumps({"grid": {"evaluate": {"seed": 100, "episodes": 3}},
+                                                "wall_seconds": 9.0}))
+    out = tmp_path / "out"
+    script = str(ROOT / "results" / "ablations" / "summarize.py")
+    res = subprocess.run([sys.executable, script, grid, out], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    table = (out / "table.md").read_text()
+    # SynthER - Original: -2.7, bootstrap [-5.0, -0.7] excludes 0, Welch [-7.0, +1.7] does not
+    assert "| SynthER | 3 | 298.3 ± 2.1 | -2.7 [-5.0, -0.7] * |" in table
+    assert "| GODA lambda=1.2 | 3 | 271.0 ± 1.0 | -30.0 [-31.3, -28.7] *† |" in table
+    summary = json.loads((out / "summary.json").read_text())
+    first = {r["data"]: r for r in summary}
+    assert first["SynthER"]["vs_original_welch_ci"][1] > 0 > first["SynthER"]["vs_original_ci"][1]
+    prov = (out / "provenance.json").read_text()
+    shutil.rmtree(tmp_path / "q")  # the grid's caches gone: regenerate the committed folder from itself
+    (out / "table.md").unlink()
+    res = subprocess.run([sys.executable, script, out, out], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    assert (out / "table.md").read_text() == table
+    again = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    assert again["GODA lambda=1.5"]["min_l2"] == 1.5 and again["SynthER"]["r_hat"] == first["SynthER"]["r_hat"]
+    regenerated = json.loads((out / "provenance.json").read_text())
+    assert "regenerated" in regenerated and regenerated["run"] == json.loads(prov)["run"]
 
 
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):

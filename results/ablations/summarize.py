@@ -1,17 +1,22 @@
 """Ablation table and figures from an ablation grid's results.csv (experiment with [[variants]]).
 
 Per variant: the learners' travel time (mean ± std over seeds, whisker only with >= 2 seeds), GODA − Original and
-GODA − SynthER (95 % bootstrap over seeds), and the synthetic data's r_hat (mean reward from s') and min-L2 to the
-real data (quality.json of each diffusion run). One figure per ablation family (variants named `lambda=...`,
-`select=...`, `rank=...`, `cond=...`, `samples=...`, `share=...`, and the gate switches), each with the default
-GODA (the variant named `--default`) beside the family, Original and SynthER as lines; and `ablations.png` with
-every variant.
+GODA − SynthER (95 % bootstrap over seeds, marked * where it excludes 0 and *† where Welch's t interval does too:
+with 3 seeds a side the bootstrap covers ~80 %, not 95 %, results/statistics/coverage.md), and the synthetic data's
+r_hat (mean reward from s') and min-L2 to the real data (quality.json of each diffusion run). One figure per
+ablation family (variants named `lambda=...`, `select=...`, `rank=...`, `cond=...`, `samples=...`, `share=...`, and
+the gate switches), each with the default GODA (the variant named `--default`) beside the family, Original and
+SynthER as lines; and `ablations.png` with every variant.
 
 Also provenance.json: the grid file, the commands, the grid run's wall time, CPU utilisation and stage seconds
 (GRID_DIR/grid.json), the commit and package versions.
 
 Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
        [--grid-file experiments/X.toml] [--note TEXT]
+
+GRID_DIR = OUT_DIR regenerates a committed summary from its own results.csv on a machine where the grid's caches
+are gone: each run's r_hat / min-L2 come from quality.json where it still exists, else from the committed
+summary.json; provenance.json is kept, with the regenerating command added under `regenerated`.
 """
 
 import argparse
@@ -25,7 +30,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from tsc_goda.experiment import provenance  # noqa: E402
-from tsc_goda.report import mean_diff_ci, spread  # noqa: E402
+from tsc_goda.report import mean_diff_ci, spread, welch_diff  # noqa: E402
 
 FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("select=", "goal selection"),
             "goal_ranking": ("rank=", "goal ranking"),
@@ -54,11 +59,17 @@ def main() -> None:
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    in_place = grid.resolve() == out.resolve()
+    committed = {}  # (scenario, log, learner, data) -> the committed summary's quality fields, when regenerating
+    if in_place and (out / "summary.json").is_file():
+        committed = {(r["scenario"], r["log"], r["learner"], r["data"]): r
+                     for r in json.loads((out / "summary.json").read_text())}
     df = pd.read_csv(grid / "results.csv")
     df["variant"] = df["variant"].fillna("").astype(str)
-    shutil.copyfile(grid / "results.csv", out / "results.csv")
-    if (grid / "behavior.csv").exists():
-        shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
+    if not in_place:
+        shutil.copyfile(grid / "results.csv", out / "results.csv")
+        if (grid / "behavior.csv").exists():
+            shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
     summary = []
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
         base = sub[sub.augmentation == "none"]["average_travel_time"].to_numpy(float)
@@ -70,14 +81,17 @@ def main() -> None:
                    "family": family_of(var) if aug == "goda" else None, "seeds": len(x),
                    "travel_time_mean": float(x.mean()), "travel_time_std": float(x.std(ddof=1)) if len(x) > 1
                    else None, "delay_inclusive_mean": float(g["delay_inclusive_travel_time"].mean())}
-            if aug != "none" and len(base):
-                d, lo, hi = mean_diff_ci(x, base)
-                rec.update(vs_original=d, vs_original_ci=[lo, hi])
-            if aug == "goda" and len(synther):
-                d, lo, hi = mean_diff_ci(x, synther)
-                rec.update(vs_synther=d, vs_synther_ci=[lo, hi])
+            for key, other, wanted in (("vs_original", base, aug != "none"), ("vs_synther", synther, aug == "goda")):
+                if wanted and len(other):
+                    d, lo, hi = mean_diff_ci(x, other)
+                    _, wlo, whi = welch_diff([x], [other])
+                    rec.update({key: d, key + "_ci": [lo, hi], key + "_welch_ci": [_finite(wlo), _finite(whi)]})
             if aug != "none":
                 q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
+                old = committed.get((scen, ctrl, ln, data), {})
+                if not q.is_file() and "min_l2" in old:  # regenerating where the grid's caches are gone
+                    rec.update({k: old[k] for k in ("r_hat", "min_l2", "dynamics_error", "reward_is",
+                                                    "uniform_share") if k in old})
                 if q.is_file():
                     quality = json.loads(q.read_text())
                     qq = quality[aug]
@@ -94,7 +108,16 @@ def main() -> None:
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     write_table(summary, out / "table.md")
     figures(df, summary, out, args.name, args.default)
-    write_provenance(grid, out, args.grid_file, args.note)
+    if in_place and (out / "provenance.json").is_file():
+        prov = json.loads((out / "provenance.json").read_text())
+        prov["regenerated"] = provenance(["python", *sys.argv])
+        (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
+    else:
+        write_provenance(grid, out, args.grid_file, args.note)
+
+
+def _finite(v: float) -> float | None:
+    return None if v != v else float(v)  # NaN (fewer than two seeds, or no spread): no interval, JSON null
 
 
 def write_provenance(grid: Path, out: Path, grid_file: str | None, note: str | None) -> None:
@@ -118,11 +141,24 @@ def write_provenance(grid: Path, out: Path, grid_file: str | None, note: str | N
 
 
 def _ci(r: dict, key: str) -> str:
-    return f"{r[key]:+.1f} [{r[key + '_ci'][0]:+.1f}, {r[key + '_ci'][1]:+.1f}]" if key in r else ""
+    """"d [lo, hi]" with * where the bootstrap interval excludes 0 and † where Welch's does too; no interval (and no
+    mark) for a one-seed side, whose bootstrap interval has zero width."""
+    if key not in r:
+        return ""
+    lo, hi = r[key + "_ci"]
+    if r["seeds"] < 2 or lo == hi:
+        return f"{r[key]:+.1f} (one seed: no interval)"
+    mark = " *" if lo > 0 or hi < 0 else ""
+    wlo, whi = r.get(key + "_welch_ci") or (None, None)
+    if mark and wlo is not None and (wlo > 0 or whi < 0):
+        mark += "†"
+    return f"{r[key]:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark}"
 
 
 def write_table(summary: list[dict], path: Path) -> None:
-    lines = ["| log | learner | data | seeds | travel time (s) | vs Original [95 % CI] | vs SynthER [95 % CI] | r_hat "
+    lines = ["\\* the 95 % bootstrap interval excludes 0; † Welch's t interval does too (the bootstrap covers ~80 % "
+             "with 3 seeds a side: results/statistics/coverage.md).", "",
+             "| log | learner | data | seeds | travel time (s) | vs Original [95 % CI] | vs SynthER [95 % CI] | r_hat "
              "| min-L2 |", "|---|---|---|---|---|---|---|---|---|"]
     for r in summary:
         tt = f"{r['travel_time_mean']:.1f}" + (f" ± {r['travel_time_std']:.1f}" if r["travel_time_std"] else "")
