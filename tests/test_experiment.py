@@ -343,3 +343,33 @@ def test_quick_pipeline_trains_each_learner_at_the_evidence_grids_budget(tmp_pat
     for t in trains:
         want = paper["train"].get(t.key["algo"], {}).get("steps", paper["train"]["steps"])
         assert t.args[t.args.index("--steps") + 1] == str(want), t.key["algo"]
+
+
+def test_committed_grids_plan_and_share_the_evidence_grids_cache_keys(tmp_path):
+    """Every grid under experiments/ plans; the studies that say they reuse the evidence grid's runs (the DataLight
+    ablations, the seeds study, the log-size study) do: their whole-log Original / SynthER / default-GODA tasks are
+    paper_tsc_cpu.toml's own (the same cache keys), so those runs are cache hits and their results are the table's."""
+    from tsc_goda.experiment import plan
+
+    hashes = {}
+    for path in sorted((ROOT / "experiments").glob("*.toml")):
+        waves, rows = plan(load_grid(path), tmp_path / "c")
+        assert rows, path.name
+        hashes[path.stem] = {t.hash for w in waves for t in w}
+    paper = hashes["paper_tsc_cpu"]
+
+    def shared(name: str, learner: str) -> set[str]:
+        waves, _ = plan(load_grid(ROOT / "experiments" / f"{name}.toml"), tmp_path / "c")
+        trains = [t for w in waves for t in w if t.stage == "train" and t.key["algo"] == learner]
+        return {t.hash for t in trains}
+
+    for name in ("ablations_datalight", "ablations_datalight_share"):
+        dl = shared(name, "datalight")
+        assert len(dl & paper) == 3 * 3, name  # Original, SynthER, default GODA x 3 seeds
+        assert len(dl - paper) == 3 * (len(load_grid(ROOT / "experiments" / f"{name}.toml")["variants"]) - 1)
+    # the share ablation's variant is the full DataLight ablation's own run
+    assert shared("ablations_datalight_share", "datalight") <= shared("ablations_datalight", "datalight")
+    seeds = shared("seeds_fixed_time", "cql")
+    assert len(seeds & paper) == 2 * 3 * 3  # jinan_1, jinan_2 x Original / SynthER / GODA x seeds 0-2
+    whole = shared("log_size", "cql") & paper  # the 100 % cells: fixed-time and Advanced-MP logs of jinan_1
+    assert len(whole) == 2 * 3 * 3
