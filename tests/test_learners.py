@@ -191,3 +191,22 @@ def test_batched_seeds_train_what_separate_runs_train():
         for k, v in batched.params.items():
             assert torch.allclose(v[i].detach(), ref[k], atol=1e-5), (seed, k)
     assert not torch.allclose(batched.params[k][0], batched.params[k][1])  # the seeds differ
+
+
+def test_learner_step_benchmark_times_datalight_on_its_own_view(capsys):
+    """benchmarks/bench_learners.py times DataLight on the datalight view's real layout (the env's own feature
+    names, so the attention runs over the 12 lanes x 4 segments and the 8 phases a real log has) and measures the
+    share of its step spent in attention."""
+    from benchmarks.bench_learners import PHASES, datalight_features, main
+    from tsc_goda.env.observations import DataLightObservation
+
+    class Imap:  # every movement with one lane, as datalight_features assumes; only the names are compared
+        movement_lanes = {m: ["lane"] for m in MOVEMENTS}
+        phases = PHASES
+
+    env_names = [f["name"] for f in DataLightObservation().feature_spec(Imap(), 10)]
+    assert datalight_features() == env_names
+    assert main(["--steps", "2", "--batch", "32"]) == 0
+    out = dict(line.split("=") for line in capsys.readouterr().out.split())
+    assert float(out["datalight_vs_cql_step"]) > 1
+    assert 0.1 < float(out["datalight_attention_share"]) < 1

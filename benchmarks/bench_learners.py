@@ -1,0 +1,120 @@
+"""Where a grid's training time goes (issue "Throughput"): one update step of each offline learner, side by side.
+
+The evidence grid's cell is dominated by DataLight: ~535 s a training against CQL's ~45 s (results/tsc_cpu
+provenance, stage seconds). This times `update()` of BCQ, CQL and DataLight at the grid's batch (256) and budget
+settings on one thread (the grid's thread budget per task), in this one process on the same minibatch shapes — a
+log of DataLight's 152-feature view for DataLight, of the 32-feature amp view for the others (the cost does not
+depend on the values) — and then DataLight twice more:
+
+- with PyTorch's scaled-dot-product attention forced to its plain "math" kernel instead of the CPU default (flash),
+- under the profiler, to give the share of its step spent in attention (the SDPA kernels, softmax and batched
+  matmuls of the three self-attentions over sequences of 4, 2 and 8 tokens).
+
+Prints `datalight_vs_cql_step=`, `datalight_vs_bcq_step=`, `datalight_attention_share=` and
+`datalight_math_vs_flash_step=` (< 1: the math kernel is faster), and the per-step milliseconds.
+Usage: `python benchmarks/bench_learners.py [--steps 40] [--threads 1]`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from tsc_goda.algos import ALGOS  # noqa: E402
+from tsc_goda.algos.common import LearnerConfig, ReplayData  # noqa: E402
+from tsc_goda.algos.datalight import datalight_structure  # noqa: E402
+from tsc_goda.env.network import MOVEMENTS, PHASE_SETS  # noqa: E402
+from tsc_goda.train import ALGO_DEFAULTS  # noqa: E402
+
+PHASES = list(PHASE_SETS[8])
+"""the eight-phase set of the generated and imported scenarios (jinan_1's datalight view)"""
+ATTENTION_OPS = ("scaled_dot_product", "softmax", "bmm", "baddbmm")
+"""profiler op names (substrings) that belong to the self-attentions"""
+
+
+def datalight_features() -> list[str]:
+    return [f"phase_{p}" for p in PHASES] + [f"{k}_{m}_seg{s}" for m in MOVEMENTS for s in range(4)
+                                             for k in ("count", "saturation", "unsaturation")]
+
+
+def fake_log(obs_dim: int, n: int = 25920, seed: int = 0) -> dict:
+    g = torch.Generator().manual_seed(seed)
+    return {"observations": torch.poisson(torch.full((n, obs_dim), 3.0), generator=g).numpy(),
+            "actions": torch.randint(0, len(PHASES), (n,), generator=g).numpy(),
+            "rewards": (-torch.rand(n, generator=g) * 10).numpy(),
+            "next_observations": torch.poisson(torch.full((n, obs_dim), 3.0), generator=g).numpy(),
+            "terminations": torch.zeros(n, dtype=torch.bool).numpy()}
+
+
+def learner(algo: str, replay: ReplayData, structure=None):
+    d = ALGO_DEFAULTS[algo]
+    cfg = LearnerConfig(gamma=d["gamma"], alpha=d["alpha"], reward_scale=d["reward_scale"])
+    torch.manual_seed(0)
+    return ALGOS[algo](replay.obs.shape[1], len(PHASES), cfg, replay.obs_mean, replay.obs_std, structure), cfg
+
+
+def step_ms(lrn, replay: ReplayData, batch: int, steps: int, warmup: int = 5) -> float:
+    gen = torch.Generator().manual_seed(0)
+    batches = [replay.sample(batch, gen) for _ in range(warmup + steps)]
+    for b in batches[:warmup]:
+        lrn.update(b)
+    t = time.perf_counter()
+    for b in batches[warmup:]:
+        lrn.update(b)
+    return (time.perf_counter() - t) / steps * 1e3
+
+
+def attention_share(lrn, replay: ReplayData, batch: int, steps: int) -> float:
+    from torch.profiler import ProfilerActivity, profile
+
+    gen = torch.Generator().manual_seed(1)
+    batches = [replay.sample(batch, gen) for _ in range(steps)]
+    with profile(activities=[ProfilerActivity.CPU]) as prof:
+        for b in batches:
+            lrn.update(b)
+    events = prof.key_averages()
+    total = sum(e.self_cpu_time_total for e in events)
+    attn = sum(e.self_cpu_time_total for e in events if any(k in e.key for k in ATTENTION_OPS))
+    return attn / total if total else float("nan")
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--steps", type=int, default=40)
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--batch", type=int, default=256)
+    args = p.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    from torch.nn.attention import SDPBackend, sdpa_kernel
+
+    amp = ReplayData([fake_log(32)])
+    names = datalight_features()
+    dl_replay = ReplayData([fake_log(len(names))])
+    structure = datalight_structure(names, PHASES)
+    ms = {}
+    for algo in ("bcq", "cql"):
+        ms[algo] = step_ms(learner(algo, amp)[0], amp, args.batch, args.steps)
+    ms["datalight"] = step_ms(learner("datalight", dl_replay, structure)[0], dl_replay, args.batch, args.steps)
+    with sdpa_kernel(SDPBackend.MATH):
+        ms["datalight_math"] = step_ms(learner("datalight", dl_replay, structure)[0], dl_replay, args.batch,
+                                       args.steps)
+    share = attention_share(learner("datalight", dl_replay, structure)[0], dl_replay, args.batch,
+                            max(5, args.steps // 4))
+    for k, v in ms.items():
+        print(f"{k}_step_ms={v:.2f}")
+    print(f"datalight_vs_cql_step={ms['datalight'] / ms['cql']:.2f}")
+    print(f"datalight_vs_bcq_step={ms['datalight'] / ms['bcq']:.2f}")
+    print(f"datalight_attention_share={share:.3f}")
+    print(f"datalight_math_vs_flash_step={ms['datalight_math'] / ms['datalight']:.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
