@@ -363,6 +363,22 @@ def test_statistics_average_each_behaviour_log_over_its_scenarios(tmp_path):
     assert "| +6.0 [" in ft and "| -4.0 [" in amp
 
 
+def test_pooled_tables_list_the_learners_in_one_order_in_every_group(tmp_path):
+    # Jinan ran BCQ before CQL; Hangzhou's CQL cells come before its BCQ cell in the CSV: both city blocks (and both
+    # log blocks) must still read BCQ, CQL
+    rows = []
+    for scen, ctrl, learners in (("jinan_1", "fixed_time", ("bcq", "cql")), ("hangzhou_1", "fixed_time", ("cql",)),
+                                 ("hangzhou_1", "advanced_max_pressure", ("cql", "bcq"))):
+        for ln in learners:
+            rows += [(scen, ctrl, a, ln, k, t + k) for a, t in (("none", 300.0), ("synther", 295.0),
+                                                                ("goda", 290.0)) for k in range(2)]
+    st = (report_of(tmp_path, rows) / "statistics.md").read_text().splitlines()
+    hz = [ln.split("|")[2].strip() for ln in st if ln.startswith("| Hangzhou |")]
+    assert hz == ["BCQ", "CQL"]
+    amp = [ln.split("|")[2].strip() for ln in st if ln.startswith("| advanced_max_pressure |")]
+    assert amp == ["BCQ", "CQL"]
+
+
 def test_reward_histogram_has_one_set_per_synthetic_file_labelled_by_its_learners(tmp_path):
     """A cell mixing observation views has a GODA file per view (CQL's amp view, DataLight's own): the figure shows
     each, not the first row's only."""

@@ -628,11 +628,16 @@ def _ci(a_cells, b_cells) -> str:
     return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
 
 
-def _pooled_rows(groups: dict, pairs, what: str, count: str) -> list[str]:
-    """Markdown rows of differences pooled over cells: `groups` maps (group, learner, a, b) to the cells' seeds."""
+def _pooled_rows(groups: dict, pairs, what: str, count: str, learners: list[str]) -> list[str]:
+    """Markdown rows of differences pooled over cells: `groups` maps (group, learner, a, b) to the cells' seeds.
+    Groups in the order they first appear, the learners of each in `learners`' order (the same in every group,
+    whichever cell a learner first ran in there)."""
     rows = [f"| {what} | learner | {count} | " + " | ".join(f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs)
             + " |", "|" + "---|" * (3 + len(pairs))]
-    for g, ln in dict.fromkeys((k[0], k[1]) for k in groups):
+    order = {g: i for i, g in enumerate(dict.fromkeys(k[0] for k in groups))}
+    rank = {ln: i for i, ln in enumerate(learners)}
+    keys = sorted(dict.fromkeys((k[0], k[1]) for k in groups), key=lambda k: (order[k[0]], rank.get(k[1], len(rank))))
+    for g, ln in keys:
         row = [g, ln.upper(), str(len(groups[(g, ln, *pairs[0])]["a"]))]
         for a, b in pairs:
             v = groups.get((g, ln, a, b))
@@ -655,6 +660,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
     cells: dict[tuple, dict[str, list]] = {}
     logs: dict[tuple, dict[str, list]] = {}  # the same, per behaviour log over every scenario
     n_best = n_cells = 0
+    learners = list(dict.fromkeys(df["learner"]))
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
         by = {a: g[metric].dropna().to_numpy(float) for a, g in sub.groupby("augmentation")}
         by = {a: x for a, x in by.items() if len(x)}
@@ -681,10 +687,12 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            "without † is a weak claim.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
-            "interval resamples seeds within every cell):", "", *_pooled_rows(cells, pairs, "city", "cells"), ""]
+            "interval resamples seeds within every cell):", "",
+            *_pooled_rows(cells, pairs, "city", "cells", learners), ""]
     if len({k[0] for k in logs}) > 1 or df["scenario"].nunique() > 1:
         out += ["Per behaviour log (the mean over the scenarios with that log; whether GODA helps depends on what "
-                "the log's controller did well):", "", *_pooled_rows(logs, pairs, "behaviour log", "scenarios"), ""]
+                "the log's controller did well):", "",
+                *_pooled_rows(logs, pairs, "behaviour log", "scenarios", learners), ""]
     if beh is not None and len(beh):
         rows = ["| scenario | best behaviour / reference controller | its travel time | best GODA-trained policy "
                 "(mean over its evaluation episodes) | difference |", "|---|---|---|---|---|"]
