@@ -345,3 +345,21 @@ def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path)
     assert cells["spearman_real_max_pressure_share_vs_gap"] == pytest.approx(-1.0)
     table = (out / "cells.md").read_text()
     assert "| s1 | fixed_time | 4.0 / 4.0 / 1.0 | 0.25 | 0.200 / 0.400 / 0.300 | +9.0 |" in table
+    # s1's datasets gone (it ran on another machine): --keep carries its committed row, the others are read again
+    shutil.rmtree(tmp_path / "s1")
+    again = tmp_path / "again"
+    script = [sys.executable, str(ROOT / "results" / "tsc_cpu" / "why" / "analyse.py"), "--cells",
+              tmp_path / "results.csv", "--out", again]
+    res = subprocess.run(script + ["--keep", out / "cells.json"], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    kept = json.loads((again / "cells.json").read_text())
+    assert kept["rows"] == cells["rows"] and kept["kept_from_earlier_analysis"] == 1
+    assert "1 of the 3 rows are kept" in (again / "cells.md").read_text()
+    res = subprocess.run(script, capture_output=True, text=True, cwd=ROOT)  # without --keep s1 drops out
+    assert res.returncode == 0 and json.loads((again / "cells.json").read_text())["logs"] == 2
+    for r in rows:  # results that no longer match the kept row are refused
+        if r["scenario"] == "s1" and r["augmentation"] == "goda":
+            r["average_travel_time"] += 5.0
+    write_csv(tmp_path / "results.csv", rows)
+    res = subprocess.run(script + ["--keep", out / "cells.json"], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode != 0 and "not" in res.stderr and "s1 fixed_time" in res.stderr

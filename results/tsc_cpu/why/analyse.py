@@ -9,11 +9,15 @@ highest). No SUMO, no training: it reads the datasets.
 Usage: python results/tsc_cpu/why/analyse.py --real LOG/dataset.npz --synthetic SynthER=AUG/dataset.npz
        --synthetic GODA=AUG2/dataset.npz [--out results/tsc_cpu/why] [--name synthetic_data]
        python results/tsc_cpu/why/analyse.py --cells results/tsc_cpu/results.csv [--learner cql] [--out ...]
+       [--keep results/tsc_cpu/why/cells.json]
 
 --cells: every whole (scenario, log) of a grid's results.csv whose datasets are on this machine -- one row per log
 with the real log's and each synthetic set's demand (summed pressure) and share of max-pressure actions, beside the
 learner's GODA - SynthER travel time, and the rank correlation across logs between how much lighter GODA's states
-are than SynthER's and how much GODA trails SynthER (cells.md / cells.json).
+are than SynthER's and how much GODA trails SynthER (cells.md / cells.json). --keep CELLS_JSON keeps the rows of an
+earlier analysis for the logs whose datasets are not on this machine (they ran on another), so the analysis grows
+as logs are added on other machines (a kept row must have the results' travel times); a log whose datasets are here is
+read again.
 """
 
 import argparse
@@ -67,13 +71,27 @@ def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
     return rho, float((np.abs(null) >= abs(rho) - 1e-12).mean())
 
 
-def cells(results: Path, learner: str, out: Path) -> None:
+def cells(results: Path, learner: str, out: Path, keep: Path | None = None) -> None:
     df = headline_runs(pd.read_csv(results))
     df = df[df["learner"] == learner]
-    rows = []
+    kept = {}
+    if keep is not None:
+        earlier = json.loads(keep.read_text())
+        if earlier.get("learner") != learner:
+            raise SystemExit(f"{keep} analysed {earlier.get('learner')}, not {learner}")
+        kept = {(r["scenario"], r["log"]): r for r in earlier["rows"]}
+    rows, n_kept = [], 0
     for (scen, ctrl), g in df.groupby(["scenario", "controller"], sort=False):
         tt = g.groupby("augmentation")["average_travel_time"].mean()
-        if not {"none", "synther", "goda"} <= set(tt.index) or not Path(g["dataset"].iloc[0]).is_file():
+        if not {"none", "synther", "goda"} <= set(tt.index):
+            continue
+        if not Path(g["dataset"].iloc[0]).is_file():
+            if (scen, ctrl) in kept:  # analysed on the machine that ran it
+                old = kept[(scen, ctrl)]
+                if any(abs(old["travel_time"][a] - float(tt[a])) > 0.01 for a in ("none", "synther", "goda")):
+                    raise SystemExit(f"{scen} {ctrl}: the kept row's travel times are not {results}'s")
+                rows.append(old)
+                n_kept += 1
             continue
         real, meta = data.load(g["dataset"].iloc[0])
         rec = {"scenario": scen, "log": ctrl, "real": describe(real, meta),
@@ -94,8 +112,11 @@ def cells(results: Path, learner: str, out: Path) -> None:
         lines.append(f"| {r['scenario']} | {r['log']} | {pr} | {r['goda_pressure_vs_synther']:.2f} | {mp} | "
                      f"{r['goda_minus_synther_s']:+.1f} |")
     gap = [r["goda_minus_synther_s"] for r in rows]
-    summary = {"logs": len(rows)}
+    summary = {"logs": len(rows), "kept_from_earlier_analysis": n_kept}
     lines.append("")
+    if n_kept:
+        lines += [f"{n_kept} of the {len(rows)} rows are kept from {keep} (their datasets were on the machine that "
+                  "ran them); the others were read here.", ""]
     for key, x, what in (
             ("pressure_ratio", [r["goda_pressure_vs_synther"] for r in rows],
              "GODA's pressure relative to SynthER's (negative: the more GODA lightens the states, the more it trails)"),
@@ -117,13 +138,15 @@ def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("--cells", default=None, help="a grid's results.csv: analyse every whole log in it")
     p.add_argument("--learner", default="cql")
+    p.add_argument("--keep", default=None, help="an earlier cells.json: keep its rows for logs whose datasets are "
+                   "not on this machine")
     p.add_argument("--real", default=None)
     p.add_argument("--synthetic", action="append", default=[], metavar="NAME=PATH")
     p.add_argument("--out", default=str(Path(__file__).resolve().parent))
     p.add_argument("--name", default="synthetic_data", help="file stem of the table (.md) and numbers (.json)")
     args = p.parse_args()
     if args.cells:
-        cells(Path(args.cells), args.learner, Path(args.out))
+        cells(Path(args.cells), args.learner, Path(args.out), Path(args.keep) if args.keep else None)
         return
     if not args.real:
         p.error("--real (or --cells) is required")
