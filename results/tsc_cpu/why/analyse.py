@@ -63,12 +63,13 @@ def describe(d: dict, meta: dict) -> dict:
 
 
 def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
-    """Spearman's rho and its two-sided permutation p-value (seed 0)."""
+    """Spearman's rho and its two-sided permutation p-value (seed 0), (k + 1) / (shuffles + 1) for k shuffles at least
+    as extreme: never 0, whatever the number of shuffles."""
     rx, ry = (pd.Series(v, dtype=float).rank().to_numpy() for v in (x, y))  # average ranks for ties
     rho = float(np.corrcoef(rx, ry)[0, 1])
     rng = np.random.default_rng(0)
     null = np.array([np.corrcoef(rx, rng.permutation(ry))[0, 1] for _ in range(shuffles)])
-    return rho, float((np.abs(null) >= abs(rho) - 1e-12).mean())
+    return rho, float(((np.abs(null) >= abs(rho) - 1e-12).sum() + 1) / (shuffles + 1))
 
 
 def cells(results: Path, learner: str, out: Path, keep: Path | None = None) -> None:
@@ -126,7 +127,7 @@ def cells(results: Path, learner: str, out: Path, keep: Path | None = None) -> N
         rho, pval = rank_correlation(x, gap)
         summary[f"spearman_{key}_vs_gap"], summary[f"permutation_p_{key}"] = rho, pval
         lines.append(f"- Spearman rank correlation across the {len(rows)} logs of GODA − SynthER with {what}: "
-                     f"{rho:+.2f} (permutation p = {pval:.3f})")
+                     f"{rho:+.2f} (permutation p {'< 0.001' if pval < 0.001 else f'= {pval:.3f}'})")
     out.mkdir(parents=True, exist_ok=True)
     (out / "cells.json").write_text(json.dumps({"results": str(results), "learner": learner, **summary,
                                                 "rows": rows}, indent=2) + "\n")
