@@ -57,7 +57,7 @@ def learner(algo: str, replay: ReplayData, structure=None):
     d = ALGO_DEFAULTS[algo]
     cfg = LearnerConfig(gamma=d["gamma"], alpha=d["alpha"], reward_scale=d["reward_scale"])
     torch.manual_seed(0)
-    return ALGOS[algo](replay.obs.shape[1], len(PHASES), cfg, replay.obs_mean, replay.obs_std, structure), cfg
+    return ALGOS[algo](replay.obs.shape[1], len(PHASES), cfg, replay.obs_mean, replay.obs_std, structure)
 
 
 def step_ms(lrn, replay: ReplayData, batch: int, steps: int, warmup: int = 5) -> float:
@@ -100,12 +100,12 @@ def main(argv=None) -> int:
     structure = datalight_structure(names, PHASES)
     ms = {}
     for algo in ("bcq", "cql"):
-        ms[algo] = step_ms(learner(algo, amp)[0], amp, args.batch, args.steps)
-    ms["datalight"] = step_ms(learner("datalight", dl_replay, structure)[0], dl_replay, args.batch, args.steps)
+        ms[algo] = step_ms(learner(algo, amp), amp, args.batch, args.steps)
+    ms["datalight"] = step_ms(learner("datalight", dl_replay, structure), dl_replay, args.batch, args.steps)
     with sdpa_kernel(SDPBackend.MATH):
-        ms["datalight_math"] = step_ms(learner("datalight", dl_replay, structure)[0], dl_replay, args.batch,
+        ms["datalight_math"] = step_ms(learner("datalight", dl_replay, structure), dl_replay, args.batch,
                                        args.steps)
-    share = attention_share(learner("datalight", dl_replay, structure)[0], dl_replay, args.batch,
+    share = attention_share(learner("datalight", dl_replay, structure), dl_replay, args.batch,
                             max(5, args.steps // 4))
     for k, v in ms.items():
         print(f"{k}_step_ms={v:.2f}")

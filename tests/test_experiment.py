@@ -351,17 +351,15 @@ def test_committed_grids_plan_and_share_the_evidence_grids_cache_keys(tmp_path):
     paper_tsc_cpu.toml's own (the same cache keys), so those runs are cache hits and their results are the table's."""
     from tsc_goda.experiment import plan
 
-    hashes = {}
+    tasks = {}
     for path in sorted((ROOT / "experiments").glob("*.toml")):
         waves, rows = plan(load_grid(path), tmp_path / "c")
         assert rows, path.name
-        hashes[path.stem] = {t.hash for w in waves for t in w}
-    paper = hashes["paper_tsc_cpu"]
+        tasks[path.stem] = [t for w in waves for t in w]
+    paper = {t.hash for t in tasks["paper_tsc_cpu"]}
 
     def shared(name: str, learner: str) -> set[str]:
-        waves, _ = plan(load_grid(ROOT / "experiments" / f"{name}.toml"), tmp_path / "c")
-        trains = [t for w in waves for t in w if t.stage == "train" and t.key["algo"] == learner]
-        return {t.hash for t in trains}
+        return {t.hash for t in tasks[name] if t.stage == "train" and t.key["algo"] == learner}
 
     for name in ("ablations_datalight", "ablations_datalight_share"):
         dl = shared(name, "datalight")

@@ -614,6 +614,13 @@ def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, flo
     return d, d - half, d + half
 
 
+def significance_mark(boot: tuple[float, float], welch: tuple[float, float]) -> str:
+    """" *" where the bootstrap interval excludes 0, " *†" where Welch's does too (a NaN Welch bound: no †), else ""."""
+    if not (boot[0] > 0 or boot[1] < 0):
+        return ""
+    return " *†" if welch[0] > 0 or welch[1] < 0 else " *"
+
+
 def _ci(a_cells, b_cells) -> str:
     """The mean over cells of a - b as "d [lo, hi] (pct %)": * where the bootstrap interval excludes 0, † where
     Welch's t interval of the same cells does too. A cell with one seed has no spread to resample: its difference is
@@ -621,10 +628,7 @@ def _ci(a_cells, b_cells) -> str:
     d = _diff(a_cells, b_cells)
     if any(len(c) < 2 for c in (*a_cells, *b_cells)):
         return f"{d[0]:+.1f} ({d[3]:+.1f} %) (one seed: no interval)"
-    mark = " *" if d[1] > 0 or d[2] < 0 else ""
-    if mark:
-        _, lo, hi = welch_diff(a_cells, b_cells)
-        mark += "†" if lo > 0 or hi < 0 else ""
+    mark = significance_mark(d[1:3], welch_diff(a_cells, b_cells)[1:])
     return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
 
 

@@ -30,7 +30,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from tsc_goda.experiment import provenance  # noqa: E402
-from tsc_goda.report import mean_diff_ci, spread, welch_diff  # noqa: E402
+from tsc_goda.report import mean_diff_ci, significance_mark, spread, welch_diff  # noqa: E402
 
 FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("select=", "goal selection"),
             "goal_ranking": ("rank=", "goal ranking"),
@@ -148,11 +148,8 @@ def _ci(r: dict, key: str) -> str:
     lo, hi = r[key + "_ci"]
     if r["seeds"] < 2 or lo == hi:
         return f"{r[key]:+.1f} (one seed: no interval)"
-    mark = " *" if lo > 0 or hi < 0 else ""
-    wlo, whi = r.get(key + "_welch_ci") or (None, None)
-    if mark and wlo is not None and (wlo > 0 or whi < 0):
-        mark += "†"
-    return f"{r[key]:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark}"
+    welch = [float("nan") if v is None else v for v in r.get(key + "_welch_ci") or (None, None)]
+    return f"{r[key]:+.1f} [{lo:+.1f}, {hi:+.1f}]{significance_mark((lo, hi), welch)}"
 
 
 def write_table(summary: list[dict], path: Path) -> None:
