@@ -363,6 +363,36 @@ def test_statistics_average_each_behaviour_log_over_its_scenarios(tmp_path):
     assert "| +6.0 [" in ft and "| -4.0 [" in amp
 
 
+def test_sign_test_is_the_exact_two_sided_binomial():
+    from tsc_goda.report import sign_test
+
+    assert sign_test(7, 0) == pytest.approx(2 / 2 ** 7)
+    assert sign_test(2, 5) == pytest.approx(2 * (1 + 7 + 21) / 2 ** 7)
+    assert sign_test(3, 3) == 1.0 and np.isnan(sign_test(0, 0))
+
+
+def test_across_cells_counts_wins_and_resamples_cells_not_seeds(tmp_path):
+    # GODA beats SynthER by 1 s in five cells and loses by 20 s in one: five wins of six, yet the mean over cells
+    # is worse, and resampling the cells (not the seeds, which agree within each cell) gives an interval around it
+    rows = []
+    for i, scen in enumerate(("jinan_1", "jinan_2", "jinan_3", "hangzhou_1", "hangzhou_2", "jinan_1")):
+        ctrl = "advanced_max_pressure" if i == 5 else "fixed_time"
+        goda = 20.0 if i == 5 else -1.0
+        for seed, noise in enumerate((-0.1, 0.0, 0.1)):
+            rows += [(scen, ctrl, "none", "cql", seed, 300.0 + noise), (scen, ctrl, "synther", "cql", seed,
+                                                                          295.0 + noise),
+                     (scen, ctrl, "goda", "cql", seed, 295.0 + goda + noise)]
+    st = (report_of(tmp_path, rows) / "statistics.md").read_text()
+    row = next(ln for ln in st.splitlines() if ln.startswith("| CQL | 6 |"))
+    cols = [c.strip() for c in row.split("|")[1:-1]]
+    # vs Original: -6 s in five cells, +15 in one; 5 of 6 wins: p = 2 (1 + 6) / 64
+    assert cols[1] == "6" and cols[2] == "5 of 6 (p 0.219)" and cols[3].startswith("-2.5 [")
+    assert cols[4] == "5 of 6 (p 0.219)"
+    m, lo, hi = (float(x) for x in cols[5].replace("[", "").replace("]", "").replace(",", "").split()[:3])
+    assert m == pytest.approx((20 - 5) / 6, abs=0.05) and lo < 0 < hi and "*" not in cols[5]
+    assert hi - lo > 5  # the cells' spread; the seeds' (0.1 s) would give an interval a fraction of a second wide
+
+
 def test_pooled_tables_list_the_learners_in_one_order_in_every_group(tmp_path):
     # Jinan ran BCQ before CQL; Hangzhou's CQL cells come before its BCQ cell in the CSV: both city blocks (and both
     # log blocks) must still read BCQ, CQL

@@ -650,6 +650,47 @@ def _pooled_rows(groups: dict, pairs, what: str, count: str, learners: list[str]
     return rows
 
 
+def sign_test(wins: int, losses: int) -> float:
+    """Two-sided exact sign test: the chance of a split at least this uneven between wins and losses if either side
+    were as likely to win each cell (ties left out before calling)."""
+    n, k = wins + losses, min(wins, losses)
+    if n == 0:
+        return float("nan")
+    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+
+
+def across_cells(diffs, n_boot: int = 10_000, level: float = 0.95, seed: int = 0) -> tuple[float, float, float]:
+    """(mean of the cells' differences, percentile bootstrap interval resampling the cells themselves): how far the
+    average would move over other (scenario, log) cells like these, the spread between cells, not between seeds."""
+    d = np.asarray(diffs, float)
+    idx = np.random.default_rng(seed).integers(0, len(d), (n_boot, len(d)))
+    lo, hi = np.quantile(d[idx].mean(1), [(1 - level) / 2, 1 - (1 - level) / 2])
+    return float(d.mean()), float(lo), float(hi)
+
+
+def _across_rows(across: dict, pairs, learners: list[str]) -> list[str]:
+    """Markdown rows per learner over every (scenario, log) cell it ran in: for each pair, in how many cells the
+    first had the lower seed mean (sign-test p), and the mean difference with a cell-resampling interval."""
+    rows = ["| learner | cells | " + " | ".join(f"{AUG_LABELS[a]} better than {AUG_LABELS[b]} (sign test) | "
+                                            f"{AUG_LABELS[a]} − {AUG_LABELS[b]}, cells resampled" for a, b in pairs)
+            + " |", "|" + "---|" * (2 + 2 * len(pairs))]
+    for ln in [x for x in learners if any(k[0] == x for k in across)]:
+        row = [ln.upper(), str(max(len(across.get((ln, a, b), [])) for a, b in pairs))]
+        for a, b in pairs:
+            d = np.asarray(across.get((ln, a, b), []), float)
+            if not len(d):
+                row += ["", ""]
+                continue
+            wins, losses = int((d < 0).sum()), int((d > 0).sum())
+            m, lo, hi = across_cells(d)
+            mark = " *" if lo > 0 or hi < 0 else ""
+            pv = sign_test(wins, losses)
+            row += [f"{wins} of {len(d)} (p {'< 0.001' if pv < 0.001 else f'{pv:.3f}'})",
+                    f"{m:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark}" if len(d) > 1 else f"{m:+.1f} (one cell)"]
+        rows.append("| " + " | ".join(row) + " |")
+    return rows
+
+
 def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = "average_travel_time") -> str:
     """Markdown: per (scenario, log, learner) and per (city, learner) GODA - Original and GODA - SynthER (and
     GODA-paper - Original) with 95 % bootstrap intervals over training seeds; the number of cells where GODA is
@@ -663,6 +704,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     cells: dict[tuple, dict[str, list]] = {}
     logs: dict[tuple, dict[str, list]] = {}  # the same, per behaviour log over every scenario
+    across: dict[tuple, list[float]] = {}  # per (learner, a, b): each cell's difference of seed means
     n_best = n_cells = 0
     learners = list(dict.fromkeys(df["learner"]))
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
@@ -682,6 +724,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
                 for group in (cells[(city(scen), ln, a, b)], logs[(ctrl, ln, a, b)]):
                     group["a"].append(by[a])
                     group["b"].append(by[b])
+                across.setdefault((ln, a, b), []).append(float(by[a].mean() - by[b].mean()))
         lines.append("| " + " | ".join(row) + " |")
     out = [f"Differences in {metric.replace('_', ' ')} (s; negative = the first is better), mean over training "
            "seeds with a 95 % percentile bootstrap interval (seeds resampled within each cell) and the difference "
@@ -697,6 +740,14 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         out += ["Per behaviour log (the mean over the scenarios with that log; whether GODA helps depends on what "
                 "the log's controller did well):", "",
                 *_pooled_rows(logs, pairs, "behaviour log", "scenarios", learners), ""]
+    if max((len(v) for v in across.values()), default=0) > 1:
+        out += ["Across every (scenario, log) cell of a learner: a cell counts as a win where the first has the lower "
+                "mean over seeds; the sign test asks whether the wins and losses could be a fair coin's. Unlike the "
+                "intervals above, which resample seeds within fixed cells (are these cells' differences real?), this "
+                "interval resamples the cells (would the average hold over other scenarios and logs like these?); * "
+                "= it excludes 0. The cells are not independent draws of a population (five scenarios, three logs, "
+                "picked, not sampled): read it as how much the average rests on a few cells.", "",
+                *_across_rows(across, pairs, learners), ""]
     if beh is not None and len(beh):
         rows = ["| scenario | best behaviour / reference controller | its travel time | best GODA-trained policy "
                 "(mean over its evaluation episodes) | difference |", "|---|---|---|---|---|"]
