@@ -745,8 +745,8 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
                 "mean over seeds; the sign test asks whether the wins and losses could be a fair coin's. Unlike the "
                 "intervals above, which resample seeds within fixed cells (are these cells' differences real?), this "
                 "interval resamples the cells (would the average hold over other scenarios and logs like these?); * "
-                "= it excludes 0. The cells are not independent draws of a population (five scenarios, three logs, "
-                "picked, not sampled): read it as how much the average rests on a few cells.", "",
+                "= it excludes 0. The cells are not independent draws of a population (the grid's scenarios and logs "
+                "were chosen, not sampled): read it as how much the average rests on a few cells.", "",
                 *_across_rows(across, pairs, learners), ""]
     if beh is not None and len(beh):
         rows = ["| scenario | best behaviour / reference controller | its travel time | best GODA-trained policy "
