@@ -1,0 +1,94 @@
+"""Held-out check of GODA against GODA-paper with CQL: the committed evidence grid's CQL policies of both training
+sets, on every log whose policy files are on this machine, evaluated again on SUMO seeds 200-202 (the table used
+100-102), so that the ordering the across-logs table found (GODA-paper ahead of GODA in 13 of 15 logs) is judged on
+episodes it was not measured on. Writes heldout.csv (one row per policy) and heldout.md (per log and pooled: mean
+GODA - GODA-paper with a 95 % bootstrap interval over seeds, beside the table's own difference on seeds 100-102).
+
+Usage: python results/tsc_cpu/heldout/run.py [--results results/tsc_cpu/results.csv] [--evals DIR] [--workers 2]
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(ROOT))
+from tsc_goda.experiment import provenance  # noqa: E402
+from tsc_goda.report import _ci, headline_runs  # noqa: E402
+
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("--results", default=str(ROOT / "results" / "tsc_cpu" / "results.csv"))
+    p.add_argument("--evals", default="/tmp/heldout_goda_paper")
+    p.add_argument("--out", default=str(Path(__file__).resolve().parent))
+    p.add_argument("--learner", default="cql")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--seed", type=int, default=200)
+    args = p.parse_args()
+    df = headline_runs(pd.read_csv(args.results))
+    df = df[(df.learner == args.learner) & df.augmentation.isin(["goda", "goda_paper"])]
+    df = df[df.policy.map(lambda x: isinstance(x, str) and os.path.exists(x))]
+    evals = Path(args.evals)
+    evals.mkdir(parents=True, exist_ok=True)
+
+    def run(r) -> Path:
+        out = evals / f"{r.scenario}_{r.controller}_{r.augmentation}_seed{r.seed}.json"
+        if not out.exists():
+            subprocess.run([sys.executable, "-m", "tsc_goda.evaluate", "--policy", r.policy, "--scenario", r.scenario,
+                            "--episodes", "3", "--seed", str(args.seed), "--quiet", "--json", str(out)], check=True,
+                           env=dict(os.environ, OMP_NUM_THREADS="1", TSC_GODA_TORCH_THREADS="1"))
+        return out
+
+    t0 = time.time()
+    rows = list(df.itertuples())
+    with ThreadPoolExecutor(args.workers) as ex:
+        files = list(ex.map(run, rows))
+    recs = []
+    for r, f in zip(rows, files, strict=True):
+        m = json.loads(f.read_text())
+        recs.append({"scenario": r.scenario, "controller": r.controller, "augmentation": r.augmentation,
+                     "seed": r.seed, "policy": r.policy, "eval_seeds": ";".join(str(e["seed"]) for e in m["episodes"]),
+                     "average_travel_time": m["average_travel_time"], "table_average_travel_time":
+                     r.average_travel_time})
+    res = pd.DataFrame(recs)
+    out = Path(args.out)
+    res.to_csv(out / "heldout.csv", index=False)
+    md = [f"# GODA against GODA-paper on held-out SUMO seeds ({args.learner.upper()})", "",
+          f"`python results/tsc_cpu/heldout/run.py`: each policy on seeds {args.seed}-{args.seed + 2} (the table: "
+          "100-102). GODA − GODA-paper, mean over training seeds with a 95 % bootstrap interval (* / *† as in "
+          "statistics.md).", "",
+          "| scenario | log | held-out GODA | held-out GODA-paper | held-out GODA − GODA-paper "
+          "| table's GODA − GODA-paper |",
+          "|---|---|---|---|---|---|"]
+    pooled = {"goda": [], "goda_paper": [], "t_goda": [], "t_goda_paper": []}
+    for (scen, ctrl), g in res.groupby(["scenario", "controller"], sort=False):
+        a = {k: x["average_travel_time"].to_numpy(float) for k, x in g.groupby("augmentation")}
+        t = {k: x["table_average_travel_time"].to_numpy(float) for k, x in g.groupby("augmentation")}
+        if set(a) != {"goda", "goda_paper"}:
+            continue
+        for k in ("goda", "goda_paper"):
+            pooled[k].append(a[k])
+            pooled["t_" + k].append(t[k])
+        md.append(f"| {scen} | {ctrl} | {a['goda'].mean():.1f} ± {a['goda'].std(ddof=1):.1f} | "
+                  f"{a['goda_paper'].mean():.1f} ± {a['goda_paper'].std(ddof=1):.1f} | "
+                  f"{_ci([a['goda']], [a['goda_paper']])} | {_ci([t['goda']], [t['goda_paper']])} |")
+    if len(pooled["goda"]) > 1:
+        md.append(f"| all {len(pooled['goda'])} logs | | | | {_ci(pooled['goda'], pooled['goda_paper'])} | "
+                  f"{_ci(pooled['t_goda'], pooled['t_goda_paper'])} |")
+    (out / "heldout.md").write_text("\n".join(md) + "\n")
+    prov = dict(provenance(sys.argv), wall_seconds=round(time.time() - t0, 1), evaluation_seeds=[args.seed + i
+                                                                                               for i in range(3)])
+    (out / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
