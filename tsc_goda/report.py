@@ -663,8 +663,8 @@ def across_cells(diffs, n_boot: int = 10_000, level: float = 0.95, seed: int = 0
     """(mean of the cells' differences, percentile bootstrap interval resampling the cells themselves): how far the
     average would move over other (scenario, log) cells like these, the spread between cells, not between seeds."""
     d = np.asarray(diffs, float)
-    idx = np.random.default_rng(seed).integers(0, len(d), (n_boot, len(d)))
-    lo, hi = np.quantile(d[idx].mean(1), [(1 - level) / 2, 1 - (1 - level) / 2])
+    draws = _cell_draws([d], np.random.default_rng(seed), n_boot)  # the cells are the one sample resampled
+    lo, hi = np.quantile(draws, [(1 - level) / 2, 1 - (1 - level) / 2])
     return float(d.mean()), float(lo), float(hi)
 
 
@@ -683,7 +683,7 @@ def _across_rows(across: dict, pairs, learners: list[str]) -> list[str]:
                 continue
             wins, losses = int((d < 0).sum()), int((d > 0).sum())
             m, lo, hi = across_cells(d)
-            mark = " *" if lo > 0 or hi < 0 else ""
+            mark = significance_mark((lo, hi), (float("nan"), float("nan")))  # no Welch interval over cells
             pv = sign_test(wins, losses)
             row += [f"{wins} of {len(d)} (p {'< 0.001' if pv < 0.001 else f'{pv:.3f}'})",
                     f"{m:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark}" if len(d) > 1 else f"{m:+.1f} (one cell)"]
