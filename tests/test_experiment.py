@@ -367,6 +367,19 @@ def test_committed_grids_plan_and_share_the_evidence_grids_cache_keys(tmp_path):
         assert len(dl - paper) == 3 * (len(load_grid(ROOT / "experiments" / f"{name}.toml")["variants"]) - 1)
     # the share ablation's variant is the full DataLight ablation's own run
     assert shared("ablations_datalight_share", "datalight") <= shared("ablations_datalight", "datalight")
+    # an ablation runs in slices of its variants (by name), each with the whole ablation's cache keys
+    from tsc_goda.experiment import slice_grid
+
+    ablation = load_grid(ROOT / "experiments" / "ablations_datalight.toml")
+    part = slice_grid(ablation, "variants=lambda=1.0, no gated skip")
+    assert [v["name"] for v in part["variants"]] == ["lambda=1.0", "no gated skip"]
+    waves, rows = plan(part, tmp_path / "c")
+    sliced = [t for w in waves for t in w]
+    assert {t.hash for t in sliced} < {t.hash for t in tasks["ablations_datalight"]}
+    assert {r["variant"] for r in rows if r["augmentation"] == "goda"} == {"lambda=1.0", "no gated skip"}
+    assert len([t for t in sliced if t.stage == "augment" and t.key["method"] == "goda"]) == 2
+    with pytest.raises(UsageError, match="variants lambda=9 not in the grid"):
+        slice_grid(ablation, "variants=lambda=9")
     seeds = shared("seeds_fixed_time", "cql")
     assert len(seeds & paper) == 2 * 3 * 3  # jinan_1, jinan_2 x Original / SynthER / GODA x seeds 0-2
     whole = shared("log_size", "cql") & paper  # the 100 % cells: fixed-time and Advanced-MP logs of jinan_1

@@ -138,7 +138,7 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
     return grid
 
 
-SLICEABLE = ("scenarios", "controllers", "log_fractions", "augmentations", "learners", "seeds")
+SLICEABLE = ("scenarios", "controllers", "log_fractions", "augmentations", "learners", "seeds", "variants")
 
 
 def slice_grid(grid: dict, only: str) -> dict:
@@ -151,11 +151,13 @@ def slice_grid(grid: dict, only: str) -> dict:
         if key not in SLICEABLE or not values.strip():
             raise UsageError(f"--only '{part}': expected LIST=V1,V2 with LIST one of {', '.join(SLICEABLE)}")
         want = [v.strip() for v in values.split(",") if v.strip()]
-        have = {str(v): v for v in grid.get(key, [1.0] if key == "log_fractions" else [])}
+        # an ablation's variants by name ('variants=lambda=1.0,cond=none': the name is all after the first '=')
+        name = (lambda v: v["name"]) if key == "variants" else str
+        have = {name(v): v for v in grid.get(key, [1.0] if key == "log_fractions" else [])}
         missing = [v for v in want if v not in have]
         if missing:
             raise UsageError(f"--only: {key} {', '.join(missing)} not in the grid (it has "
-                             f"{', '.join(map(str, grid[key]))})")
+                             f"{', '.join(have) or 'none'})")
         grid[key] = [have[v] for v in want]
     return grid
 
