@@ -363,3 +363,32 @@ def test_why_cells_relate_how_much_goda_lightens_the_states_to_its_gap(tmp_path)
     write_csv(tmp_path / "results.csv", rows)
     res = subprocess.run(script + ["--keep", out / "cells.json"], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode != 0 and "not" in res.stderr and "s1 fixed_time" in res.stderr
+
+
+def test_share_dose_fits_the_excess_over_the_same_seed_against_the_synthetic_share(tmp_path):
+    """results/ablations/share_dose.py: only the default GODA and the samples= / share= variants are points, each
+    seed's travel time minus the same seed's original run, and the slope through the origin is per 10 % synthetic."""
+    folder = tmp_path / "abl"
+    folder.mkdir()
+    excess = {"lambda=1.2": (0.4, 8.0), "samples=5K": (0.2, 4.0), "share=0.75": (0.75, 15.0),
+              "lambda=1.5": (0.4, 50.0)}  # a goal variant: not a point, whatever its travel time
+    rows = [{"scenario": "s", "controller": "c", "augmentation": "none", "variant": "", "learner": "l", "seed": k,
+             "average_travel_time": 200.0 + 10 * k} for k in range(3)]
+    summary = []
+    for var, (share, ex) in excess.items():
+        rows += [{"scenario": "s", "controller": "c", "augmentation": "goda", "variant": var, "learner": "l",
+                  "seed": k, "average_travel_time": 200.0 + 10 * k + ex + (k - 1) * 0.5} for k in range(3)]
+        summary.append({"scenario": "s", "log": "c", "learner": "l", "data": f"GODA {var}", "variant": var,
+                        **({} if var.startswith("share=") else {"uniform_share": share})})
+    write_csv(folder / "results.csv", rows)
+    (folder / "summary.json").write_text(json.dumps(summary))
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "share_dose.py"), str(folder)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    out = json.loads((folder / "share_dose.json").read_text())
+    assert {q["variant"] for q in out["points"]} == {"lambda=1.2", "samples=5K", "share=0.75"}
+    assert out["mean_excess_by_share"] == {"0.2": pytest.approx(4.0), "0.4": pytest.approx(8.0),
+                                           "0.75": pytest.approx(15.0)}
+    assert out["per_10pct_s"] == pytest.approx(2.0)  # 20 s per 100 %: every point on the line
+    lo, hi = out["per_10pct_ci"]
+    assert lo < 2.0 < hi and hi - lo < 0.2
