@@ -10,16 +10,15 @@ Usage: python results/tsc_cpu/heldout/run.py [--results results/tsc_cpu/results.
 import argparse
 import json
 import os
-import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
+from tsc_goda.evaluate import evaluate_many  # noqa: E402
 from tsc_goda.experiment import provenance  # noqa: E402
 from tsc_goda.report import _ci, headline_runs  # noqa: E402
 
@@ -39,18 +38,11 @@ def main() -> None:
     evals = Path(args.evals)
     evals.mkdir(parents=True, exist_ok=True)
 
-    def run(r) -> Path:
-        out = evals / f"{r.scenario}_{r.controller}_{r.augmentation}_seed{r.seed}.json"
-        if not out.exists():
-            subprocess.run([sys.executable, "-m", "tsc_goda.evaluate", "--policy", r.policy, "--scenario", r.scenario,
-                            "--episodes", "3", "--seed", str(args.seed), "--quiet", "--json", str(out)], check=True,
-                           env=dict(os.environ, OMP_NUM_THREADS="1", TSC_GODA_TORCH_THREADS="1"))
-        return out
-
     t0 = time.time()
     rows = list(df.itertuples())
-    with ThreadPoolExecutor(args.workers) as ex:
-        files = list(ex.map(run, rows))
+    files = [evals / f"{r.scenario}_{r.controller}_{r.augmentation}_seed{r.seed}.json" for r in rows]
+    evaluate_many([{"policy": r.policy, "scenario": r.scenario, "json": f} for r, f in zip(rows, files, strict=True)],
+                  seed=args.seed, episodes=3, workers=args.workers)
     recs = []
     for r, f in zip(rows, files, strict=True):
         m = json.loads(f.read_text())
