@@ -28,6 +28,7 @@ def test_max_pressure_beats_fixed_time_on_jinan_1(tmp_path):
 
 
 def test_evaluate_many_runs_each_job_on_the_seeds_asked_and_resumes(tmp_path):
+    from tsc_goda.errors import UsageError
     from tsc_goda.evaluate import evaluate_many
 
     jobs = [{"scenario": "single_intersection", "controller": c, "json": tmp_path / f"{c}.json"}
@@ -40,6 +41,9 @@ def test_evaluate_many_runs_each_job_on_the_seeds_asked_and_resumes(tmp_path):
     assert jobs[0]["json"].stat().st_mtime_ns == stamp
     m = evaluate_many(jobs[:1], seed=300, episodes=1, workers=1, quiet=True)[0]  # other seeds: run again
     assert [e["seed"] for e in m["episodes"]] == [300]
+    other = [{"scenario": "single_intersection", "controller": "max_pressure", "json": jobs[0]["json"]}]
+    with pytest.raises(UsageError, match="holds the evaluation of"):  # another policy's file is not taken for its own
+        evaluate_many(other, seed=300, episodes=1, workers=1, quiet=True)
     bad = [{"scenario": "single_intersection", "controller": "no_such_controller", "json": tmp_path / "x.json"}]
     with pytest.raises(RuntimeError, match="no_such_controller"):
         evaluate_many(bad, seed=0, episodes=1, workers=1, quiet=True)

@@ -83,8 +83,9 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
     """Evaluate many policies or controllers on SUMO seeds `seed` .. `seed + episodes - 1`, each in its own
     `python -m tsc_goda.evaluate` process (libsumo runs one simulation per process), `workers` at a time with one
     thread each. A job is a dict with "json" (where its metrics go), "scenario", and "policy" (a policy.pt) or
-    "controller" (a behaviour controller's name). A job whose JSON already holds these seeds is not run again, so
-    an interrupted batch continues where it stopped. Returns each job's metrics, in the order given."""
+    "controller" (a behaviour controller's name). A job whose JSON already holds its policy on these seeds is not
+    run again, so an interrupted batch continues where it stopped; a JSON of another policy is refused. Returns
+    each job's metrics, in the order given."""
     import json
     import os
     import subprocess
@@ -100,7 +101,14 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
 
     def done(j) -> bool:
         f = Path(j["json"])
-        return f.exists() and [e["seed"] for e in json.loads(f.read_text())["episodes"]] == want
+        if not f.exists():
+            return False
+        m = json.loads(f.read_text())
+        mine = {"policy": str(Path(j["policy"]).resolve())} if j.get("policy") else {"controller": j["controller"]}
+        if any(m.get("controller", {}).get(k) != v for k, v in mine.items()):
+            raise UsageError(f"{f} holds the evaluation of {m.get('controller')}, not of {mine}; give each job its "
+                             "own file (or another folder)")
+        return [e["seed"] for e in m["episodes"]] == want
 
     bar = cli.progress(len(jobs), "evaluate policies", quiet, unit="policy")
 
