@@ -81,25 +81,24 @@ def evaluate(env_kwargs: dict, controller: dict, episodes: int, seed: int, worke
 
 def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int = 2, quiet: bool = False) -> list[dict]:
     """Evaluate many policies or controllers on SUMO seeds `seed` .. `seed + episodes - 1`, each in its own
-    `python -m tsc_goda.evaluate` process (libsumo runs one simulation per process), `workers` at a time with one
-    thread each. A job is a dict with "json" (where its metrics go), "scenario", and "policy" (a policy.pt) or
+    `python -m tsc_goda.evaluate` process (libsumo runs one simulation per process; `experiment.run_task`, as the
+    grid runs its stages, its log and timing under `logs/` beside the JSON), `workers` at a time with one thread
+    each. A job is a dict with "json" (where its metrics go), "scenario", and "policy" (a policy.pt) or
     "controller" (a behaviour controller's name). A job whose JSON already holds its policy on these seeds is not
-    run again, so an interrupted batch continues where it stopped; a JSON of another policy is refused. Returns
-    each job's metrics, in the order given."""
+    run again, so an interrupted batch continues where it stopped; a JSON of another policy is refused before
+    anything runs. Returns each job's metrics, in the order given."""
     import json
-    import os
-    import subprocess
-    import sys
     from concurrent.futures import ThreadPoolExecutor
+
+    from tsc_goda.experiment import run_task
 
     if workers < 1:
         raise UsageError(f"workers must be positive; got {workers}")
     want = [seed + k for k in range(episodes)]
-    for j in jobs:
-        if not j.get("json") or not j.get("scenario") or bool(j.get("policy")) == bool(j.get("controller")):
-            raise UsageError(f"an evaluation job needs json, scenario and one of policy / controller; got {j}")
 
     def done(j) -> bool:
+        if not j.get("json") or not j.get("scenario") or bool(j.get("policy")) == bool(j.get("controller")):
+            raise UsageError(f"an evaluation job needs json, scenario and one of policy / controller; got {j}")
         f = Path(j["json"])
         if not f.exists():
             return False
@@ -110,22 +109,19 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
                              "own file (or another folder)")
         return [e["seed"] for e in m["episodes"]] == want
 
-    bar = cli.progress(len(jobs), "evaluate policies", quiet, unit="policy")
+    todo = [j for j in jobs if not done(j)]
+    bar = cli.progress(len(todo), "evaluate policies", quiet, unit="policy")
 
     def run(j) -> None:
-        if not done(j):
-            src = ["--policy", str(j["policy"])] if j.get("policy") else ["--controller", j["controller"]]
-            cmd = [sys.executable, "-m", "tsc_goda.evaluate", *src, "--scenario", j["scenario"], "--episodes",
-                   str(episodes), "--seed", str(seed), "--quiet", "--json", str(j["json"])]
-            res = subprocess.run(cmd, capture_output=True, text=True,
-                                 env=dict(os.environ, OMP_NUM_THREADS="1", TSC_GODA_TORCH_THREADS="1"))
-            if res.returncode != 0:
-                tail = (res.stderr or res.stdout).strip().splitlines()[-1:] or ["(no output)"]
-                raise RuntimeError(f"evaluating {j.get('policy') or j['controller']} failed: {tail[0]}")
+        f = Path(j["json"])
+        src = ["--policy", str(j["policy"])] if j.get("policy") else ["--controller", j["controller"]]
+        args = ["tsc_goda.evaluate", *src, "--scenario", j["scenario"], "--episodes", str(episodes), "--seed",
+                str(seed), "--quiet", "--json", str(f)]
+        run_task(args, str(f.parent / "logs" / f.stem), 1, {"job": {k: str(v) for k, v in j.items()}, "seed": seed})
         bar.update(1)
 
     with ThreadPoolExecutor(workers) as ex:
-        list(ex.map(run, jobs))
+        list(ex.map(run, todo))
     bar.close()
     return [json.loads(Path(j["json"]).read_text()) for j in jobs]
 
