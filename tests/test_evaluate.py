@@ -49,26 +49,57 @@ def test_evaluate_many_runs_each_job_on_the_seeds_asked_and_resumes(tmp_path):
         evaluate_many(bad, seed=0, episodes=1, workers=1, quiet=True)
 
 
+def test_evaluate_many_evaluates_again_a_policy_file_that_changed(tmp_path, single_log):
+    """A policy's evaluation is reused only while its file holds the same bytes: a run folder trained again in place
+    (same path, another policy) is evaluated again, not credited with the old policy's travel time."""
+    import shutil
+
+    from tsc_goda.evaluate import evaluate_many
+
+    for name, steps in (("a", 40), ("b", 80)):
+        run_cli("tsc_goda.train", "--algo", "bc", "--dataset", single_log / "dataset.npz", "--steps", str(steps),
+                "--seed", "1", "--out", tmp_path / name, "--quiet", check=True)
+    pol = tmp_path / "a" / "policy.pt"
+    job = [{"scenario": "single_intersection", "policy": pol, "json": tmp_path / "m.json"}]
+    first = evaluate_many(job, seed=200, episodes=1, workers=1, quiet=True)[0]
+    stamp = job[0]["json"].stat().st_mtime_ns
+    evaluate_many(job, seed=200, episodes=1, workers=1, quiet=True)
+    assert job[0]["json"].stat().st_mtime_ns == stamp  # the same file: not run again
+    shutil.copyfile(tmp_path / "b" / "policy.pt", pol)  # retrained in place
+    again = evaluate_many(job, seed=200, episodes=1, workers=1, quiet=True)[0]
+    assert job[0]["json"].stat().st_mtime_ns != stamp
+    assert again["policy_sha256"] != first["policy_sha256"]
+
+
 def test_heldout_jobs_from_a_grids_results_name_each_policy_by_its_data(tmp_path):
     """results/ablations/heldout/run.py --from-results: original data "none", SynthER "synther", the default variant
-    "goda", other variants by name (with the prefix), only those asked for, each seed once."""
+    "goda", other variants by name (with the prefix) in the order asked, only those asked for, each seed once; a
+    second grid's file adds what the first lacks (goda_paper, a run without variants), rows outside --where left
+    out."""
     import csv
     import subprocess
     import sys
     from pathlib import Path
 
-    data = [("none", ""), ("synther", ""), ("goda", "lambda=1.2"), ("goda", "lambda=1.0"), ("goda", "cond=none")]
-    rows = [(aug, var, k) for aug, var in data for k in (1, 0)]
-    with open(tmp_path / "results.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["augmentation", "variant", "seed", "policy"])
-        w.writerows([aug, var, k, f"/p/{aug}{var}{k}.pt"] for aug, var, k in rows)
+    def write(path, data, learner="cql"):  # the other learner's rows first: --where must leave them out
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["augmentation", "variant", "learner", "seed", "policy"])
+            w.writerows([aug, var, lr, k, f"/{path.stem}/{aug}{var}{lr}{k}.pt"]
+                        for aug, var in data for lr in ("bcq", learner) for k in (1, 0))
+
+    write(tmp_path / "abl.csv", [("none", ""), ("synther", ""), ("goda", "lambda=1.2"), ("goda", "lambda=1.0"),
+                                 ("goda", "cond=none"), ("goda", "rank=within")])
+    write(tmp_path / "grid.csv", [("none", ""), ("goda_paper", "")])
     root = Path(__file__).resolve().parents[1]
     res = subprocess.run([sys.executable, str(root / "results" / "ablations" / "heldout" / "run.py"), "--from-results",
-                          str(tmp_path / "results.csv"), "--variants", "cond=none", "--prefix", "goda ", "--jobs",
+                          str(tmp_path / "abl.csv"), "--from-results", str(tmp_path / "grid.csv"), "--where",
+                          "learner=cql", "--variants", "cond=none,lambda=1.0", "--prefix", "goda ", "--jobs",
                           str(tmp_path / "jobs.json"), "--jobs-only"], capture_output=True, text=True, cwd=root)
     assert res.returncode == 0, res.stderr
     jobs = json.loads((tmp_path / "jobs.json").read_text())
-    names = ("none", "synther", "goda", "goda cond=none")
+    names = ("none", "synther", "goda", "goda_paper", "goda cond=none", "goda lambda=1.0")
     assert [(n, s) for n, s, _ in jobs] == [(n, s) for n in names for s in (0, 1)]
-    assert jobs[4] == ["goda", 0, "/p/godalambda=1.20.pt"]
+    assert jobs[0] == ["none", 0, "/abl/nonecql0.pt"]  # the first file's run where both have one
+    assert jobs[4] == ["goda", 0, "/abl/godalambda=1.2cql0.pt"]
+    assert jobs[6] == ["goda_paper", 0, "/grid/goda_papercql0.pt"]

@@ -18,6 +18,7 @@ from tsc_goda.data import atomic_write_json
 from tsc_goda.env.metrics import METRIC_NAMES, ROLLOUT_METRICS, mean_metrics
 from tsc_goda.errors import UsageError
 from tsc_goda.rollout import run_episodes
+from tsc_goda.scenarios.generator import sha256
 
 
 def parse_args(argv=None):
@@ -107,7 +108,11 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
         if any(m.get("controller", {}).get(k) != v for k, v in mine.items()):
             raise UsageError(f"{f} holds the evaluation of {m.get('controller')}, not of {mine}; give each job its "
                              "own file (or another folder)")
-        return [e["seed"] for e in m["episodes"]] == want
+        # the same path may hold another policy by now (a cache entry retrained, a run folder overwritten): only
+        # the same bytes on the same scenario count as evaluated (a file without the hash is evaluated again)
+        same = not j.get("policy") or m.get("policy_sha256") == sha256(j["policy"])
+        return same and m.get("env", {}).get("scenario") == j["scenario"] and \
+            [e["seed"] for e in m["episodes"]] == want
 
     todo = [j for j in jobs if not done(j)]
     bar = cli.progress(len(todo), "evaluate policies", quiet, unit="policy")
@@ -165,6 +170,8 @@ def main(argv=None) -> int:
     cli.check_out_dir(args.json, overwrite=True)
     metrics = evaluate(env_kwargs, controller, args.episodes, args.seed, args.workers, args.quiet)
     metrics.update(controller=controller, env=env_kwargs, seed=args.seed)
+    if args.policy:
+        metrics["policy_sha256"] = sha256(args.policy)
     print(format_metrics(metrics))
     atomic_write_json(Path(args.json), metrics)
     print(f"wrote {args.json}")

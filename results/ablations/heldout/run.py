@@ -2,11 +2,16 @@
 variant picked for being best on 100-102 is judged on episodes it was not picked on; summarize.py then writes the
 table. jobs.json lists [name, training seed, policy]; the policies are paths into the grid's cache on the machine
 that ran it. `--from-results` writes jobs.json from a grid's results.csv first: the original data is "none",
-SynthER "synther", the default variant "goda", any other variant its name (after `--prefix`).
+SynthER "synther", the default variant "goda", any other variant its name (after `--prefix`, in --variants' order),
+a run without variants its augmentation's name (goda_paper); the CQL fixed-time jobs.json here is rebuilt from
+results/tsc_cpu/results.csv and results/ablations/jinan_1_fixed_time_cql/results.csv with
+`--where scenario=jinan_1,controller=fixed_time,learner=cql,log_fraction=1.0 --variants
+lambda=1.1,lambda=1.0,share=0.25,cond=none --prefix "goda "`.
 
 Usage: python results/ablations/heldout/run.py --jobs DIR/jobs.json --evals EVALS [--scenario jinan_1]
-       python results/ablations/heldout/run.py --from-results GRID/results.csv --default-variant lambda=1.2 \\
-           [--variants NAME,NAME] [--prefix "goda "] [--jobs-only] --jobs DIR/jobs.json --evals EVALS
+       python results/ablations/heldout/run.py --from-results GRID/results.csv [--from-results GRID2/results.csv]
+           [--where learner=cql,controller=fixed_time] --default-variant lambda=1.2 [--variants NAME,NAME]
+           [--prefix "goda "] [--jobs-only] --jobs DIR/jobs.json --evals EVALS
 then:  python results/ablations/heldout/summarize.py EVALS --out DIR
 """
 
@@ -24,21 +29,32 @@ from summarize import stem  # noqa: E402
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
 
 
-def jobs_from_results(results: str, default_variant: str, variants: list[str] | None, prefix: str) -> list:
-    jobs: dict[str, list] = {"none": [], "synther": [], "goda": []}
-    with open(results, newline="") as f:
-        for r in csv.DictReader(f):
-            variant = r.get("variant") or ""
-            if r["augmentation"] in ("none", "synther"):
-                name = r["augmentation"]
-            elif variant == default_variant:
-                name = "goda"
-            elif variants is None or variant in variants:
-                name = prefix + variant
-            else:
-                continue
-            jobs.setdefault(name, []).append([name, int(r["seed"]), r["policy"]])
-    return [j for v in jobs.values() for j in sorted(v, key=lambda j: j[1])]
+def jobs_from_results(results: list[str], default_variant: str, variants: list[str] | None, prefix: str,
+                      where: dict[str, str] | None = None) -> list:
+    """[name, seed, policy] for each policy of the grids' results.csv files (rows matching `where`), the first
+    file's policy where two files have the same name and seed: so the evidence grid's Original / SynthER / GODA /
+    GODA-paper runs and an ablation grid's variants make one list."""
+    jobs: dict[str, dict] = {"none": {}, "synther": {}, "goda": {}}
+    for path in results:
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                if any(r.get(k) != v for k, v in (where or {}).items()):
+                    continue
+                variant = r.get("variant") or ""
+                if r["augmentation"] in ("none", "synther"):
+                    name = r["augmentation"]
+                elif variant == default_variant:
+                    name = "goda"
+                elif not variant:
+                    name = r["augmentation"]  # an augmentation without variants: goda, goda_paper
+                elif variants is None or variant in variants:
+                    name = prefix + variant
+                else:
+                    continue
+                jobs.setdefault(name, {}).setdefault(int(r["seed"]), r["policy"])
+    asked = [prefix + v for v in variants or []]
+    names = sorted(jobs, key=lambda n: (n in asked, asked.index(n) if n in asked else 0))  # variants as asked
+    return [[name, seed, pol] for name in names for seed, pol in sorted(jobs[name].items())]
 
 
 def main() -> None:
@@ -48,15 +64,18 @@ def main() -> None:
     p.add_argument("--scenario", default="jinan_1")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--seed", type=int, default=200)
-    p.add_argument("--from-results", default=None, help="a grid's results.csv: write --jobs from it first")
+    p.add_argument("--from-results", action="append", default=None,
+                   help="a grid's results.csv: write --jobs from it first (repeat: the first file's policy wins)")
+    p.add_argument("--where", default="", help="keep rows with these values, e.g. learner=cql,controller=fixed_time")
     p.add_argument("--default-variant", default="lambda=1.2")
     p.add_argument("--variants", default=None, help="comma-separated variant names to keep (default: all)")
     p.add_argument("--prefix", default="", help="put before a variant's name, e.g. 'goda '")
     p.add_argument("--jobs-only", action="store_true", help="write --jobs from --from-results and stop")
     args = p.parse_args()
     if args.from_results:
+        where = dict(kv.split("=", 1) for kv in args.where.split(",") if kv)
         jobs = jobs_from_results(args.from_results, args.default_variant,
-                                 args.variants.split(",") if args.variants else None, args.prefix)
+                                 args.variants.split(",") if args.variants else None, args.prefix, where)
         Path(args.jobs).write_text(json.dumps(jobs, indent=1) + "\n")
         print(f"wrote {args.jobs}: {len(jobs)} policies")
         if args.jobs_only:
