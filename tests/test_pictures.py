@@ -214,6 +214,40 @@ def test_ablation_summary_marks_welch_and_regenerates_in_place_without_the_cache
     assert "regenerated" in regenerated and regenerated["run"] == json.loads(prov)["run"]
 
 
+def test_ablation_summary_joins_another_grids_runs_where_the_grid_has_none(tmp_path):
+    """--also RESULTS_CSV --also-where controller=amp: the other grid's SynthER runs on the same log join the
+    table (marked ‡, the file in provenance.json) so GODA - SynthER is computed; its rows of another log, and runs
+    the grid has itself (the original data), are left out."""
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    mine = [("none", "", 230.0), ("goda", "lambda=1.2", 228.0), ("goda", "cond=none", 229.0)]
+    write_csv(grid / "results.csv", [{"scenario": "jinan_1", "controller": "amp", "augmentation": a, "variant": v,
+                                      "learner": "datalight", "seed": k, "average_travel_time": t + k,
+                                      "delay_inclusive_travel_time": t, "augmented_dataset": ""}
+                                     for a, v, t in mine for k in range(3)])
+    other = [("jinan_1", "amp", "none", 300.0), ("jinan_1", "amp", "synther", 231.0),
+             ("jinan_1", "fixed_time", "synther", 400.0)]
+    write_csv(tmp_path / "evidence.csv", [{"scenario": sc, "controller": c, "augmentation": a, "variant": "",
+                                           "learner": "datalight", "seed": k, "average_travel_time": t + k,
+                                           "delay_inclusive_travel_time": t, "augmented_dataset": ""}
+                                          for sc, c, a, t in other for k in range(3)])
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
+                          tmp_path / "evidence.csv", "--also-where", "controller=amp"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    assert list(summary) == ["Original", "SynthER", "GODA lambda=1.2", "GODA cond=none"]
+    assert summary["Original"]["travel_time_mean"] == pytest.approx(231.0)  # the grid's own, not the file's 301
+    assert summary["SynthER"]["travel_time_mean"] == pytest.approx(232.0) and "source" in summary["SynthER"]
+    assert summary["GODA lambda=1.2"]["vs_synther"] == pytest.approx(-3.0) and "source" not in summary["Original"]
+    assert "| amp | DATALIGHT | SynthER ‡ | 3 | 232.0 ± 1.0 |" in (out / "table.md").read_text()
+    assert json.loads((out / "provenance.json").read_text())["also"]["files"] == [str(tmp_path / "evidence.csv")]
+    import pandas as pd
+
+    assert list(pd.read_csv(out / "results.csv")["augmentation"]) == ["none"] * 3 + ["synther"] * 3 + ["goda"] * 6
+
+
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     """results/tsc_cpu/finish.py: a slice in its own --out folder (another scenario) adds its runs and its
     controllers; a run already in the main grid appears once; the parts' grid.json go to provenance."""

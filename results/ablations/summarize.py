@@ -56,6 +56,10 @@ def main() -> None:
     p.add_argument("--default", default="lambda=1.2", help="the variant that is GODA's default configuration")
     p.add_argument("--grid-file", default=None, help="the grid's TOML file, recorded in provenance.json")
     p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
+    p.add_argument("--also", action="append", default=[],
+                   help="another grid's results.csv whose rows (matching --also-where) join the table where the grid "
+                        "has no run of the same data and seed: e.g. the evidence grid's SynthER on the same log")
+    p.add_argument("--also-where", default="", help="keep --also rows with these values, e.g. augmentation=synther")
     args = p.parse_args()
     grid, out = Path(args.grid), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -66,7 +70,10 @@ def main() -> None:
                      for r in json.loads((out / "summary.json").read_text())}
     df = pd.read_csv(grid / "results.csv")
     df["variant"] = df["variant"].fillna("").astype(str)
-    if not in_place:
+    if args.also:
+        df = with_rows_from(df, args.also, dict(kv.split("=", 1) for kv in args.also_where.split(",") if kv))
+        df.to_csv(out / "results.csv", index=False)  # the table's rows, whichever file each came from
+    elif not in_place:
         shutil.copyfile(grid / "results.csv", out / "results.csv")
         if (grid / "behavior.csv").exists():
             shutil.copyfile(grid / "behavior.csv", out / "behavior.csv")
@@ -86,6 +93,8 @@ def main() -> None:
                     d, lo, hi = mean_diff_ci(x, other)
                     _, wlo, whi = welch_diff([x], [other])
                     rec.update({key: d, key + "_ci": [lo, hi], key + "_welch_ci": [_finite(wlo), _finite(whi)]})
+            if "source" in g and g["source"].notna().any():  # rows another grid's results.csv gave
+                rec["source"] = sorted(g["source"].dropna().unique())
             if aug != "none":
                 q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
                 old = committed.get((scen, ctrl, ln, data), {})
@@ -114,6 +123,34 @@ def main() -> None:
         (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
     else:
         write_provenance(grid, out, args.grid_file, args.note)
+        if args.also:
+            prov = json.loads((out / "provenance.json").read_text())
+            prov["also"] = {"files": args.also, "where": args.also_where}
+            (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
+
+
+def with_rows_from(df: pd.DataFrame, files: list[str], where: dict[str, str]) -> pd.DataFrame:
+    """`df` with the rows of other results.csv files that match `where` (string comparison) and whose (scenario,
+    controller, learner, augmentation, variant, seed) `df` lacks, marked with their file in a `source` column;
+    sorted Original, SynthER, then the rest (stable), as a grid writes its rows."""
+    key = ["scenario", "controller", "learner", "augmentation", "variant", "seed"]
+    have = set(map(tuple, df[key].astype(str).to_numpy()))
+    parts = [df]
+    for f in files:
+        o = pd.read_csv(f)
+        o["variant"] = o["variant"].fillna("").astype(str)
+        keep = np.ones(len(o), bool)
+        for k, v in where.items():
+            if k not in o:
+                raise SystemExit(f"--also-where {k}: {f} has no column {k}")
+            keep &= o[k].astype(str).to_numpy() == v
+        o = o[keep]
+        o = o[[tuple(r) not in have for r in o[key].astype(str).to_numpy()]].assign(source=str(f))
+        have |= set(map(tuple, o[key].astype(str).to_numpy()))
+        parts.append(o)
+    df = pd.concat(parts, ignore_index=True)
+    rank = df["augmentation"].map({"none": 0, "synther": 1}).fillna(2)
+    return df.iloc[np.argsort(rank.to_numpy(), kind="stable")].reset_index(drop=True)
 
 
 def _finite(v: float) -> float | None:
@@ -153,13 +190,18 @@ def _ci(r: dict, key: str) -> str:
 
 
 def write_table(summary: list[dict], path: Path) -> None:
+    sources = sorted({f for r in summary for f in r.get("source", [])})
     lines = ["\\* the 95 % bootstrap interval excludes 0; † Welch's t interval does too (the bootstrap covers ~80 % "
-             "with 3 seeds a side: results/statistics/coverage.md).", "",
-             "| log | learner | data | seeds | travel time (s) | vs Original [95 % CI] | vs SynthER [95 % CI] | r_hat "
-             "| min-L2 |", "|---|---|---|---|---|---|---|---|---|"]
+             "with 3 seeds a side: results/statistics/coverage.md).", ""]
+    if sources:
+        lines += [f"‡ runs from another grid's results.csv ({', '.join(sources)}), joined for the comparison "
+                  "(provenance.json: also).", ""]
+    lines += ["| log | learner | data | seeds | travel time (s) | vs Original [95 % CI] | vs SynthER [95 % CI] | r_hat "
+              "| min-L2 |", "|---|---|---|---|---|---|---|---|---|"]
     for r in summary:
         tt = f"{r['travel_time_mean']:.1f}" + (f" ± {r['travel_time_std']:.1f}" if r["travel_time_std"] else "")
-        lines.append(f"| {r['log']} | {r['learner'].upper()} | {r['data']} | {r['seeds']} | {tt} | "
+        data = r["data"] + (" ‡" if r.get("source") else "")
+        lines.append(f"| {r['log']} | {r['learner'].upper()} | {data} | {r['seeds']} | {tt} | "
                      f"{_ci(r, 'vs_original')} | {_ci(r, 'vs_synther')} | {r.get('r_hat', float('nan')):.2f} | "
                      f"{r.get('min_l2', float('nan')):.2f} |")
     path.write_text("\n".join(lines) + "\n")
