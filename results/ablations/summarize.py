@@ -137,8 +137,8 @@ def with_rows_from(df: pd.DataFrame, files: list[str], where: dict[str, str]) ->
     have = set(map(tuple, df[key].astype(str).to_numpy()))
     parts = [df]
     for f in files:
-        o = pd.read_csv(f)
-        o["variant"] = o["variant"].fillna("").astype(str)
+        o = pd.read_csv(f, dtype={"variant": str})
+        o["variant"] = o["variant"].fillna("")
         keep = np.ones(len(o), bool)
         for k, v in where.items():
             if k not in o:

@@ -50,8 +50,11 @@ def main() -> None:
     for k, v in by.items():
         cells = []
         for ref in ("none", "synther"):
+            if k == ref or ref not in by:  # a reference whose policies are not here (another machine's runs)
+                cells.append("")
+                continue
             d, lo, hi = mean_diff_ci(v, by[ref])
-            cells.append("" if k == ref else f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]")
+            cells.append(f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]")
         md.append(f"| {k} | {v.mean():.1f} ± {v.std(ddof=1):.1f} | {cells[0]} | {cells[1]} |")
     (out / "heldout.md").write_text("\n".join(md) + "\n")
     print("\n".join(md))
