@@ -68,8 +68,8 @@ def main() -> None:
     if in_place and (out / "summary.json").is_file():
         committed = {(r["scenario"], r["log"], r["learner"], r["data"]): r
                      for r in json.loads((out / "summary.json").read_text())}
-    df = pd.read_csv(grid / "results.csv")
-    df["variant"] = df["variant"].fillna("").astype(str)
+    df = pd.read_csv(grid / "results.csv", dtype={"variant": str})
+    df["variant"] = df["variant"].fillna("")
     if args.also:
         df = with_rows_from(df, args.also, dict(kv.split("=", 1) for kv in args.also_where.split(",") if kv))
         df.to_csv(out / "results.csv", index=False)  # the table's rows, whichever file each came from
@@ -122,11 +122,8 @@ def main() -> None:
         prov["regenerated"] = provenance(["python", *sys.argv])
         (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
     else:
-        write_provenance(grid, out, args.grid_file, args.note)
-        if args.also:
-            prov = json.loads((out / "provenance.json").read_text())
-            prov["also"] = {"files": args.also, "where": args.also_where}
-            (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
+        write_provenance(grid, out, args.grid_file, args.note,
+                         {"files": args.also, "where": args.also_where} if args.also else None)
 
 
 def with_rows_from(df: pd.DataFrame, files: list[str], where: dict[str, str]) -> pd.DataFrame:
@@ -157,7 +154,7 @@ def _finite(v: float) -> float | None:
     return None if v != v else float(v)  # NaN (fewer than two seeds, or no spread): no interval, JSON null
 
 
-def write_provenance(grid: Path, out: Path, grid_file: str | None, note: str | None) -> None:
+def write_provenance(grid: Path, out: Path, grid_file: str | None, note: str | None, also: dict | None = None) -> None:
     run = json.loads((grid / "grid.json").read_text()) if (grid / "grid.json").is_file() else {}
     here = provenance(["python", *sys.argv])
     ran = run.pop("provenance", None) or {}
@@ -173,6 +170,8 @@ def write_provenance(grid: Path, out: Path, grid_file: str | None, note: str | N
         prov["evaluation_seeds"] = [spec["evaluate"]["seed"] + k for k in range(spec["evaluate"]["episodes"])]
     if note:
         prov["note"] = note
+    if also:
+        prov["also"] = also
     (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
     print(f"wrote {out / 'provenance.json'}")
 
