@@ -103,3 +103,62 @@ def test_heldout_jobs_from_a_grids_results_name_each_policy_by_its_data(tmp_path
     assert jobs[0] == ["none", 0, "/abl/nonecql0.pt"]  # the first file's run where both have one
     assert jobs[4] == ["goda", 0, "/abl/godalambda=1.2cql0.pt"]
     assert jobs[6] == ["goda_paper", 0, "/grid/goda_papercql0.pt"]
+
+
+def test_heldout_table_joins_an_earlier_machines_rows_to_new_evaluations(tmp_path):
+    """run.py --jobs-from keeps an earlier jobs.json's jobs first and adds the new grid's variants; --skip-absent
+    evaluates none of the policies that are not on this machine; summarize.py --earlier takes those jobs' rows from
+    the heldout.csv the earlier machine wrote, the new ones from EVALS, and stops naming any job that has neither."""
+    import csv
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    here = root / "results" / "ablations" / "heldout"
+    out = tmp_path / "heldout"
+    out.mkdir()
+    old = [["none", 0, "/gone/none0.pt"], ["none", 1, "/gone/none1.pt"], ["goda", 0, "/gone/goda0.pt"],
+           ["goda", 1, "/gone/goda1.pt"]]
+    (tmp_path / "old_jobs.json").write_text(json.dumps(old))
+    with open(out / "heldout.csv", "w", newline="") as f:  # as summarize.py wrote it on the earlier machine
+        w = csv.writer(f)
+        w.writerow(["data", "seed", "policy", "eval_seeds", "average_travel_time", "delay_inclusive_travel_time",
+                    "episode_return", "throughput"])
+        w.writerows([n, s, p, "[200; 201; 202]", 230.0 + s if n == "none" else 228.0 + s, 0.0, -1.0, 10.0]
+                    for n, s, p in old)
+    with open(tmp_path / "new.csv", "w", newline="") as f:  # the new grid: its own Original (the old one wins)
+        w = csv.writer(f)
+        w.writerow(["augmentation", "variant", "learner", "seed", "policy"])
+        w.writerows([a, v, "datalight", k, f"/gone/new_{a}{v}{k}.pt"] for a, v in (("none", ""), ("goda", "lambda=1.0"))
+                    for k in (0, 1))
+    res = subprocess.run([sys.executable, str(here / "run.py"), "--jobs-from", str(tmp_path / "old_jobs.json"),
+                          "--from-results", str(tmp_path / "new.csv"), "--variants", "lambda=1.0", "--jobs",
+                          str(out / "jobs.json"), "--evals", str(tmp_path / "evals"), "--skip-absent"],
+                         capture_output=True, text=True, cwd=root)
+    assert res.returncode == 0, res.stderr
+    assert "6 of 6 policies are not on this machine" in res.stdout
+    jobs = json.loads((out / "jobs.json").read_text())
+    assert jobs == old + [["lambda=1.0", 0, "/gone/new_godalambda=1.00.pt"], ["lambda=1.0", 1,
+                                                                             "/gone/new_godalambda=1.01.pt"]]
+    evals = tmp_path / "evals"
+    assert not list(evals.glob("*.json"))
+    summarize = [sys.executable, str(here / "summarize.py"), str(evals), "--out", str(out), "--earlier",
+                 str(out / "heldout.csv")]
+    (evals / "lambda1.0_seed0.json").write_text(json.dumps(
+        {"episodes": [{"seed": 200}], "average_travel_time": 229.0, "delay_inclusive_travel_time": 0.0,
+         "throughput": 10.0}))
+    res = subprocess.run(summarize, capture_output=True, text=True, cwd=root)
+    assert res.returncode != 0 and "lambda=1.0 seed 1" in res.stderr and "seed 0" not in res.stderr
+    (evals / "lambda1.0_seed1.json").write_text(json.dumps(
+        {"episodes": [{"seed": 200}], "average_travel_time": 231.0, "delay_inclusive_travel_time": 0.0,
+         "throughput": 10.0}))
+    res = subprocess.run(summarize, capture_output=True, text=True, cwd=root)
+    assert res.returncode == 0, res.stderr
+    with open(out / "heldout.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [(r["data"], r["seed"], float(r["average_travel_time"])) for r in rows] == [
+        ("none", "0", 230.0), ("none", "1", 231.0), ("goda", "0", 228.0), ("goda", "1", 229.0),
+        ("lambda=1.0", "0", 229.0), ("lambda=1.0", "1", 231.0)]
+    table = (out / "heldout.md").read_text()
+    assert "| goda | 228.5 ± 0.7 | -2.0 [" in table and "| lambda=1.0 | 230.0 ± 1.4 | -0.5 [" in table

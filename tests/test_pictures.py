@@ -248,6 +248,43 @@ def test_ablation_summary_joins_another_grids_runs_where_the_grid_has_none(tmp_p
     assert list(pd.read_csv(out / "results.csv")["augmentation"]) == ["none"] * 3 + ["synther"] * 3 + ["goda"] * 6
 
 
+def test_ablation_summary_joins_a_committed_summary_with_its_sources_and_sample_quality(tmp_path):
+    """--also a committed summary's results.csv (on a machine where its caches are gone): its runs join the new
+    grid's, a row it had itself joined from a third file keeps that file as its source, and a joined GODA run's
+    r_hat / min-L2 come from the summary.json beside it -- but never for a run of the grid's own."""
+    committed = tmp_path / "committed"
+    committed.mkdir()
+    rows = [("none", "", 230.0, ""), ("synther", "", 231.0, "evidence.csv"), ("goda", "lambda=1.2", 228.0, "")]
+    write_csv(committed / "results.csv", [{"scenario": "jinan_1", "controller": "amp", "augmentation": a,
+                                           "variant": v, "learner": "datalight", "seed": k,
+                                           "average_travel_time": t + k, "delay_inclusive_travel_time": t,
+                                           "augmented_dataset": "/gone/goda/samples.npz", "source": src}
+                                          for a, v, t, src in rows for k in range(3)])
+    (committed / "summary.json").write_text(json.dumps([
+        {"scenario": "jinan_1", "log": "amp", "learner": "datalight", "data": "GODA lambda=1.2", "r_hat": -3.5,
+         "min_l2": 7.3},
+        {"scenario": "jinan_1", "log": "amp", "learner": "datalight", "data": "GODA lambda=1.0", "r_hat": -9.0,
+         "min_l2": 9.0}]))  # an older lambda=1.0 that the grid's own run must not take
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    write_csv(grid / "results.csv", [{"scenario": "jinan_1", "controller": "amp", "augmentation": "goda",
+                                      "variant": "lambda=1.0", "learner": "datalight", "seed": k,
+                                      "average_travel_time": 229.0 + k, "delay_inclusive_travel_time": 229.0,
+                                      "augmented_dataset": "/gone/too/samples.npz"} for k in range(3)])
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
+                          committed / "results.csv", "--also-where", "learner=datalight"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    assert list(summary) == ["Original", "SynthER", "GODA lambda=1.0", "GODA lambda=1.2"]
+    assert summary["SynthER"]["source"] == ["evidence.csv"]
+    assert summary["Original"]["source"] == [str(committed / "results.csv")]
+    assert (summary["GODA lambda=1.2"]["r_hat"], summary["GODA lambda=1.2"]["min_l2"]) == (-3.5, 7.3)
+    assert "r_hat" not in summary["GODA lambda=1.0"] and "source" not in summary["GODA lambda=1.0"]
+    assert summary["GODA lambda=1.0"]["vs_original"] == pytest.approx(-1.0)
+
+
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     """results/tsc_cpu/finish.py: a slice in its own --out folder (another scenario) adds its runs and its
     controllers; a run already in the main grid appears once; the parts' grid.json go to provenance."""

@@ -70,6 +70,14 @@ def main() -> None:
                      for r in json.loads((out / "summary.json").read_text())}
     df = pd.read_csv(grid / "results.csv", dtype={"variant": str})
     df["variant"] = df["variant"].fillna("")
+    # an --also file that is a committed summary's results.csv: its summary.json gives the joined runs' r_hat /
+    # min-L2 where their diffusion runs' quality.json is on another machine
+    joined = {}
+    for f in args.also:
+        if Path(f).with_name("summary.json").is_file():
+            for r in json.loads(Path(f).with_name("summary.json").read_text()):
+                if isinstance(r, dict) and {"scenario", "log", "learner", "data"} <= set(r):
+                    joined.setdefault((r["scenario"], r["log"], r["learner"], r["data"]), r)
     if args.also:
         df = with_rows_from(df, args.also, dict(kv.split("=", 1) for kv in args.also_where.split(",") if kv))
         df.to_csv(out / "results.csv", index=False)  # the table's rows, whichever file each came from
@@ -98,6 +106,8 @@ def main() -> None:
             if aug != "none":
                 q = Path(str(g["augmented_dataset"].iloc[0])).with_name("quality.json")
                 old = committed.get((scen, ctrl, ln, data), {})
+                if not old and "source" in g and g["source"].notna().all():  # every run of it joined from --also
+                    old = joined.get((scen, ctrl, ln, data), {})
                 if not q.is_file() and "min_l2" in old:  # regenerating where the grid's caches are gone
                     rec.update({k: old[k] for k in ("r_hat", "min_l2", "dynamics_error", "reward_is",
                                                     "uniform_share") if k in old})
@@ -142,7 +152,10 @@ def with_rows_from(df: pd.DataFrame, files: list[str], where: dict[str, str]) ->
                 raise SystemExit(f"--also-where {k}: {f} has no column {k}")
             keep &= o[k].astype(str).to_numpy() == v
         o = o[keep]
-        o = o[[tuple(r) not in have for r in o[key].astype(str).to_numpy()]].assign(source=str(f))
+        o = o[[tuple(r) not in have for r in o[key].astype(str).to_numpy()]].copy()
+        # a row keeps the file it first came from where `f` is itself a summary that joined it (its `source`)
+        first = o["source"] if "source" in o else pd.Series(np.nan, index=o.index)
+        o["source"] = first.where(first.notna() & (first.astype(str) != ""), str(f))
         have |= set(map(tuple, o[key].astype(str).to_numpy()))
         parts.append(o)
     df = pd.concat(parts, ignore_index=True)

@@ -11,8 +11,9 @@ lambda=1.1,lambda=1.0,share=0.25,cond=none --prefix "goda "`.
 Usage: python results/ablations/heldout/run.py --jobs DIR/jobs.json --evals EVALS [--scenario jinan_1]
        python results/ablations/heldout/run.py --from-results GRID/results.csv [--from-results GRID2/results.csv]
            [--where learner=cql,controller=fixed_time] --default-variant lambda=1.2 [--variants NAME,NAME]
-           [--prefix "goda "] [--jobs-only] --jobs DIR/jobs.json --evals EVALS
-then:  python results/ablations/heldout/summarize.py EVALS --out DIR
+           [--prefix "goda "] [--jobs-from DIR/jobs.json] [--jobs-only] [--skip-absent] --jobs DIR/jobs.json
+           --evals EVALS
+then:  python results/ablations/heldout/summarize.py EVALS --out DIR [--earlier DIR/heldout.csv]
 """
 
 import argparse
@@ -30,11 +31,14 @@ from tsc_goda.evaluate import evaluate_many  # noqa: E402
 
 
 def jobs_from_results(results: list[str], default_variant: str, variants: list[str] | None, prefix: str,
-                      where: dict[str, str] | None = None) -> list:
+                      where: dict[str, str] | None = None, earlier: list | None = None) -> list:
     """[name, seed, policy] for each policy of the grids' results.csv files (rows matching `where`), the first
     file's policy where two files have the same name and seed: so the evidence grid's Original / SynthER / GODA /
-    GODA-paper runs and an ablation grid's variants make one list."""
+    GODA-paper runs and an ablation grid's variants make one list. `earlier` (an earlier jobs.json's list) wins
+    over the files, its names (other than the variants asked for) first in its own order."""
     jobs: dict[str, dict] = {"none": {}, "synther": {}, "goda": {}}
+    for name, seed, pol in earlier or []:
+        jobs.setdefault(name, {}).setdefault(int(seed), pol)
     for path in results:
         with open(path, newline="") as f:
             for r in csv.DictReader(f):
@@ -70,17 +74,28 @@ def main() -> None:
     p.add_argument("--default-variant", default="lambda=1.2")
     p.add_argument("--variants", default=None, help="comma-separated variant names to keep (default: all)")
     p.add_argument("--prefix", default="", help="put before a variant's name, e.g. 'goda '")
+    p.add_argument("--jobs-from", action="append", default=[],
+                   help="an earlier jobs.json whose jobs come first (repeat; with --from-results)")
     p.add_argument("--jobs-only", action="store_true", help="write --jobs from --from-results and stop")
+    p.add_argument("--skip-absent", action="store_true",
+                   help="evaluate only the jobs whose policy file is on this machine (another machine's policies: "
+                        "summarize.py --earlier takes their rows from the heldout.csv that machine wrote)")
     args = p.parse_args()
     if args.from_results:
         where = dict(kv.split("=", 1) for kv in args.where.split(",") if kv)
+        earlier = [job for f in args.jobs_from for job in json.loads(Path(f).read_text())]
         jobs = jobs_from_results(args.from_results, args.default_variant,
-                                 args.variants.split(",") if args.variants else None, args.prefix, where)
+                                 args.variants.split(",") if args.variants else None, args.prefix, where, earlier)
         Path(args.jobs).write_text(json.dumps(jobs, indent=1) + "\n")
         print(f"wrote {args.jobs}: {len(jobs)} policies")
         if args.jobs_only:
             return
     jobs = json.loads(Path(args.jobs).read_text())
+    if args.skip_absent:
+        absent = [job for job in jobs if not Path(job[2]).is_file()]
+        jobs = [job for job in jobs if Path(job[2]).is_file()]
+        print(f"{len(absent)} of {len(jobs) + len(absent)} policies are not on this machine, not evaluated: "
+              + ", ".join(f"{name} seed {seed}" for name, seed, _ in absent))
     evals = Path(args.evals)
     evals.mkdir(parents=True, exist_ok=True)
     evaluate_many([{"policy": pol, "scenario": args.scenario, "json": evals / f"{stem(name, seed)}.json"}
