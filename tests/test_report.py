@@ -434,3 +434,28 @@ def test_reward_histogram_has_one_set_per_synthetic_file_labelled_by_its_learner
     assert set(sets) == {"real", "GODA (cql, bcq)", "GODA (datalight)", "SynthER"}
     assert sets["GODA (datalight)"].mean() == pytest.approx(-3.0) and sets["GODA (cql, bcq)"].mean() == -2.0
     assert sets["real"].mean() == -1.0
+
+
+def test_row_filters_parse_pairs_and_name_a_bad_item(tmp_path):
+    """column_values: "k=v,k2=v2" (a value may hold "="; empty items skipped); an item without "=" or without a
+    column is the one-line error, as the ablation summary's --also-where gives it (no traceback)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from tsc_goda.errors import UsageError
+    from tsc_goda.report import column_values
+
+    assert column_values("learner=cql,,variant=lambda=1.2") == {"learner": "cql", "variant": "lambda=1.2"}
+    assert column_values("") == {}
+    for bad in ("learner", "=cql", "learner=cql,fixed_time"):
+        with pytest.raises(UsageError, match="--where"):
+            column_values(bad)
+    root = Path(__file__).resolve().parents[1]
+    (tmp_path / "grid").mkdir()
+    (tmp_path / "grid" / "results.csv").write_text("scenario,controller,augmentation,variant,learner,seed\n")
+    res = subprocess.run([sys.executable, str(root / "results" / "ablations" / "summarize.py"), str(tmp_path / "grid"),
+                          str(tmp_path / "out"), "--also", str(tmp_path / "grid" / "results.csv"), "--also-where",
+                          "controller"], capture_output=True, text=True, cwd=root)
+    assert res.returncode != 0 and "--also-where 'controller': expected COLUMN=VALUE" in res.stderr
+    assert "Traceback" not in res.stderr

@@ -47,6 +47,18 @@ def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, P
     return df, beh, csv_path.parent
 
 
+def column_values(text: str, flag: str = "--where") -> dict[str, str]:
+    """"k=v,k2=v2" -> {k: v, k2: v2}: the row filters the results scripts take (`--where`, `--also-where`); an item
+    without "=" or with an empty column is the one-line error naming `flag`."""
+    pairs = {}
+    for item in filter(None, text.split(",")):
+        column, eq, value = item.partition("=")
+        if not eq or not column.strip():
+            raise UsageError(f"{flag} {item!r}: expected COLUMN=VALUE[,COLUMN=VALUE...]")
+        pairs[column.strip()] = value
+    return pairs
+
+
 def city(scenario: str) -> str:
     return scenario.split("_")[0].capitalize()
 

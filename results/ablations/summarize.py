@@ -29,8 +29,9 @@ import numpy as np
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+from tsc_goda.errors import UsageError  # noqa: E402
 from tsc_goda.experiment import provenance  # noqa: E402
-from tsc_goda.report import mean_diff_ci, significance_mark, spread, welch_diff  # noqa: E402
+from tsc_goda.report import column_values, mean_diff_ci, significance_mark, spread, welch_diff  # noqa: E402
 
 FAMILIES = {"goal_scale": ("lambda=", "goal scale lambda"), "goal_selection": ("select=", "goal selection"),
             "goal_ranking": ("rank=", "goal ranking"),
@@ -79,7 +80,11 @@ def main() -> None:
                 if isinstance(r, dict) and {"scenario", "log", "learner", "data"} <= set(r):
                     joined.setdefault((r["scenario"], r["log"], r["learner"], r["data"]), r)
     if args.also:
-        df = with_rows_from(df, args.also, dict(kv.split("=", 1) for kv in args.also_where.split(",") if kv))
+        try:
+            where = column_values(args.also_where, "--also-where")
+        except UsageError as e:
+            raise SystemExit(str(e)) from None
+        df = with_rows_from(df, args.also, where)
         df.to_csv(out / "results.csv", index=False)  # the table's rows, whichever file each came from
     elif not in_place:
         shutil.copyfile(grid / "results.csv", out / "results.csv")

@@ -27,7 +27,9 @@ sys.path.insert(0, str(HERE.parents[2]))
 sys.path.insert(0, str(HERE))
 from summarize import stem  # noqa: E402
 
+from tsc_goda.errors import UsageError  # noqa: E402
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
+from tsc_goda.report import column_values  # noqa: E402
 
 
 def jobs_from_results(results: list[str], default_variant: str, variants: list[str] | None, prefix: str,
@@ -82,7 +84,10 @@ def main() -> None:
                         "summarize.py --earlier takes their rows from the heldout.csv that machine wrote)")
     args = p.parse_args()
     if args.from_results:
-        where = dict(kv.split("=", 1) for kv in args.where.split(",") if kv)
+        try:
+            where = column_values(args.where, "--where")
+        except UsageError as e:
+            raise SystemExit(str(e)) from None
         earlier = [job for f in args.jobs_from for job in json.loads(Path(f).read_text())]
         jobs = jobs_from_results(args.from_results, args.default_variant,
                                  args.variants.split(",") if args.variants else None, args.prefix, where, earlier)
