@@ -214,6 +214,14 @@ def test_ablation_summary_marks_welch_and_regenerates_in_place_without_the_cache
     assert "regenerated" in regenerated and regenerated["run"] == json.loads(prov)["run"]
 
 
+def summarize_with_also(grid, out, also, where) -> dict:
+    """results/ablations/summarize.py GRID OUT --also ALSO --also-where WHERE; its summary.json by data."""
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
+                          also, "--also-where", where], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    return {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+
+
 def test_ablation_summary_joins_another_grids_runs_where_the_grid_has_none(tmp_path):
     """--also RESULTS_CSV --also-where controller=amp: the other grid's SynthER runs on the same log join the
     table (marked ‡, the file in provenance.json) so GODA - SynthER is computed; its rows of another log, and runs
@@ -232,11 +240,7 @@ def test_ablation_summary_joins_another_grids_runs_where_the_grid_has_none(tmp_p
                                            "delay_inclusive_travel_time": t, "augmented_dataset": ""}
                                           for sc, c, a, t in other for k in range(3)])
     out = tmp_path / "out"
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
-                          tmp_path / "evidence.csv", "--also-where", "controller=amp"],
-                         capture_output=True, text=True, cwd=ROOT)
-    assert res.returncode == 0, res.stderr
-    summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    summary = summarize_with_also(grid, out, tmp_path / "evidence.csv", "controller=amp")
     assert list(summary) == ["Original", "SynthER", "GODA lambda=1.2", "GODA cond=none"]
     assert summary["Original"]["travel_time_mean"] == pytest.approx(231.0)  # the grid's own, not the file's 301
     assert summary["SynthER"]["travel_time_mean"] == pytest.approx(232.0) and "source" in summary["SynthER"]
@@ -272,11 +276,7 @@ def test_ablation_summary_joins_a_committed_summary_with_its_sources_and_sample_
                                       "average_travel_time": 229.0 + k, "delay_inclusive_travel_time": 229.0,
                                       "augmented_dataset": "/gone/too/samples.npz"} for k in range(3)])
     out = tmp_path / "out"
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
-                          committed / "results.csv", "--also-where", "learner=datalight"],
-                         capture_output=True, text=True, cwd=ROOT)
-    assert res.returncode == 0, res.stderr
-    summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
+    summary = summarize_with_also(grid, out, committed / "results.csv", "learner=datalight")
     assert list(summary) == ["Original", "SynthER", "GODA lambda=1.0", "GODA lambda=1.2"]
     assert summary["SynthER"]["source"] == ["evidence.csv"]
     assert summary["Original"]["source"] == [str(committed / "results.csv")]
