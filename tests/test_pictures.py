@@ -214,10 +214,10 @@ def test_ablation_summary_marks_welch_and_regenerates_in_place_without_the_cache
     assert "regenerated" in regenerated and regenerated["run"] == json.loads(prov)["run"]
 
 
-def summarize_with_also(grid, out, also, where) -> dict:
-    """results/ablations/summarize.py GRID OUT --also ALSO --also-where WHERE; its summary.json by data."""
+def summarize_with_also(grid, out, also, where, *more) -> dict:
+    """results/ablations/summarize.py GRID OUT --also ALSO --also-where WHERE [MORE]; its summary.json by data."""
     res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
-                          also, "--also-where", where], capture_output=True, text=True, cwd=ROOT)
+                          also, "--also-where", where, *more], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     return {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
 
@@ -255,7 +255,8 @@ def test_ablation_summary_joins_another_grids_runs_where_the_grid_has_none(tmp_p
 def test_ablation_summary_joins_a_committed_summary_with_its_sources_and_sample_quality(tmp_path):
     """--also a committed summary's results.csv (on a machine where its caches are gone): its runs join the new
     grid's, a row it had itself joined from a third file keeps that file as its source, and a joined GODA run's
-    r_hat / min-L2 come from the summary.json beside it -- but never for a run of the grid's own."""
+    r_hat / min-L2 come from the summary.json beside it -- but never for a run of the grid's own; GODA's rows in the
+    grid file's order of variants."""
     committed = tmp_path / "committed"
     committed.mkdir()
     rows = [("none", "", 230.0, ""), ("synther", "", 231.0, "evidence.csv"), ("goda", "lambda=1.2", 228.0, "")]
@@ -276,8 +277,10 @@ def test_ablation_summary_joins_a_committed_summary_with_its_sources_and_sample_
                                       "average_travel_time": 229.0 + k, "delay_inclusive_travel_time": 229.0,
                                       "augmented_dataset": "/gone/too/samples.npz"} for k in range(3)])
     out = tmp_path / "out"
-    summary = summarize_with_also(grid, out, committed / "results.csv", "learner=datalight")
-    assert list(summary) == ["Original", "SynthER", "GODA lambda=1.0", "GODA lambda=1.2"]
+    (tmp_path / "grid.toml").write_text('[[variants]]\nname = "lambda=1.2"\n\n[[variants]]\nname = "lambda=1.0"\n')
+    summary = summarize_with_also(grid, out, committed / "results.csv", "learner=datalight", "--grid-file",
+                                  tmp_path / "grid.toml")
+    assert list(summary) == ["Original", "SynthER", "GODA lambda=1.2", "GODA lambda=1.0"]  # as the grid file
     assert summary["SynthER"]["source"] == ["evidence.csv"]
     assert summary["Original"]["source"] == [str(committed / "results.csv")]
     assert (summary["GODA lambda=1.2"]["r_hat"], summary["GODA lambda=1.2"]["min_l2"]) == (-3.5, 7.3)

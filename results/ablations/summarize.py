@@ -12,7 +12,9 @@ Also provenance.json: the grid file, the commands, the grid run's wall time, CPU
 (GRID_DIR/grid.json), the commit and package versions.
 
 Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
-       [--grid-file experiments/X.toml] [--note TEXT]
+       [--grid-file experiments/X.toml] [--note TEXT] [--also RESULTS_CSV --also-where k=v,...]
+
+With --also, the rows are ordered Original, SynthER, then GODA's variants as --grid-file lists them.
 
 GRID_DIR = OUT_DIR regenerates a committed summary from its own results.csv on a machine where the grid's caches
 are gone: each run's r_hat / min-L2 come from quality.json where it still exists, else from the committed
@@ -23,6 +25,7 @@ import argparse
 import json
 import shutil
 import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -85,6 +88,9 @@ def main() -> None:
         except UsageError as e:
             raise SystemExit(str(e)) from None
         df = with_rows_from(df, args.also, where)
+        if args.grid_file:
+            df = in_variant_order(df, [v["name"] for v in tomllib.loads(Path(args.grid_file).read_text())
+                                       .get("variants", [])])
         df.to_csv(out / "results.csv", index=False)  # the table's rows, whichever file each came from
     elif not in_place:
         shutil.copyfile(grid / "results.csv", out / "results.csv")
@@ -165,6 +171,13 @@ def with_rows_from(df: pd.DataFrame, files: list[str], where: dict[str, str]) ->
         parts.append(o)
     df = pd.concat(parts, ignore_index=True)
     rank = df["augmentation"].map({"none": 0, "synther": 1}).fillna(2)
+    return df.iloc[np.argsort(rank.to_numpy(), kind="stable")].reset_index(drop=True)
+
+
+def in_variant_order(df: pd.DataFrame, names: list[str]) -> pd.DataFrame:
+    """Rows with the grid file's variants in its order (joined runs among the grid's own), others after; stable."""
+    rank = df["variant"].map({n: i for i, n in enumerate(names)}).fillna(len(names))
+    rank = rank.where(~df["augmentation"].isin(["none", "synther"]), -1)
     return df.iloc[np.argsort(rank.to_numpy(), kind="stable")].reset_index(drop=True)
 
 
