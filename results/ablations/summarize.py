@@ -74,15 +74,15 @@ def main() -> None:
                      for r in json.loads((out / "summary.json").read_text())}
     df = pd.read_csv(grid / "results.csv", dtype={"variant": str})
     df["variant"] = df["variant"].fillna("")
-    # an --also file that is a committed summary's results.csv: its summary.json gives the joined runs' r_hat /
-    # min-L2 where their diffusion runs' quality.json is on another machine
     joined = {}
-    for f in args.also:
-        if Path(f).with_name("summary.json").is_file():
-            for r in json.loads(Path(f).with_name("summary.json").read_text()):
+    if args.also:
+        # an --also file that is a committed summary's results.csv: its summary.json gives the joined runs' r_hat /
+        # min-L2 where their diffusion runs' quality.json is on another machine (read before OUT is rewritten)
+        for f in args.also:
+            beside = Path(f).with_name("summary.json")
+            for r in json.loads(beside.read_text()) if beside.is_file() else []:
                 if isinstance(r, dict) and {"scenario", "log", "learner", "data"} <= set(r):
                     joined.setdefault((r["scenario"], r["log"], r["learner"], r["data"]), r)
-    if args.also:
         try:
             where = column_values(args.also_where, "--also-where")
         except UsageError as e:
