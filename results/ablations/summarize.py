@@ -32,7 +32,7 @@ import numpy as np
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
-from tsc_goda.errors import UsageError  # noqa: E402
+from tsc_goda.cli import run_main  # noqa: E402
 from tsc_goda.experiment import provenance  # noqa: E402
 from tsc_goda.report import column_values, mean_diff_ci, significance_mark, spread, welch_diff  # noqa: E402
 
@@ -83,10 +83,7 @@ def main() -> None:
             for r in json.loads(beside.read_text()) if beside.is_file() else []:
                 if isinstance(r, dict) and {"scenario", "log", "learner", "data"} <= set(r):
                     joined.setdefault((r["scenario"], r["log"], r["learner"], r["data"]), r)
-        try:
-            where = column_values(args.also_where, "--also-where")
-        except UsageError as e:
-            raise SystemExit(str(e)) from None
+        where = column_values(args.also_where, "--also-where")
         df = with_rows_from(df, args.also, where)
         if args.grid_file:
             df = in_variant_order(df, [v["name"] for v in tomllib.loads(Path(args.grid_file).read_text())
@@ -315,4 +312,4 @@ def figures(df, summary, out: Path, name: str, default: str) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_main(lambda _argv: main()))  # a UsageError is one line on stderr, exit code 2

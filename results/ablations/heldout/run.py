@@ -27,7 +27,7 @@ sys.path.insert(0, str(HERE.parents[2]))
 sys.path.insert(0, str(HERE))
 from summarize import stem  # noqa: E402
 
-from tsc_goda.errors import UsageError  # noqa: E402
+from tsc_goda.cli import run_main  # noqa: E402
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
 from tsc_goda.report import column_values  # noqa: E402
 
@@ -84,10 +84,7 @@ def main() -> None:
                         "summarize.py --earlier takes their rows from the heldout.csv that machine wrote)")
     args = p.parse_args()
     if args.from_results:
-        try:
-            where = column_values(args.where, "--where")
-        except UsageError as e:
-            raise SystemExit(str(e)) from None
+        where = column_values(args.where, "--where")
         earlier = [job for f in args.jobs_from for job in json.loads(Path(f).read_text())]
         jobs = jobs_from_results(args.from_results, args.default_variant,
                                  args.variants.split(",") if args.variants else None, args.prefix, where, earlier)
@@ -109,4 +106,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_main(lambda _argv: main()))  # a UsageError is one line on stderr, exit code 2

@@ -10,6 +10,7 @@ Usage: python results/tsc_cpu/heldout/run.py [--results results/tsc_cpu/results.
 import argparse
 import json
 import os
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -54,7 +55,7 @@ def main() -> None:
     out = Path(args.out)
     res.to_csv(out / "heldout.csv", index=False)
     md = [f"# GODA against GODA-paper on held-out SUMO seeds ({args.learner.upper()})", "",
-          f"`python results/tsc_cpu/heldout/run.py`: each policy on seeds {args.seed}-{args.seed + 2} (the table: "
+          f"`{shlex.join(['python', *sys.argv])}`: each policy on seeds {args.seed}-{args.seed + 2} (the table: "
           "100-102). GODA − GODA-paper, mean over training seeds with a 95 % bootstrap interval (* / *† as in "
           "statistics.md).", "",
           "| scenario | log | held-out GODA | held-out GODA-paper | held-out GODA − GODA-paper "
