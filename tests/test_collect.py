@@ -86,7 +86,7 @@ def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
         time.sleep(0.2)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 130 and "interrupted: nothing was written" in err, err
     assert not out.exists()
     assert list(tmp_path.iterdir()) == []
 

@@ -397,4 +397,4 @@ def _sha256(path) -> str:
 
 
 if __name__ == "__main__":
-    raise SystemExit(cli.run_main(main))
+    raise SystemExit(cli.run_main(main, interrupted=cli.RESUME_CHECKPOINT))

@@ -23,15 +23,25 @@ def parser(prog: str, description: str) -> argparse.ArgumentParser:
     return _Parser(prog=prog, description=description, formatter_class=argparse.ArgumentDefaultsHelpFormatter)
 
 
-def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None) -> int:
-    """Run a stage's main: a UsageError becomes one line on stderr and exit code 2; Ctrl-C exits 130."""
+# What an interrupted stage leaves, said on Ctrl-C (each stage's main passes the one that is true of it)
+NOTHING_WRITTEN = "nothing was written"
+RESUME_CHECKPOINT = ("the last checkpoint, once one was reached, is kept in --out: the same command with --resume "
+                     "continues from it")
+RESUME_CACHE = "finished tasks are kept in the cache: the same command with the same --out continues from them"
+PARTIAL_FILES = "files written before the interrupt are kept; run the same command again for a complete set"
+
+
+def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None,
+             interrupted: str = PARTIAL_FILES) -> int:
+    """Run a stage's main: a UsageError becomes one line on stderr and exit code 2; Ctrl-C exits 130 with one
+    line that says what the interrupt left (`interrupted`: what is true of this stage)."""
     try:
         return int(main(argv) or 0)
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("interrupted: nothing was written", file=sys.stderr)
+        print(f"interrupted: {interrupted}", file=sys.stderr)
         return 130
     except BrokenPipeError:  # output piped into `head` and the like
         sys.stderr.close()
