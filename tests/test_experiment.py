@@ -384,3 +384,33 @@ def test_committed_grids_plan_and_share_the_evidence_grids_cache_keys(tmp_path):
     assert len(seeds & paper) == 2 * 3 * 3  # jinan_1, jinan_2 x Original / SynthER / GODA x seeds 0-2
     whole = shared("log_size", "cql") & paper  # the 100 % cells: fixed-time and Advanced-MP logs of jinan_1
     assert len(whole) == 2 * 3 * 3
+
+
+def test_a_grid_that_fails_keeps_the_results_it_reached(local_run, tmp_path, monkeypatch):
+    """results.csv grows as evaluations finish: when one training fails, the rows finished before it (cached and
+    newly computed) are on disk, though the grid never reached its end."""
+    import shutil
+    import time
+
+    from tsc_goda import experiment
+
+    out = tmp_path / "failing"
+    shutil.copytree(local_run[0] / "cache", out / "cache")  # seed 0 cached; seed 2 to compute (other tests add seed 1)
+    real = experiment.run_task
+
+    def run_task(args, out_dir, threads, key):
+        if args[0] == "tsc_goda.train" and key["seed"] == 2 and len(key["datasets"]) == 2:  # GODA, seed 2
+            deadline = time.time() + 120
+            while len(_rows(out / "results.csv") if (out / "results.csv").exists() else []) < 3:
+                assert time.time() < deadline, "the seed-2 'none' evaluation never reached results.csv"
+                time.sleep(0.2)  # fail only once the other seed-2 run is evaluated
+            raise RuntimeError("tsc_goda.train failed (1): injected")
+        return real(args, out_dir, threads, key)
+
+    monkeypatch.setattr(experiment, "run_task", run_task)
+    with pytest.raises(RuntimeError, match="injected"):
+        run_grid(_grid(seeds=(0, 2)), out, "local", workers=2, quiet=True)
+    rows = _rows(out / "results.csv")
+    assert sorted((r["augmentation"], r["seed"]) for r in rows) == [("goda", "0"), ("none", "0"), ("none", "2")]
+    assert all(float(r["average_travel_time"]) > 0 for r in rows) and len(_rows(out / "behavior.csv")) == 1
+    assert not (out / "grid.json").exists()

@@ -4,7 +4,9 @@ A grid names scenarios x behaviour controllers x augmentations {none, synther, g
 budgets of each stage. Every stage runs as its own process (`python -m tsc_goda.<stage>`, libsumo allows one
 simulation per process) and its output is cached under DIR/cache/<stage>/<hash of its inputs>/, marked complete by
 a `task.json` written last: a re-run after a crash, or of an extended grid, computes only what is missing.
-Results: DIR/results.csv, one row per (scenario, controller, augmentation, learner, seed).
+Results: DIR/results.csv, one row per (scenario, controller, augmentation, learner, seed), rewritten as each
+evaluation finishes (a grid that fails or is interrupted keeps the rows it reached); DIR/grid.json (timings,
+provenance) once the whole grid is done.
 
 Each worker gets an explicit torch thread budget (cores / workers): on 2 cores, two torch processes with 2 threads
 each were measured 1.4-50x slower than one at a time.
@@ -22,6 +24,7 @@ import subprocess
 import sys
 import time
 import tomllib
+from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from importlib import metadata
@@ -387,7 +390,8 @@ def levels(tasks: list[Task]) -> list[list[Task]]:
 
 
 def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, address: str | None = None,
-            quiet: bool = False) -> dict:
+            quiet: bool = False, on_done: Callable[[Task], None] | None = None) -> dict:
+    """Run the tasks the cache lacks, `workers` at a time; `on_done(task)` after each one finishes."""
     threads = max(1, (os.cpu_count() or 1) // max(workers, 1))
     every = [t for w in waves for t in w]
     done = {t.hash for t in every if (cache / t.stage / t.hash / "task.json").exists()}
@@ -410,9 +414,11 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             for wave in levels(every):  # a level's tasks depend only on earlier levels
                 wave = sorted((t for t in wave if t.hash not in done), key=lambda t: -prio[t.hash])
                 refs = [remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
-                for r in refs:
+                for t, r in zip(wave, refs, strict=True):
                     infos.append(ray.get(r))
                     bar.update(1)
+                    if on_done:
+                        on_done(t)
         finally:
             if started:
                 ray.shutdown()
@@ -435,6 +441,8 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                     infos.append(f.result())
                     done.add(t.hash)
                     bar.update(1)
+                    if on_done:
+                        on_done(t)
     else:
         raise unknown("executor", executor, ("local", "ray"))
     bar.close()
@@ -455,10 +463,14 @@ def _log_transitions(log: str) -> int | None:
     return json.loads(meta.read_text()).get("counts", {}).get("transitions")
 
 
-def collect_results(rows: list[dict], cache: Path) -> list[dict]:
+def collect_results(rows: list[dict], cache: Path, finished_only: bool = False) -> list[dict]:
+    """One results.csv row per planned run; `finished_only`: only the runs whose evaluation has finished (while
+    the grid still runs, or after it failed)."""
     out = []
     for r in rows:
         tk = r["tasks"]
+        if finished_only and not (cache / "evaluate" / tk["evaluate"] / "task.json").exists():
+            continue
 
         def info(stage, h):
             p = cache / stage / h / "task.json" if h else None
@@ -484,9 +496,11 @@ def collect_results(rows: list[dict], cache: Path) -> list[dict]:
     return out
 
 
-def behavior_results(grid: dict, waves, cache: Path) -> list[dict]:
+def behavior_results(grid: dict, waves, cache: Path, finished_only: bool = False) -> list[dict]:
     rows = []
     for t in waves[0]:
+        if finished_only and not (cache / t.stage / t.hash / "task.json").exists():
+            continue
         if t.stage == "evaluate" and "controller" in t.key:
             m = json.loads((cache / "evaluate" / t.hash / "m.json").read_text())
             rows.append({"scenario": t.key["scenario"], "controller": t.key["controller"],
@@ -567,7 +581,14 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     cache = out / "cache"
     waves, rows = plan(grid, cache)
     t0, ticks0 = time.perf_counter(), machine_cpu_times()
-    stats = execute(waves, cache, executor, workers, address, quiet)
+
+    def finished(task: Task) -> None:  # results.csv and behavior.csv grow as evaluations finish: a grid that
+        if task.stage == "evaluate":  # fails or is interrupted leaves every result it reached
+            write_csv(out / "results.csv", collect_results(rows, cache, finished_only=True), RESULT_COLUMNS)
+            write_csv(out / "behavior.csv", behavior_results(grid, waves, cache, finished_only=True),
+                      BEHAVIOR_COLUMNS)
+
+    stats = execute(waves, cache, executor, workers, address, quiet, on_done=finished)
     stats["machine_utilisation"] = machine_utilisation(ticks0, machine_cpu_times()) if stats["computed"] else None
     results = collect_results(rows, cache)
     write_csv(out / "results.csv", results, RESULT_COLUMNS)
