@@ -386,13 +386,15 @@ def test_committed_grids_plan_and_share_the_evidence_grids_cache_keys(tmp_path):
     assert len(whole) == 2 * 3 * 3
 
 
-def test_a_grid_that_fails_keeps_the_results_it_reached(local_run, tmp_path, monkeypatch):
+def test_a_grid_that_fails_keeps_the_results_it_reached(local_run, tmp_path, monkeypatch, capsys):
     """results.csv grows as evaluations finish: when one training fails, the rows finished before it (cached and
-    newly computed) are on disk, though the grid never reached its end."""
+    newly computed) are on disk, though the grid never reached its end; the command says which stage failed and
+    where its log is, without a traceback, and exits with code 1."""
     import shutil
     import time
 
-    from tsc_goda import experiment
+    from tsc_goda import cli, experiment
+    from tsc_goda.errors import StageFailed
 
     out = tmp_path / "failing"
     shutil.copytree(local_run[0] / "cache", out / "cache")  # seed 0 cached; seed 2 to compute (other tests add seed 1)
@@ -404,13 +406,25 @@ def test_a_grid_that_fails_keeps_the_results_it_reached(local_run, tmp_path, mon
             while len(_rows(out / "results.csv") if (out / "results.csv").exists() else []) < 3:
                 assert time.time() < deadline, "the seed-2 'none' evaluation never reached results.csv"
                 time.sleep(0.2)  # fail only once the other seed-2 run is evaluated
-            raise RuntimeError("tsc_goda.train failed (1): injected")
+            args = [*args, "--dataset", str(tmp_path / "no_such_log.npz")]  # a real failure of the real stage
         return real(args, out_dir, threads, key)
 
     monkeypatch.setattr(experiment, "run_task", run_task)
-    with pytest.raises(RuntimeError, match="injected"):
+    with pytest.raises(StageFailed, match="tsc_goda.train failed"):
         run_grid(_grid(seeds=(0, 2)), out, "local", workers=2, quiet=True)
     rows = _rows(out / "results.csv")
     assert sorted((r["augmentation"], r["seed"]) for r in rows) == [("goda", "0"), ("none", "0"), ("none", "2")]
     assert all(float(r["average_travel_time"]) > 0 for r in rows) and len(_rows(out / "behavior.csv")) == 1
     assert not (out / "grid.json").exists()
+    toml = tmp_path / "g.toml"
+    toml.write_text('scenarios = ["single_intersection"]\ncontrollers = ["fixed_time"]\n'
+                    'augmentations = ["none", "goda"]\nlearners = ["cql"]\nseeds = [0, 2]\n'
+                    '[collect]\nsamples = 48\nepsilon = 0.2\n'
+                    '[augment]\nprofile = "test"\nsamples = 128\nsteps = 100\ntop_n = 0.5\n'
+                    '[train]\nsteps = 100\nlog_every = 50\n[evaluate]\nepisodes = 1\n')
+    capsys.readouterr()
+    assert cli.run_main(experiment.main, [str(toml), "--out", str(out), "--quiet"]) == 1
+    err = capsys.readouterr().err
+    log = next(p for p in (out / "cache" / "train").glob("*/stdout.log") if "no_such_log" in p.read_text())
+    assert err.startswith("error: tsc_goda.train failed (exit code 2)") and str(log) in err, err
+    assert "no_such_log" in err and "run the same command again" in err

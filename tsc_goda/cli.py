@@ -10,7 +10,7 @@ from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 
-from tsc_goda.errors import UsageError, unknown
+from tsc_goda.errors import StageFailed, UsageError, unknown
 
 
 class _Parser(argparse.ArgumentParser):
@@ -33,13 +33,17 @@ PARTIAL_FILES = "files written before the interrupt are kept; run the same comma
 
 def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None,
              interrupted: str = PARTIAL_FILES) -> int:
-    """Run a stage's main: a UsageError becomes one line on stderr and exit code 2; Ctrl-C exits 130 with one
-    line that says what the interrupt left (`interrupted`: what is true of this stage)."""
+    """Run a stage's main: a UsageError becomes one line on stderr and exit code 2, a StageFailed its message and
+    exit code 1; Ctrl-C exits 130 with one line that says what the interrupt left (`interrupted`: what is true of
+    this stage)."""
     try:
         return int(main(argv) or 0)
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except StageFailed as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print(f"interrupted: {interrupted}", file=sys.stderr)
         return 130

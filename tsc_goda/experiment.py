@@ -33,7 +33,7 @@ from pathlib import Path
 import tsc_goda
 from tsc_goda import cli
 from tsc_goda.data import atomic_write_bytes, atomic_write_json
-from tsc_goda.errors import UsageError, unknown
+from tsc_goda.errors import StageFailed, UsageError, unknown
 
 AUGMENTATIONS = ("none", "synther", "goda", "goda_paper")
 PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale": 1.2, "top_n": 0.1,
@@ -338,8 +338,9 @@ def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
         proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.perf_counter() - t0
     if proc.returncode != 0:
-        tail = (out / "stdout.log").read_text()[-2000:].strip()
-        raise RuntimeError(f"{' '.join(args[:1])} failed ({proc.returncode}): {tail}")
+        tail = "\n".join((out / "stdout.log").read_text(errors="replace").strip().splitlines()[-8:])
+        raise StageFailed(f"{args[0]} failed (exit code {proc.returncode}); its log: {out / 'stdout.log'}; it "
+                          f"ends:\n{tail}")
     info = {"key": key, "args": args, "wall_seconds": round(wall, 2),
             "cpu_seconds": round(usage.ru_utime + usage.ru_stime, 2), "threads": threads}
     atomic_write_json(out / "task.json", info)
@@ -425,6 +426,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
     elif executor == "local":
         # each task starts as soon as its inputs exist (not when its whole wave has finished), highest first
         pending = {t.hash: t for t in todo}
+        failed: StageFailed | None = None
         with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
             running: dict = {}
             while pending or running:
@@ -438,11 +440,23 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                 finished, _ = wait(running, return_when=FIRST_COMPLETED)
                 for f in finished:
                     t = running.pop(f)
-                    infos.append(f.result())
+                    try:
+                        infos.append(f.result())
+                    except StageFailed as exc:  # start nothing more; the tasks running finish into the cache
+                        failed = failed or exc
+                        if running and not quiet:
+                            bar.write(f"{t.args[0]} failed: waiting for the {len(running)} task(s) still running "
+                                      "to finish into the cache", file=sys.stderr)
+                        pending.clear()
+                        continue
                     done.add(t.hash)
                     bar.update(1)
                     if on_done:
                         on_done(t)
+        if failed:
+            bar.close()
+            raise StageFailed(f"{failed}\n(the tasks that finished are in the cache and results.csv; run the same "
+                              "command again to continue)")
     else:
         raise unknown("executor", executor, ("local", "ray"))
     bar.close()
