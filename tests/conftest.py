@@ -33,6 +33,26 @@ def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) 
     return res
 
 
+def interrupt_when(module: str, *args: str, ready, what: str) -> tuple[int, str]:
+    """Run `python -m module args`, send it SIGINT (a terminal's Ctrl-C) once `ready()` is true, and return its exit
+    code and stderr. `what` names the awaited state in the failure message."""
+    import signal
+    import time
+
+    # a suite started in the background of a non-interactive shell inherits SIGINT ignored (POSIX), and Python keeps
+    # an ignored SIGINT ignored: give the child the default disposition, as a terminal's Ctrl-C would find it
+    proc = subprocess.Popen([sys.executable, "-m", module, *map(str, args)], cwd=ROOT, stderr=subprocess.PIPE,
+                            stdout=subprocess.DEVNULL, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.time() + 120
+    while not ready():
+        assert time.time() < deadline and proc.poll() is None, f"{module}: {what} never happened"
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    return proc.returncode, err
+
+
 @pytest.fixture(scope="session")
 def single_log(tmp_path_factory) -> Path:
     """A small fixed-time log (epsilon 0.2) on single_intersection, collected once per test session."""

@@ -1,12 +1,8 @@
 import json
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 
-from tests.conftest import ROOT, run_cli
+from tests.conftest import interrupt_when, run_cli
 from tsc_goda import data
 
 
@@ -74,19 +70,10 @@ def test_collecting_without_trip_outputs_gives_the_same_log_and_counts(tmp_path,
 def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
     """Interrupt once at least one finished episode sits in the staging folder: nothing of it may remain."""
     out = tmp_path / "interrupted"
-    # a suite started in the background of a non-interactive shell inherits SIGINT ignored (POSIX), and Python keeps
-    # an ignored SIGINT ignored: give the child the default disposition, as a terminal's Ctrl-C would find it
-    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "single_intersection",
-                             "--samples", "100000", "--out", str(out), "--quiet"], cwd=ROOT, stderr=subprocess.PIPE,
-                            stdout=subprocess.DEVNULL, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + 120
-    while not list(tmp_path.glob(".interrupted.partial-*/episodes/episode_*.npz")):
-        assert time.time() < deadline and proc.poll() is None, "no episode was written to the staging folder"
-        time.sleep(0.2)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130 and "interrupted: nothing was written" in err, err
+    rc, err = interrupt_when("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "100000", "--out",
+                             out, "--quiet", what="an episode in the staging folder",
+                             ready=lambda: list(tmp_path.glob(".interrupted.partial-*/episodes/episode_*.npz")))
+    assert rc == 130 and "interrupted: nothing was written" in err, err
     assert not out.exists()
     assert list(tmp_path.iterdir()) == []
 

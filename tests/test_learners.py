@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from tests.conftest import run_cli
+from tests.conftest import interrupt_when, run_cli
 from tsc_goda import data
 from tsc_goda.algos.bcq import bcq_mask, bcq_target, masked_q
 from tsc_goda.algos.common import conservative_penalty, td_target
@@ -138,27 +138,12 @@ def test_train_resume_equals_uninterrupted(tmp_path):
 
 def test_ctrl_c_keeps_the_checkpoint_it_names_and_resume_continues_from_it(tmp_path):
     """The line printed on Ctrl-C tells the user to --resume: the checkpoint must be there and resumable."""
-    import signal
-    import subprocess
-    import sys
-    import time
-
-    from tests.conftest import ROOT
-
     path, _, _ = _bandit(tmp_path / "d")
     common = ["--algo", "cql", "--dataset", str(path), "--checkpoint-every", "50", "--quiet", "--threads", "1",
               "--out", str(tmp_path / "run")]
-    # the default SIGINT disposition, as a terminal's Ctrl-C finds it (a background shell would leave it ignored)
-    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.train", *common, "--steps", "10000000"], cwd=ROOT,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + 120
-    while not (tmp_path / "run" / "checkpoint.pt").exists():
-        assert time.time() < deadline and proc.poll() is None, "no checkpoint was written"
-        time.sleep(0.2)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130 and "--resume" in err and "Traceback" not in err, err
+    rc, err = interrupt_when("tsc_goda.train", *common, "--steps", "10000000", what="a checkpoint",
+                             ready=(tmp_path / "run" / "checkpoint.pt").exists)
+    assert rc == 130 and "--resume" in err and "Traceback" not in err, err
     step = int(torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=True)["step"])
     assert step > 0 and not (tmp_path / "run" / "policy.pt").exists()
     run_cli("tsc_goda.train", *common, "--steps", str(step + 50), "--resume", check=True)
