@@ -124,6 +124,30 @@ def test_ray_executor_gives_the_local_results(local_run, tmp_path):
     assert local == remote
 
 
+def test_ray_executor_names_the_failed_stage_without_rays_traceback(local_run, tmp_path):
+    """A stage that fails under Ray surfaces as the local executor's message (which stage, its log, how its log
+    ends), not Ray's wrapper with the worker's traceback; the cached rows stay in results.csv."""
+    pytest.importorskip("ray")
+    import shutil
+
+    from tsc_goda.errors import StageFailed
+
+    out = tmp_path / "ray_failing"
+    shutil.copytree(local_run[0] / "cache", out / "cache")  # CQL seed 0 cached
+    grid = _grid()
+    grid["learners"] = ["cql", "bcq_bad"]  # a real failure of the real stage: train refuses the threshold
+    grid["learner_variants"] = {"bcq_bad": {"algo": "bcq", "bcq_threshold": 2.0}}
+    with pytest.raises(StageFailed) as caught:
+        run_grid(validate_grid(grid), out, "ray", workers=2, quiet=True)
+    err = str(caught.value)
+    assert err.startswith("tsc_goda.train failed (exit code 2); its log: "), err
+    assert "--bcq-threshold must be in (0, 1]" in err and "run the same command again" in err
+    assert "Traceback" not in err and "Ray" not in err, err
+    assert type(caught.value) is StageFailed
+    rows = _rows(out / "results.csv")
+    assert sorted((r["learner"], r["augmentation"]) for r in rows) == [("cql", "goda"), ("cql", "none")]
+
+
 def test_grid_files_shipped_are_valid():
     for name in ("smoke.toml", "paper_tsc.toml"):
         grid = load_grid(ROOT / "experiments" / name)

@@ -401,6 +401,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
     stats = {"tasks": len(every), "computed": len(todo), "cached": len(every) - len(todo)}
     infos: list[dict] = []
     bar = cli.progress(len(todo), f"experiment ({executor})", quiet, unit="task")
+    failed = None  # the first stage that failed: the grid starts nothing more and says so once the running finish
     if executor == "ray":
         try:
             import ray
@@ -416,17 +417,22 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                 wave = sorted((t for t in wave if t.hash not in done), key=lambda t: -prio[t.hash])
                 refs = [remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
                 for t, r in zip(wave, refs, strict=True):
-                    infos.append(ray.get(r))
+                    try:
+                        infos.append(ray.get(r))
+                    except StageFailed as exc:  # Ray's wrapper (a StageFailed too) carries the worker's traceback
+                        failed = failed or getattr(exc, "cause", None) or exc
+                        continue  # the wave's other tasks were submitted: they finish into the cache
                     bar.update(1)
                     if on_done:
                         on_done(t)
+                if failed:  # start no later wave
+                    break
         finally:
             if started:
                 ray.shutdown()
     elif executor == "local":
         # each task starts as soon as its inputs exist (not when its whole wave has finished), highest first
         pending = {t.hash: t for t in todo}
-        failed: StageFailed | None = None
         with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
             running: dict = {}
             while pending or running:
@@ -453,13 +459,12 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                     bar.update(1)
                     if on_done:
                         on_done(t)
-        if failed:
-            bar.close()
-            raise StageFailed(f"{failed}\n(the tasks that finished are in the cache and results.csv; run the same "
-                              "command again to continue)")
     else:
         raise unknown("executor", executor, ("local", "ray"))
     bar.close()
+    if failed:
+        raise StageFailed(f"{failed}\n(the tasks that finished are in the cache and results.csv; run the same "
+                          "command again to continue)")
     stats["stage_seconds"] = {}
     for i in infos:
         st = i["args"][0].split(".")[-1]
@@ -596,13 +601,18 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     waves, rows = plan(grid, cache)
     t0, ticks0 = time.perf_counter(), machine_cpu_times()
 
-    def finished(task: Task) -> None:  # results.csv and behavior.csv grow as evaluations finish: a grid that
-        if task.stage == "evaluate":  # fails or is interrupted leaves every result it reached
-            write_csv(out / "results.csv", collect_results(rows, cache, finished_only=True), RESULT_COLUMNS)
-            write_csv(out / "behavior.csv", behavior_results(grid, waves, cache, finished_only=True),
-                      BEHAVIOR_COLUMNS)
+    def reached() -> None:  # the rows of the evaluations finished so far, cached ones included
+        write_csv(out / "results.csv", collect_results(rows, cache, finished_only=True), RESULT_COLUMNS)
+        write_csv(out / "behavior.csv", behavior_results(grid, waves, cache, finished_only=True), BEHAVIOR_COLUMNS)
 
-    stats = execute(waves, cache, executor, workers, address, quiet, on_done=finished)
+    # results.csv and behavior.csv grow as evaluations finish: a grid that fails or is interrupted leaves every
+    # result it reached
+    try:
+        stats = execute(waves, cache, executor, workers, address, quiet,
+                        on_done=lambda task: reached() if task.stage == "evaluate" else None)
+    except (StageFailed, KeyboardInterrupt):
+        reached()
+        raise
     stats["machine_utilisation"] = machine_utilisation(ticks0, machine_cpu_times()) if stats["computed"] else None
     results = collect_results(rows, cache)
     write_csv(out / "results.csv", results, RESULT_COLUMNS)
