@@ -13,7 +13,7 @@ whole-log runs are the evidence grid's own, so a run appears once); an --also fo
 behavior.csv merges too. --onto DIR merges onto results committed before (DIR/results.csv, behavior.csv and the
 parts in DIR/provenance.json, e.g. results/tsc_cpu on a machine whose grid folders are gone): its rows come first
 and are kept where a new run repeats one (the behaviour controllers' evaluations), its parts stay in provenance.json
-ahead of the new ones, and its note is kept unless --note replaces it.
+ahead of the new ones, and its note is kept unless --note replaces it; --add-note appends a sentence to it.
 """
 
 import argparse
@@ -47,6 +47,7 @@ def main() -> None:
     p.add_argument("--parts", default=None)
     p.add_argument("--out", default=str(ROOT / "results" / "tsc_cpu"))
     p.add_argument("--note", default=None, help="free text recorded in provenance.json (what ran where)")
+    p.add_argument("--add-note", default=None, help="a sentence appended to the note (--note's, or the --onto one)")
     p.add_argument("--onto", default=None,
                    help="committed results folder (results.csv, behavior.csv, provenance.json) to merge onto")
     args = p.parse_args()
@@ -103,8 +104,9 @@ def main() -> None:
             f"{platform.machine()}, {run.get('cores')} cores, no GPU",  # grids before provenance in grid.json
         "evaluation_seeds": [run["grid"]["evaluate"]["seed"] + k for k in range(run["grid"]["evaluate"]["episodes"])],
     }
-    if args.note or onto_prov.get("note"):
-        prov["note"] = args.note or onto_prov["note"]
+    note = " ".join(filter(None, (args.note or onto_prov.get("note"), args.add_note)))
+    if note:
+        prov["note"] = note
     (out / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n")
     make_report(out, out / "report")
     print(f"wrote {out}/results.csv, behavior.csv, provenance.json and report/")
