@@ -135,13 +135,13 @@ def test_ray_executor_names_the_failed_stage_without_rays_traceback(local_run, t
     out = tmp_path / "ray_failing"
     shutil.copytree(local_run[0] / "cache", out / "cache")  # CQL seed 0 cached
     grid = _grid()
-    grid["learners"] = ["cql", "bcq_bad"]  # a real failure of the real stage: train refuses the threshold
-    grid["learner_variants"] = {"bcq_bad": {"algo": "bcq", "bcq_threshold": 2.0}}
+    grid["learners"] = ["cql", "bcq_bad"]  # a real failure of the real stage: train's loss is NaN at its first step
+    grid["learner_variants"] = {"bcq_bad": {"algo": "bcq", "inject_nan_at_step": 0}}
     with pytest.raises(StageFailed) as caught:
         run_grid(validate_grid(grid), out, "ray", workers=2, quiet=True)
     err = str(caught.value)
     assert err.startswith("tsc_goda.train failed (exit code 2); its log: "), err
-    assert "--bcq-threshold must be in (0, 1]" in err and "run the same command again" in err
+    assert "training diverged (loss nan) at step 0" in err and "run the same command again" in err
     assert "Traceback" not in err and "Ray" not in err, err
     assert type(caught.value) is StageFailed
     rows = _rows(out / "results.csv")
@@ -166,6 +166,62 @@ def test_bad_grid_names_the_bad_value(tmp_path):
     with pytest.raises(UsageError, match="not valid TOML"):
         load_grid(tmp_path / "h.toml")
     assert json.dumps(_grid())  # grids are plain data
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"seed": [1]}, "'seed' is not a setting of a grid; did you mean 'seeds'?"),
+    ({"collect": {"sample": 10}}, "'sample' is not a setting of [collect]; did you mean 'samples'?"),
+    ({"augment": {"goal_scal": 1.0}}, "'goal_scal' is not a setting of [augment]; did you mean 'goal_scale'?"),
+    ({"evaluate": {"episode": 3}}, "'episode' is not a setting of [evaluate]; did you mean 'episodes'?"),
+    ({"observations": {"cq": "amp"}}, "'cq' is not a setting of [observations]"),
+    ({"train": {"stepz": 3}}, "learner 'cql' ([train], [train.cql]) gives `python -m tsc_goda.train` an option it "
+                              "refuses: unrecognized arguments: --stepz 3"),
+    ({"train": {"log_every": 0}}, "--log-every must be positive; got 0"),
+    ({"learners": ["cql", "bcq_bad"], "learner_variants": {"bcq_bad": {"algo": "bcq", "bcq_threshold": 2.0}}},
+     "learner 'bcq_bad' ([train], [train.bcq], [learner_variants.bcq_bad]) gives `python -m tsc_goda.train` an "
+     "option it refuses: --bcq-threshold must be in (0, 1]; got 2.0"),
+    ({"collect": {"epsilon": 3}}, "[collect] gives `python -m tsc_goda.collect` an option it refuses: --epsilon must "
+                                  "be in [0, 1]; got 3.0"),
+    ({"augment": {"steps": 0}}, "[augment] gives `python -m tsc_goda.augment` an option it refuses: --steps must be "
+                                "positive; got 0"),
+    ({"variants": [{"name": "far", "goal_scale": -1}]},
+     "[augment] with [[variants]] 'far' gives `python -m tsc_goda.augment` an option it refuses: --goal-scale must "
+     "be positive"),
+    ({"evaluate": {"episodes": 0}}, "[evaluate] gives `python -m tsc_goda.evaluate` an option it refuses: "
+                                    "--episodes must be positive; got 0"),
+])
+def test_a_grid_a_stage_would_refuse_fails_when_loaded_naming_the_setting(tmp_path, change, message):
+    """A misspelt setting is refused rather than ignored, and a value a stage refuses stops the grid when it is
+    loaded (the stage's own parser and checks, run on each command line the grid would start), not when that
+    stage's turn comes; nothing runs."""
+    grid = {k: v for k, v in _grid().items() if k in ("scenarios", "controllers", "augmentations", "learners",
+                                                        "seeds", "collect", "augment", "train", "evaluate")}
+    grid.update(change)
+    with pytest.raises(UsageError) as caught:
+        validate_grid(grid, "g.toml")
+    assert str(caught.value).startswith("g.toml: ") and message in str(caught.value), caught.value
+
+
+def test_a_grid_with_a_refused_setting_exits_2_before_any_stage(tmp_path):
+    toml = tmp_path / "g.toml"
+    toml.write_text('scenarios = ["single_intersection"]\ncontrollers = ["fixed_time"]\naugmentations = ["none"]\n'
+                    'learners = ["cql"]\nseeds = [0]\n[train]\nsteps = 100\nbatch_size = 0\n')
+    res = run_cli("tsc_goda.experiment", toml, "--out", tmp_path / "out")
+    assert res.returncode == 2, res.stderr
+    assert res.stderr.strip() == (f"error: {toml}: learner 'cql' ([train], [train.cql]) gives `python -m "
+                                  "tsc_goda.train` an option it refuses: --batch-size must be positive; got 0")
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_true_train_switch_reaches_train_as_its_flag(tmp_path):
+    from tsc_goda.experiment import plan
+
+    grid = dict(_grid(), train={"steps": 100, "synthetic_only": True})
+    trains = [t for wave in plan(validate_grid(grid), tmp_path)[0] for t in wave if t.stage == "train"]
+    assert trains and all(t.args.count("--synthetic-only") == 1 and "True" not in t.args for t in trains)
+    assert all(t.key["params"] == {"synthetic_only": True} for t in trains)  # the cache key keeps the setting
+    off = dict(_grid(), train={"steps": 100, "synthetic_only": False})
+    assert not any("--synthetic-only" in t.args for wave in plan(validate_grid(off), tmp_path)[0] for t in wave)
 
 
 def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
@@ -236,7 +292,7 @@ def test_gate_switch_variants_reach_augment_and_their_own_cache_keys(tmp_path):
 
 
 def test_log_fractions_cut_each_log_and_keep_the_whole_logs_cache_keys(tmp_path):
-    from tsc_goda.experiment import levels, load_grid, plan, slice_grid
+    from tsc_goda.experiment import load_grid, plan, slice_grid
 
     base = (ROOT / "experiments" / "smoke.toml").read_text()
     plain = tmp_path / "plain.toml"
@@ -256,10 +312,6 @@ def test_log_fractions_cut_each_log_and_keep_the_whole_logs_cache_keys(tmp_path)
     assert small and all(subs[0].hash in t.deps for t in small if t.stage in ("augment", "train"))
     assert all(any(f"subset/{subs[0].hash}/log/" in a for a in t.args) for t in small if t.stage == "augment")
     assert {r["log_fraction"] for r in rows_s} == {0.25, 1.0} and len(rows_s) == 2 * len(rows_p)
-    depth = {t.hash: i for i, lv in enumerate(levels(every_s)) for t in lv}
-    for t in every_s:  # Ray runs level by level: every input a level earlier
-        assert all(depth[d] < depth[t.hash] for d in t.deps)
-    assert depth[subs[0].hash] == 1
     one = slice_grid(load_grid(sized), "log_fractions=0.25")
     assert one["log_fractions"] == [0.25]
     for bad in ("[0.0]", "[1.5]", "[0.5, 0.5]", "[]", '["a"]'):
@@ -319,29 +371,33 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
     assert res.returncode == 2 and "--only 'colours=red'" in res.stderr
 
 
-def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_path, monkeypatch):
-    import threading
+@pytest.mark.parametrize("executor", ["local", "ray"])
+def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_path, monkeypatch, executor):
+    """Both executors: a task starts once its own inputs exist, not when its whole dependency level has finished,
+    and the task that gates most work starts first."""
     import time
 
     from tsc_goda import experiment
 
+    if executor == "ray":
+        pytest.importorskip("ray")
     waves, _ = experiment.plan(load_grid(ROOT / "experiments" / "smoke.toml"), tmp_path / "c")
     every = {t.hash: t for w in waves for t in w}
     slow = next(h for h, t in every.items() if t.key.get("method") == "goda" and t.key.get("observation") ==
                 "datalight")
-    times, lock = {}, threading.Lock()
+    pause = 0.6 if executor == "local" else 3.0  # a Ray task's own start costs more
 
-    def fake(args, out_dir, threads, key):
-        h = Path(out_dir).name
-        t0 = time.perf_counter()
-        time.sleep(0.6 if h == slow else 0.02)
-        with lock:
-            times[h] = (t0, time.perf_counter())
+    def fake(args, out_dir, threads, key):  # (runs in Ray's worker processes too: the times go through files)
+        t0 = time.time()
+        time.sleep(pause if Path(out_dir).name == slow else 0.02)
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
+        (Path(out_dir) / "times.json").write_text(json.dumps([t0, time.time()]))
         return {"args": args, "wall_seconds": 1.0, "cpu_seconds": 0.5}
 
     monkeypatch.setattr(experiment, "run_task", fake)
-    stats = experiment.execute(waves, tmp_path / "c", "local", workers=2, quiet=True)
-    assert set(times) == set(every) and stats["cpu_seconds"] == 0.5 * len(every)
+    stats = experiment.execute(waves, tmp_path / "c", executor, workers=2, quiet=True)
+    times = {h: json.loads((tmp_path / "c" / t.stage / h / "times.json").read_text()) for h, t in every.items()}
+    assert stats["cpu_seconds"] == 0.5 * len(every)
     for h, t in every.items():
         assert all(times[d][1] <= times[h][0] for d in t.deps)  # never before its inputs exist
     first = min(times, key=lambda h: times[h][0])

@@ -227,8 +227,13 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np
     return mcfg, tcfg, prof
 
 
-def check_goal_args(args, real: dict) -> None:
-    """Validate goal settings before anything is written."""
+def check_options(args) -> None:
+    """Refuse options that cannot apply or bad values before any file is read (the grid runs this for each of its
+    augmentations before it starts any stage); then fill in the defaults."""
+    check_option_scope(args)
+    for k in ("samples", "steps", "heun_steps", "width", "blocks", "batch_size", "sample_batch_size"):
+        if getattr(args, k) is not None and getattr(args, k) < 1:
+            raise UsageError(f"--{k.replace('_', '-')} must be positive; got {getattr(args, k)}")
     if args.method != "goda":
         return
     if args.goal_selection not in GOAL_SELECTIONS:
@@ -236,7 +241,12 @@ def check_goal_args(args, real: dict) -> None:
 
         raise unknown("goal selection", args.goal_selection, GOAL_SELECTIONS)
     scale_goals(np.zeros(1), args.goal_scale)
-    goal_pool(real, args.goal_selection, args.top_n, args.goal_ranking)  # checks --top-n against the trajectories
+
+
+def check_goal_args(args, real: dict) -> None:
+    """Validate goal settings against the log before anything is written."""
+    if args.method == "goda":
+        goal_pool(real, args.goal_selection, args.top_n, args.goal_ranking)  # checks --top-n against the trajectories
 
 
 def synthetic_dataset(valid: dict, rtg: np.ndarray | None, timesteps: np.ndarray | None, keep: np.ndarray) -> dict:
@@ -263,7 +273,7 @@ def synthetic_dataset(valid: dict, rtg: np.ndarray | None, timesteps: np.ndarray
 
 def main(argv=None) -> int:
     args = parse_args(argv)
-    check_option_scope(args)
+    check_options(args)
     if args.threads:
         torch.set_num_threads(args.threads)
     if args.dataset is None:
@@ -280,8 +290,6 @@ def main(argv=None) -> int:
     if args.method == "goda" and args.goal_selection == "return" and n_traj < 2:
         raise UsageError("the dataset holds a single trajectory; return-prior goal selection needs several")
     check_goal_args(args, real)
-    if args.samples is not None and args.samples < 1:
-        raise UsageError(f"--samples must be positive; got {args.samples}")
     device = resolve_device(args.device)
     n_actions = len(meta.get("action_phases") or []) or int(real["actions"].max()) + 1
     spec = meta.get("observation_spec") or [dict(name=f"obs_{i}", kind="signed", low=-np.inf, high=np.inf)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextvars
 import shutil
 import sys
 import tempfile
@@ -12,11 +13,26 @@ from pathlib import Path
 
 from tsc_goda.errors import StageFailed, UsageError, unknown
 
+_RAISE_PARSE_ERRORS = contextvars.ContextVar("raise_parse_errors", default=False)
+
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit 2, as for every other bad value
+        if _RAISE_PARSE_ERRORS.get():
+            raise UsageError(message)
         print(f"{self.prog}: error: {message}", file=sys.stderr)
         raise SystemExit(2)
+
+
+@contextmanager
+def parse_errors_raise():
+    """Inside: a stage's parser raises its error as a UsageError instead of printing and exiting (the grid checks
+    every stage's command line before it runs any)."""
+    token = _RAISE_PARSE_ERRORS.set(True)
+    try:
+        yield
+    finally:
+        _RAISE_PARSE_ERRORS.reset(token)
 
 
 def parser(prog: str, description: str) -> argparse.ArgumentParser:

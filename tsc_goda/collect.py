@@ -167,20 +167,28 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
     return arrays, meta
 
 
-def main(argv=None) -> int:
-    args = parse_args(argv)
-    env_kwargs = cli.env_kwargs(args)
-    controller = controller_spec(args)
+def check_options(args) -> tuple[dict, dict, tuple[str, ...]]:
+    """Refuse bad option values before any simulation starts (the grid runs this for each of its collections before
+    it starts any stage); returns the env's keyword arguments, the controller and the other views to record."""
     from tsc_goda.env.observations import OBSERVATIONS
     from tsc_goda.errors import unknown
 
+    env_kwargs = cli.env_kwargs(args)
+    controller = controller_spec(args)
     views = tuple(dict.fromkeys(v.strip() for v in args.also_observations.split(",") if v.strip()))
     for v in views:
         if v not in OBSERVATIONS:
             raise unknown("observation", v, OBSERVATIONS)
-    views = tuple(v for v in views if v != args.observation)
     if args.samples < 1:
         raise UsageError(f"--samples must be positive; got {args.samples}")
+    if args.workers < 1:
+        raise UsageError(f"--workers must be positive; got {args.workers}")
+    return env_kwargs, controller, tuple(v for v in views if v != args.observation)
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    env_kwargs, controller, views = check_options(args)
     if args.out is None:
         parts = [cli.scenario_label(args), args.controller, f"eps{args.epsilon:g}", f"seed{args.seed}"]
         if args.observation != "amp":

@@ -137,10 +137,19 @@ def format_metrics(metrics: dict) -> str:
     return "\n".join(f"{k:>{width}}: {metrics[k]:.2f}" for k in names)
 
 
+def check_options(args) -> None:
+    """Refuse bad counts before any file is read (the grid runs this for each of its evaluations before it starts
+    any stage; the policy's own settings are checked against the policy file when it is evaluated)."""
+    for k in ("episodes", "workers"):
+        if getattr(args, k) < 1:
+            raise UsageError(f"--{k} must be positive; got {getattr(args, k)}")
+
+
 def main(argv=None) -> int:
     from tsc_goda.collect import controller_spec
 
     args = parse_args(argv)
+    check_options(args)
     if not args.policy and not args.controller:
         latest = cli.latest_run_file("train", "policy.pt", "--policy", None)
         if latest is not None:

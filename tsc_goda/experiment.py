@@ -26,6 +26,7 @@ import time
 import tomllib
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -63,11 +64,34 @@ class Task:
     args: list[str]
     deps: list[str] = field(default_factory=list)
     uses_torch: bool = False
+    origin: str = ""  # the grid settings its options come from (named when the stage would refuse them)
 
     @property
     def hash(self) -> str:
         blob = json.dumps({"stage": self.stage, "key": self.key, "version": tsc_goda.__version__}, sort_keys=True)
         return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+SECTION_KEYS = {
+    "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
+    "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning",
+                "count_transform", "validity", "seed", "steps", "synther_config", *GATE_SWITCHES),
+    "evaluate": ("episodes", "seed"),
+}
+"""what each stage's table of a grid may set ([train] takes any of train's options: its parser checks them)"""
+GRID_KEYS = ("scenarios", "controllers", "augmentations", "learners", "seeds", "log_fractions",
+             "reference_controllers", "view_learners", "learner_variants", "variants", *SECTION_KEYS, "train",
+             "observations")
+STAGE_CHECKED = ("tsc_goda.collect", "tsc_goda.augment", "tsc_goda.train", "tsc_goda.evaluate")
+"""stages whose command lines the grid puts through the stage's own parser and option checks before it runs any"""
+
+
+def _not_a_setting(name: str, where: str, key: str, valid) -> UsageError:
+    import difflib
+
+    near = difflib.get_close_matches(key, list(valid), n=1)
+    hint = f"did you mean '{near[0]}'? " if near else ""
+    return UsageError(f"{name}: '{key}' is not a setting of {where}; {hint}valid: {', '.join(valid)}")
 
 
 def load_grid(path: str | Path) -> dict:
@@ -86,6 +110,9 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
     from tsc_goda.algos import ALGOS
     from tsc_goda.scenarios import scenario_names
 
+    for key in grid:  # a misspelt setting would otherwise be ignored, and the grid run without it
+        if key not in GRID_KEYS:
+            raise _not_a_setting(name, "a grid", key, GRID_KEYS)
     for key in ("scenarios", "controllers", "augmentations", "learners", "seeds"):
         if not grid.get(key):
             raise UsageError(f"{name}: '{key}' must be a non-empty list")
@@ -117,7 +144,19 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         if learner not in ALGOS and learner not in named:
             raise unknown("learner", learner, [*ALGOS, *named])
     for section in ("collect", "augment", "train", "evaluate", "observations"):
-        grid.setdefault(section, {})
+        if not isinstance(grid.setdefault(section, {}), dict):
+            raise UsageError(f"{name}: '{section}' must be a table ([{section}])")
+    for section, keys in SECTION_KEYS.items():
+        for k in grid[section]:
+            if k not in keys:
+                raise _not_a_setting(name, f"[{section}]", k, keys)
+    from tsc_goda.env.observations import OBSERVATIONS
+
+    for k, v in grid["observations"].items():
+        if k not in ("default", *ALGOS):
+            raise _not_a_setting(name, "[observations]", k, ("default", *ALGOS))
+        if v not in OBSERVATIONS:
+            raise unknown("observation", v, OBSERVATIONS)
     for k, v in grid["train"].items():
         if isinstance(v, dict) and k not in ALGOS:
             raise UsageError(f"{name}: [train.{k}] is not a learner's table (learners: {', '.join(ALGOS)})")
@@ -138,7 +177,30 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         names.append(str(v["name"]))
     if len(set(names)) != len(names):
         raise UsageError(f"{name}: variant names must be unique")
+    check_stage_options(grid, name)
     return grid
+
+
+def check_stage_options(grid: dict, name: str = "grid") -> None:
+    """Put every command line the grid would run through its stage's own parser and option checks, so that a value
+    a stage refuses (a [train] option train does not have, a threshold out of range) stops the grid when it is
+    loaded, not hours later when that stage's turn comes."""
+    import importlib
+
+    seen = set()
+    for task in (t for wave in plan(grid, Path("cache"))[0] for t in wave):
+        stage = task.args[0]
+        options = tuple(a for a in task.args[1:] if not a.startswith(("cache/", "cache\\")))  # paths aside
+        if stage not in STAGE_CHECKED or (stage, options) in seen:
+            continue
+        seen.add((stage, options))
+        module = importlib.import_module(stage)
+        try:
+            with cli.parse_errors_raise():
+                module.check_options(module.parse_args(task.args[1:]))
+        except UsageError as exc:
+            raise UsageError(f"{name}: {task.origin or 'the grid'} gives `python -m {stage}` an option it refuses: "
+                             f"{exc}") from None
 
 
 SLICEABLE = ("scenarios", "controllers", "log_fractions", "augmentations", "learners", "seeds", "variants")
@@ -201,7 +263,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
     for scenario in grid["scenarios"]:
         for controller in dict.fromkeys(grid["controllers"] + grid.get("reference_controllers", [])):
             beh = Task("evaluate", {"scenario": scenario, "controller": controller, "episodes": episodes,
-                                    "seed": int(ev.get("seed", 100))}, [])
+                                    "seed": int(ev.get("seed", 100))}, [], origin="[evaluate]")
             beh.args = ["tsc_goda.evaluate", "--scenario", scenario, "--controller", controller, "--episodes",
                         str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
             behavior[controller] = add(0, beh).hash
@@ -214,7 +276,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                   **({"observations": views} if len(views) > 1 else {"observation": views[0]}),
                   "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
                   "seed": int(col.get("seed", 0))}
-            c = Task("collect", ck, [])
+            c = Task("collect", ck, [], origin="[collect]")
             c.args = ["tsc_goda.collect", "--scenario", scenario, "--controller", controller, "--observation",
                       views[0], "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed",
                       str(ck["seed"]), "--workers", str(int(col.get("workers", 1))), "--quiet", "--overwrite",
@@ -275,7 +337,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                         ak.pop(k)
                     ak["synther_config"] = aug.get("synther_config",
                                                    "published" if ak["profile"] == "paper" else "matched")
-                a = Task("augment", ak, [], [src.hash], uses_torch=True)
+                a = Task("augment", ak, [], [src.hash], uses_torch=True, origin="[augment]" + (
+                    f" with [[variants]] '{variant['name']}'" if variant["name"] else ""))
                 a.args = ["tsc_goda.augment", "--dataset", str(log), "--method", ak["method"], "--profile",
                           ak["profile"], "--samples", str(ak["samples"]), "--seed", str(ak["seed"]), "--quiet",
                           "--out", str(out(a) / "aug")]
@@ -288,7 +351,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
                 else:
                     a.args += ["--synther-config", ak["synther_config"]]
-                if ak["steps"]:
+                if ak["steps"] is not None:
                     a.args += ["--steps", str(ak["steps"])]
                 a = add(1, a)
                 datasets.append(str(out(a) / "aug" / "dataset.npz"))
@@ -296,17 +359,20 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 tk = {"algo": algo_of(grid, learner), "datasets": [src.hash] + ([a.hash] if a else []),
                       "steps": int(trn.get("steps", 20000)), "seed": int(seed),
                       "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
-                t = Task("train", tk, [], [src.hash] + ([a.hash] if a else []), uses_torch=True)
+                t = Task("train", tk, [], [src.hash] + ([a.hash] if a else []), uses_torch=True,
+                         origin=f"learner '{learner}' ([train], [train.{tk['algo']}]" + (
+                             f", [learner_variants.{learner}])" if learner != tk["algo"] else ")"))
                 t.args = ["tsc_goda.train", "--algo", tk["algo"], "--steps", str(tk["steps"]), "--seed",
                           str(seed), "--quiet", "--out", str(out(t) / "run")]
                 for d in datasets:
                     t.args += ["--dataset", d]
-                for k, v in tk["params"].items():
-                    t.args += [f"--{k.replace('_', '-')}", str(v)]
+                for k, v in tk["params"].items():  # a true switch (synthetic_only = true) is its flag alone
+                    flag = f"--{k.replace('_', '-')}"
+                    t.args += [flag] if v is True else [] if v is False else [flag, str(v)]
                 t = add(2, t)
                 ek = {"policy": t.hash, "scenario": scenario, "episodes": episodes,
                       "seed": int(ev.get("seed", 100))}
-                e = Task("evaluate", ek, [], [t.hash], uses_torch=True)
+                e = Task("evaluate", ek, [], [t.hash], uses_torch=True, origin="[evaluate]")
                 e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"), "--scenario",
                           scenario, "--episodes", str(episodes), "--seed", str(ek["seed"]), "--quiet",
                           "--json", str(out(e) / "m.json")]
@@ -374,22 +440,6 @@ def priorities(tasks: list[Task]) -> dict[str, float]:
     return {h: path(h) for h in by}
 
 
-def levels(tasks: list[Task]) -> list[list[Task]]:
-    """Tasks grouped by dependency depth (0: no inputs among `tasks`; k: inputs at depths < k)."""
-    by = {t.hash: t for t in tasks}
-    depth: dict[str, int] = {}
-
-    def d(h: str) -> int:
-        if h not in depth:
-            depth[h] = 1 + max((d(x) for x in by[h].deps if x in by), default=-1)
-        return depth[h]
-
-    out: list[list[Task]] = [[] for _ in range(1 + max((d(t.hash) for t in tasks), default=-1))]
-    for t in tasks:
-        out[d(t.hash)].append(t)
-    return out
-
-
 def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, address: str | None = None,
             quiet: bool = False, on_done: Callable[[Task], None] | None = None) -> dict:
     """Run the tasks the cache lacks, `workers` at a time; `on_done(task)` after each one finishes."""
@@ -402,65 +452,73 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
     infos: list[dict] = []
     bar = cli.progress(len(todo), f"experiment ({executor})", quiet, unit="task")
     failed = None  # the first stage that failed: the grid starts nothing more and says so once the running finish
-    if executor == "ray":
-        try:
-            import ray
-        except ImportError as exc:
-            raise UsageError("--executor ray needs Ray: pip install 'tsc_goda[ray]'") from exc
-        started = not ray.is_initialized()
-        if started:
-            ray.init(address=address, num_cpus=None if address else workers, include_dashboard=False,
-                     log_to_driver=False)
-        remote = ray.remote(num_cpus=1)(run_task)
-        try:
-            for wave in levels(every):  # a level's tasks depend only on earlier levels
-                wave = sorted((t for t in wave if t.hash not in done), key=lambda t: -prio[t.hash])
-                refs = [remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key) for t in wave]
-                for t, r in zip(wave, refs, strict=True):
-                    try:
-                        infos.append(ray.get(r))
-                    except StageFailed as exc:  # Ray's wrapper (a StageFailed too) carries the worker's traceback
-                        failed = failed or getattr(exc, "cause", None) or exc
-                        continue  # the wave's other tasks were submitted: they finish into the cache
-                    bar.update(1)
-                    if on_done:
-                        on_done(t)
-                if failed:  # start no later wave
-                    break
-        finally:
-            if started:
-                ray.shutdown()
-    elif executor == "local":
-        # each task starts as soon as its inputs exist (not when its whole wave has finished), highest first
+    # Both executors run one loop: each task is submitted as soon as its inputs exist (not when its whole dependency
+    # level has finished), highest priority first, at most `slots` at a time; after a failure nothing more is
+    # submitted and the tasks running finish into the cache.
+    with ExitStack() as stack:
+        if executor == "ray":
+            try:
+                import ray
+            except ImportError as exc:
+                raise UsageError("--executor ray needs Ray: pip install 'tsc_goda[ray]'") from exc
+            if not ray.is_initialized():
+                ray.init(address=address, num_cpus=None if address else workers, include_dashboard=False,
+                         log_to_driver=False)
+                stack.callback(ray.shutdown)
+            remote = ray.remote(num_cpus=1)(run_task)
+            # a cluster (--address) runs as many at once as it has CPUs; a local Ray, `workers`
+            slots = max(1, int(ray.cluster_resources().get("CPU", workers))) if address else max(workers, 1)
+
+            def submit(t: Task):
+                return remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key)
+
+            def finished_of(handles) -> list:
+                return ray.wait(list(handles), num_returns=1)[0]
+
+            def result(handle) -> dict:
+                try:
+                    return ray.get(handle)
+                except StageFailed as exc:  # Ray's wrapper (a StageFailed too) carries the worker's traceback
+                    raise (getattr(exc, "cause", None) or exc) from None
+        elif executor == "local":
+            pool = stack.enter_context(ThreadPoolExecutor(max_workers=max(workers, 1)))
+            slots = max(workers, 1)
+
+            def submit(t: Task):
+                return pool.submit(run_task, t.args, str(cache / t.stage / t.hash), threads, t.key)
+
+            def finished_of(handles) -> list:
+                return list(wait(handles, return_when=FIRST_COMPLETED)[0])
+
+            def result(handle) -> dict:
+                return handle.result()
+        else:
+            raise unknown("executor", executor, ("local", "ray"))
         pending = {t.hash: t for t in todo}
-        with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
-            running: dict = {}
-            while pending or running:
-                ready = sorted((t for t in pending.values() if all(d in done for d in t.deps)),
-                               key=lambda t: -prio[t.hash])
-                for t in ready[:max(workers, 1) - len(running)]:
-                    del pending[t.hash]
-                    running[pool.submit(run_task, t.args, str(cache / t.stage / t.hash), threads, t.key)] = t
-                if not running:
-                    raise RuntimeError(f"{len(pending)} task(s) wait for inputs no task makes")
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
-                for f in finished:
-                    t = running.pop(f)
-                    try:
-                        infos.append(f.result())
-                    except StageFailed as exc:  # start nothing more; the tasks running finish into the cache
-                        failed = failed or exc
-                        if running and not quiet:
-                            bar.write(f"{t.args[0]} failed: waiting for the {len(running)} task(s) still running "
-                                      "to finish into the cache", file=sys.stderr)
-                        pending.clear()
-                        continue
-                    done.add(t.hash)
-                    bar.update(1)
-                    if on_done:
-                        on_done(t)
-    else:
-        raise unknown("executor", executor, ("local", "ray"))
+        running: dict = {}
+        while pending or running:
+            ready = sorted((t for t in pending.values() if all(d in done for d in t.deps)),
+                           key=lambda t: -prio[t.hash])
+            for t in ready[:slots - len(running)]:
+                del pending[t.hash]
+                running[submit(t)] = t
+            if not running:
+                raise RuntimeError(f"{len(pending)} task(s) wait for inputs no task makes")
+            for handle in finished_of(running):
+                t = running.pop(handle)
+                try:
+                    infos.append(result(handle))
+                except StageFailed as exc:  # start nothing more; the tasks running finish into the cache
+                    failed = failed or exc
+                    if running and not quiet:
+                        bar.write(f"{t.args[0]} failed: waiting for the {len(running)} task(s) still running to "
+                                  "finish into the cache", file=sys.stderr)
+                    pending.clear()
+                    continue
+                done.add(t.hash)
+                bar.update(1)
+                if on_done:
+                    on_done(t)
     bar.close()
     if failed:
         raise StageFailed(f"{failed}\n(the tasks that finished are in the cache and results.csv; run the same "

@@ -81,17 +81,8 @@ def resolve_learner_defaults(args, rewards: np.ndarray) -> None:
     d = ALGO_DEFAULTS.get(args.algo, ALGO_DEFAULTS["cql"])
     args.gamma = d["gamma"] if args.gamma is None else args.gamma
     args.alpha = d["alpha"] if args.alpha is None else args.alpha
-    scale = d["reward_scale"] if args.reward_scale is None else args.reward_scale
-    if scale == "auto":
-        scale = 1.0 / max(float(np.std(rewards)), 1e-6)
-    try:
-        args.reward_scale = float(scale)
-    except ValueError:
-        raise UsageError(f"--reward-scale must be a positive number or 'auto'; got {scale}") from None
-    if not args.reward_scale > 0:
-        raise UsageError(f"--reward-scale must be positive; got {args.reward_scale}")
-    if not 0 <= args.gamma < 1:
-        raise UsageError(f"--gamma must be in [0, 1); got {args.gamma}")
+    scale = d["reward_scale"] if args.reward_scale is None else args.reward_scale  # (checked by check_options)
+    args.reward_scale = 1.0 / max(float(np.std(rewards)), 1e-6) if scale == "auto" else float(scale)
 
 
 def load_union(paths: list[str], synthetic_only: bool) -> tuple[list[dict], dict]:
@@ -114,7 +105,9 @@ def load_union(paths: list[str], synthetic_only: bool) -> tuple[list[dict], dict
     return parts, base
 
 
-def train(args) -> dict:
+def check_options(args) -> None:
+    """Refuse bad option values before any file is read (the grid runs this for each of its trainings before it
+    starts any stage)."""
     if args.algo not in ALGOS:
         raise unknown("algo", args.algo, ALGOS)
     if args.steps < 1:
@@ -127,9 +120,27 @@ def train(args) -> dict:
         raise UsageError(f"--bcq-threshold must be in (0, 1]; got {args.bcq_threshold}")
     if args.alpha is not None and args.alpha < 0:
         raise UsageError(f"--alpha must be >= 0; got {args.alpha}")
+    if args.gamma is not None and not 0 <= args.gamma < 1:
+        raise UsageError(f"--gamma must be in [0, 1); got {args.gamma}")
+    if args.reward_scale not in (None, "auto"):
+        try:
+            ok = float(args.reward_scale) > 0
+        except ValueError:
+            raise UsageError(f"--reward-scale must be a positive number or 'auto'; got {args.reward_scale}") from None
+        if not ok:
+            raise UsageError(f"--reward-scale must be positive; got {args.reward_scale}")
+    if not args.lr > 0:
+        raise UsageError(f"--lr must be positive; got {args.lr}")
+    for flag in ("batch_size", "hidden", "log_every", "checkpoint_every"):
+        if getattr(args, flag) < 1:
+            raise UsageError(f"--{flag.replace('_', '-')} must be positive; got {getattr(args, flag)}")
     if args.attention_dim < 1 or args.attention_heads < 1 or args.attention_dim % args.attention_heads:
         raise UsageError(f"--attention-dim ({args.attention_dim}) must be a positive multiple of --attention-heads "
                          f"({args.attention_heads})")
+
+
+def train(args) -> dict:
+    check_options(args)
     if args.threads:
         torch.set_num_threads(args.threads)
     if not args.dataset:
