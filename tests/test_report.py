@@ -318,6 +318,25 @@ def test_city_average_of_a_learner_covers_only_its_complete_rows(tmp_path):
     assert "Hangzhou average (1 rows): BCQ 0" in md
 
 
+def test_city_average_leaves_out_a_log_only_some_of_its_scenarios_have(tmp_path):
+    # a max-pressure log on jinan_1 alone: with it, jinan_1 would weigh two of three rows in the Jinan average
+    # (and in statistics.md's city rows); the average keeps the logs both Jinan scenarios have, the row stays
+    rows = ROWS + [("jinan_1", "max_pressure", a, "cql", k, v + 10 * k)
+                   for a, v in (("none", 200.0), ("synther", 200.0), ("goda", 100.0)) for k in range(2)]
+    rep = report_of(tmp_path, rows)
+    md = (rep / "travel_time.md").read_text()
+    avg = next(ln for ln in md.splitlines() if ln.startswith("| Jinan average"))
+    assert [c.strip() for c in avg.split("|")[1:-1]][2:] == ["277.50", "277.50", "**272.50**"]  # fixed_time's
+    assert "| jinan_1 | max_pressure |" in md
+    assert "left out (their rows above, statistics.md's per-log rows): jinan_1 max_pressure." in md
+    st = (rep / "statistics.md").read_text()
+    jn = next(ln for ln in st.splitlines() if ln.startswith("| Jinan | CQL"))
+    assert [c.strip() for c in jn.split("|")[1:-1]][2] == "2" and "| -5.0 (" in jn  # (-20 + 10) / 2
+    assert "leaving out jinan_1 max_pressure" in st
+    mp = next(ln for ln in st.splitlines() if ln.startswith("| max_pressure | CQL"))
+    assert "| -100.0 [" in mp  # in its per-log row
+
+
 def test_cell_table_has_one_row_per_cell_with_the_best_in_bold(tmp_path):
     make_report(write_results(tmp_path / "res"), tmp_path / "rep")
     rows = [ln for ln in (tmp_path / "rep" / "cells.md").read_text().splitlines() if ln.startswith("| ")][1:]

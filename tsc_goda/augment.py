@@ -231,9 +231,7 @@ def check_options(args) -> None:
     """Refuse options that cannot apply or bad values before any file is read (the grid runs this for each of its
     augmentations before it starts any stage); then fill in the defaults."""
     check_option_scope(args)
-    for k in ("samples", "steps", "heun_steps", "width", "blocks", "batch_size", "sample_batch_size"):
-        if getattr(args, k) is not None and getattr(args, k) < 1:
-            raise UsageError(f"--{k.replace('_', '-')} must be positive; got {getattr(args, k)}")
+    cli.require_positive(args, "samples", "steps", "heun_steps", "width", "blocks", "batch_size", "sample_batch_size")
     if args.method != "goda":
         return
     if args.goal_selection not in GOAL_SELECTIONS:

@@ -35,6 +35,15 @@ def parse_errors_raise():
         _RAISE_PARSE_ERRORS.reset(token)
 
 
+def require_positive(args: argparse.Namespace, *names: str) -> None:
+    """Refuse any of the options `names` (attribute names) that is set and below 1; None (unset: the stage's
+    profile decides) passes. The message names the flag as the user typed it."""
+    for name in names:
+        value = getattr(args, name)
+        if value is not None and not value > 0:
+            raise UsageError(f"--{name.replace('_', '-')} must be positive; got {value}")
+
+
 def parser(prog: str, description: str) -> argparse.ArgumentParser:
     return _Parser(prog=prog, description=description, formatter_class=argparse.ArgumentDefaultsHelpFormatter)
 

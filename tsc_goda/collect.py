@@ -179,10 +179,7 @@ def check_options(args) -> tuple[dict, dict, tuple[str, ...]]:
     for v in views:
         if v not in OBSERVATIONS:
             raise unknown("observation", v, OBSERVATIONS)
-    if args.samples < 1:
-        raise UsageError(f"--samples must be positive; got {args.samples}")
-    if args.workers < 1:
-        raise UsageError(f"--workers must be positive; got {args.workers}")
+    cli.require_positive(args, "samples", "workers")
     return env_kwargs, controller, tuple(v for v in views if v != args.observation)
 
 

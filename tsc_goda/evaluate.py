@@ -140,9 +140,7 @@ def format_metrics(metrics: dict) -> str:
 def check_options(args) -> None:
     """Refuse bad counts before any file is read (the grid runs this for each of its evaluations before it starts
     any stage; the policy's own settings are checked against the policy file when it is evaluated)."""
-    for k in ("episodes", "workers"):
-        if getattr(args, k) < 1:
-            raise UsageError(f"--{k} must be positive; got {getattr(args, k)}")
+    cli.require_positive(args, "episodes", "workers")
 
 
 def main(argv=None) -> int:

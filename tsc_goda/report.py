@@ -63,6 +63,19 @@ def city(scenario: str) -> str:
     return scenario.split("_")[0].capitalize()
 
 
+def city_logs(pairs) -> dict[str, list[str]]:
+    """Per city, the behaviour logs that every one of its scenarios has, in the order they first appear: a city
+    average takes these rows only, so that each scenario weighs the same (as in the paper's average rows, three
+    logs per scenario). A log run on some of a city's scenarios only (max pressure on jinan_1 alone) stays in its
+    scenario's rows, the per-log rows and the counts over cells, but out of the city average."""
+    pairs = list(pairs)
+    by: dict[str, dict[str, set]] = {}
+    for scen, ctrl in pairs:
+        by.setdefault(city(scen), {}).setdefault(scen, set()).add(ctrl)
+    order = list(dict.fromkeys(ctrl for _, ctrl in pairs))
+    return {c: [x for x in order if all(x in logs for logs in scens.values())] for c, scens in by.items()}
+
+
 def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None,
                       metric: str = "average_travel_time") -> tuple[pd.DataFrame, str]:
     """(numeric table with mean/std columns, markdown) for `metric`; the markdown of the average travel time
@@ -104,8 +117,10 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
     # averages per city: the controllers' over every row of the city; a learner's over the rows where each of its
     # columns was run, so its Original, SynthER and GODA averages cover the same cells ("LEARNER/cells" says how many)
     avg_rows = []
-    for c in dict.fromkeys(city(s) for s in table["scenario"]):
-        sub = table[table["scenario"].map(city) == c]
+    logs = city_logs(keys)
+    for c, kept in logs.items():
+        in_city = table["scenario"].map(city) == c
+        sub = table[in_city & table["controller"].isin(kept)]
         rec = {"scenario": f"{c} average", "controller": "", "rows": len(sub)}
         for col in table.columns[2:]:
             rec[col] = float(sub[col].mean()) if col == "behavior" or col.startswith("ref/") else np.nan
@@ -120,18 +135,27 @@ def _numeric_table(df: pd.DataFrame, beh: pd.DataFrame | None, metric: str) -> p
 
 
 def _coverage_note(t: pd.DataFrame, learners) -> str:
-    """Which city averages cover fewer than all of the city's rows, and for which learner."""
+    """Which rows the city averages leave out (logs not every scenario of the city has), and which averages of a
+    learner cover fewer than the average's rows."""
     parts = []
     for _, r in t[t["controller"] == ""].iterrows():
         short = [f"{ln.upper()} {int(r[f'{ln}/cells'])}" for ln in learners
                  if f"{ln}/cells" in t and int(r[f"{ln}/cells"]) < int(r["rows"])]
         if short:
             parts.append(f"{r['scenario']} ({int(r['rows'])} rows): " + ", ".join(short))
-    if not parts:
-        return ""
-    return ("City averages of a learner cover only the rows where each of its columns was run (the controllers' "
-            "cover every row): " + "; ".join(parts) + ". Compare a learner's average with another's or with the "
-            "controllers' only where they cover the same rows.\n")
+    rows = t[t["controller"] != ""]
+    logs = city_logs(zip(rows["scenario"], rows["controller"], strict=True))
+    left = [f"{s} {x}" for s, x in zip(rows["scenario"], rows["controller"], strict=True)
+            if x not in logs[city(s)]]
+    note = ""
+    if left:
+        note += ("City averages take the logs every scenario of the city has, so that each scenario weighs the "
+                 "same; left out (their rows above, statistics.md's per-log rows): " + "; ".join(left) + ".\n")
+    if parts:
+        note += ("City averages of a learner cover only the rows where each of its columns was run (the "
+                 "controllers' cover every row): " + "; ".join(parts) + ". Compare a learner's average with "
+                 "another's or with the controllers' only where they cover the same rows.\n")
+    return note
 
 
 def _controller_value(beh: pd.DataFrame, scenario: str, controller: str, metric: str) -> float:
@@ -719,6 +743,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
     across: dict[tuple, list[float]] = {}  # per (learner, a, b): each cell's difference of seed means
     n_best = n_cells = 0
     learners = list(dict.fromkeys(df["learner"]))
+    kept = city_logs(dict.fromkeys(zip(df["scenario"], df["controller"], strict=True)))  # as travel_time.md's
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
         by = {a: g[metric].dropna().to_numpy(float) for a, g in sub.groupby("augmentation")}
         by = {a: x for a, x in by.items() if len(x)}
@@ -730,10 +755,11 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         row = [scen, ctrl, ln.upper(), AUG_LABELS.get(best, best)]
         for a, b in pairs:
             row.append(_ci([by[a]], [by[b]]) if a in by and b in by else "")
-            cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []})
-            logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})
+            groups = [logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})]
+            if ctrl in kept[city(scen)]:
+                groups.append(cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []}))
             if a in by and b in by:
-                for group in (cells[(city(scen), ln, a, b)], logs[(ctrl, ln, a, b)]):
+                for group in groups:
                     group["a"].append(by[a])
                     group["b"].append(by[b])
                 across.setdefault((ln, a, b), []).append(float(by[a].mean() - by[b].mean()))
@@ -745,8 +771,12 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            "covers a true difference about 80 % of the time, not 95 % (results/statistics/coverage.py): a * "
            "without † is a weak claim.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
+    left = [f"{s} {x}" for s, x in dict.fromkeys(zip(df["scenario"], df["controller"], strict=True))
+            if x not in kept[city(s)]]
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
-            "interval resamples seeds within every cell):", "",
+            "interval resamples seeds within every cell" + ("; over the logs every scenario of the city has, so "
+                                                            "that each scenario weighs the same, leaving out "
+                                                            + ", ".join(left) if left else "") + "):", "",
             *_pooled_rows(cells, pairs, "city", "cells", learners), ""]
     if len({k[0] for k in logs}) > 1 or df["scenario"].nunique() > 1:
         out += ["Per behaviour log (the mean over the scenarios with that log; whether GODA helps depends on what "

@@ -110,8 +110,7 @@ def check_options(args) -> None:
     starts any stage)."""
     if args.algo not in ALGOS:
         raise unknown("algo", args.algo, ALGOS)
-    if args.steps < 1:
-        raise UsageError(f"--steps must be positive; got {args.steps}")
+    cli.require_positive(args, "steps", "lr", "batch_size", "hidden", "log_every", "checkpoint_every")
     if args.snapshot_every < 0:
         raise UsageError(f"--snapshot-every must be >= 0; got {args.snapshot_every}")
     if args.synthetic_weight is not None and not 0 <= args.synthetic_weight <= 1:
@@ -129,11 +128,6 @@ def check_options(args) -> None:
             raise UsageError(f"--reward-scale must be a positive number or 'auto'; got {args.reward_scale}") from None
         if not ok:
             raise UsageError(f"--reward-scale must be positive; got {args.reward_scale}")
-    if not args.lr > 0:
-        raise UsageError(f"--lr must be positive; got {args.lr}")
-    for flag in ("batch_size", "hidden", "log_every", "checkpoint_every"):
-        if getattr(args, flag) < 1:
-            raise UsageError(f"--{flag.replace('_', '-')} must be positive; got {getattr(args, flag)}")
     if args.attention_dim < 1 or args.attention_heads < 1 or args.attention_dim % args.attention_heads:
         raise UsageError(f"--attention-dim ({args.attention_dim}) must be a positive multiple of --attention-heads "
                          f"({args.attention_heads})")
