@@ -189,6 +189,8 @@ def test_bad_grid_names_the_bad_value(tmp_path):
      "be positive"),
     ({"evaluate": {"episodes": 0}}, "[evaluate] gives `python -m tsc_goda.evaluate` an option it refuses: "
                                     "--episodes must be positive; got 0"),
+    ({"train": {"synthetic_only": True}}, "learner 'cql' ([train], [train.cql]) sets synthetic_only, but "
+                                          "augmentation 'none' gives it no synthetic rows"),
 ])
 def test_a_grid_a_stage_would_refuse_fails_when_loaded_naming_the_setting(tmp_path, change, message):
     """A misspelt setting is refused rather than ignored, and a value a stage refuses stops the grid when it is
@@ -216,7 +218,7 @@ def test_a_grid_with_a_refused_setting_exits_2_before_any_stage(tmp_path):
 def test_a_true_train_switch_reaches_train_as_its_flag(tmp_path):
     from tsc_goda.experiment import plan
 
-    grid = dict(_grid(), train={"steps": 100, "synthetic_only": True})
+    grid = dict(_grid(), augmentations=["goda"], train={"steps": 100, "synthetic_only": True})
     trains = [t for wave in plan(validate_grid(grid), tmp_path)[0] for t in wave if t.stage == "train"]
     assert trains and all(t.args.count("--synthetic-only") == 1 and "True" not in t.args for t in trains)
     assert all(t.key["params"] == {"synthetic_only": True} for t in trains)  # the cache key keeps the setting

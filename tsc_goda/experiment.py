@@ -43,6 +43,9 @@ PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale"
 samples used as they come out of the denoiser (no count transform, no validity projection): the column beside our
 default GODA, so readers see what this project's changes to the paper's method do"""
 GATE_SWITCHES = ("no_gated_skip", "no_gated_residual", "skip_without_gate", "residual_without_gate")
+GODA_CHOICES = ("goal_ranking", "conditioning", "count_transform", "validity")
+"""GODA's [augment] choices that enter the cache key (and its command line) only when set, so that grids from before
+each existed keep their cache entries"""
 """the AGC denoiser's gate ablations (augment's --no-gated-skip ...): a variant sets one to true"""
 VARIANT_KEYS = ("goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning", "samples",
                 "synthetic_weight", "count_transform", *GATE_SWITCHES)
@@ -74,8 +77,8 @@ class Task:
 
 SECTION_KEYS = {
     "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
-    "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning",
-                "count_transform", "validity", "seed", "steps", "synther_config", *GATE_SWITCHES),
+    "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "steps",
+                "synther_config", *GATE_SWITCHES),
     "evaluate": ("episodes", "seed"),
 }
 """what each stage's table of a grid may set ([train] takes any of train's options: its parser checks them)"""
@@ -194,6 +197,10 @@ def check_stage_options(grid: dict, name: str = "grid") -> None:
         if stage not in STAGE_CHECKED or (stage, options) in seen:
             continue
         seen.add((stage, options))
+        if stage == "tsc_goda.train" and "--synthetic-only" in options and task.args.count("--dataset") < 2:
+            raise UsageError(f"{name}: {task.origin} sets synthetic_only, but augmentation 'none' gives it no "
+                             "synthetic rows to train on; run it on augmented data only (augmentations without "
+                             "'none', or a [learner_variants] learner beside the plain one)")
         module = importlib.import_module(stage)
         try:
             with cli.parse_errors_raise():
@@ -326,9 +333,9 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                       "top_n": augv.get("top_n", 0.1),
                       "goal_selection": augv.get("goal_selection", "return"),
                       "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
-                for k in ("goal_ranking", "conditioning", "count_transform", "validity"):  # only when
-                    if augv.get(k) is not None and ak["method"] == "goda":  # set: old keys keep their
-                        ak[k] = augv[k]  # cache entries
+                for k in GODA_CHOICES:  # only when set
+                    if augv.get(k) is not None and ak["method"] == "goda":
+                        ak[k] = augv[k]
                 for k in GATE_SWITCHES:  # likewise: only a switch that is on enters the key
                     if augv.get(k) and ak["method"] == "goda":
                         ak[k] = True
@@ -345,7 +352,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 if ak["method"] == "goda":
                     a.args += ["--goal-scale", str(ak["goal_scale"]), "--top-n", str(ak["top_n"]),
                                "--goal-selection", ak["goal_selection"]]
-                    for k in ("goal_ranking", "conditioning", "count_transform", "validity"):
+                    for k in GODA_CHOICES:
                         if k in ak:
                             a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
                     a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
