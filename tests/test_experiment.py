@@ -376,7 +376,9 @@ def test_paper_cpu_grid_slices_goda_paper_and_reference_controllers(tmp_path):
 @pytest.mark.parametrize("executor", ["local", "ray"])
 def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_path, monkeypatch, executor):
     """Both executors: a task starts once its own inputs exist, not when its whole dependency level has finished,
-    and the task that gates most work starts first."""
+    and the task that gates most work starts first. The slow augmentation holds its worker until a training and a
+    policy's evaluation have finished on the other (or 60 s, which only a level-by-level scheduler waits out): no
+    fixed pause, so a loaded machine cannot make it fail."""
     import time
 
     from tsc_goda import experiment
@@ -387,13 +389,21 @@ def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_pa
     every = {t.hash: t for w in waves for t in w}
     slow = next(h for h, t in every.items() if t.key.get("method") == "goda" and t.key.get("observation") ==
                 "datalight")
-    pause = 0.6 if executor == "local" else 3.0  # a Ray task's own start costs more
+    marks = tmp_path / "marks"
+    marks.mkdir()
 
     def fake(args, out_dir, threads, key):  # (runs in Ray's worker processes too: the times go through files)
-        t0 = time.time()
-        time.sleep(pause if Path(out_dir).name == slow else 0.02)
-        Path(out_dir).mkdir(parents=True, exist_ok=True)
-        (Path(out_dir) / "times.json").write_text(json.dumps([t0, time.time()]))
+        t0, out = time.time(), Path(out_dir)
+        if out.name == slow:
+            deadline = t0 + 60
+            while time.time() < deadline and not all((marks / m).exists() for m in ("train", "evaluate")):
+                time.sleep(0.05)
+        else:
+            time.sleep(0.02)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "times.json").write_text(json.dumps([t0, time.time()]))
+        if out.parent.name == "train" or (out.parent.name == "evaluate" and "policy" in key):
+            (marks / out.parent.name).touch()
         return {"args": args, "wall_seconds": 1.0, "cpu_seconds": 0.5}
 
     monkeypatch.setattr(experiment, "run_task", fake)
@@ -404,8 +414,12 @@ def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_pa
         assert all(times[d][1] <= times[h][0] for d in t.deps)  # never before its inputs exist
     first = min(times, key=lambda h: times[h][0])
     assert every[first].stage == "collect" or every[first].key.get("controller")  # the gate, or a filler
-    assert every[slow].stage == "augment" and times[slow][0] <= min(
-        times[h][0] for h, t in every.items() if t.stage == "augment" and t.key["method"] == "synther")
+    # once the log exists, the slow augmentation (most work behind it) is among the first `workers` tasks started
+    # (the two slots fill at once, so which of the pair starts first is a race), ahead of the "none" trainings and
+    # the other augmentations that plan order would start first
+    log = next(h for h, t in every.items() if t.stage == "collect")
+    after = sorted((times[h][0], h) for h in every if times[h][0] >= times[log][1])
+    assert every[slow].stage == "augment" and slow in [h for _, h in after[:2]]
     # not wave by wave: while the slow augmentation runs, the other worker trains and evaluates what it can
     assert any(t.stage == "train" and times[h][0] < times[slow][1] for h, t in every.items())
     assert any(t.stage == "evaluate" and "policy" in t.key and times[h][0] < times[slow][1]
