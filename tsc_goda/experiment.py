@@ -43,10 +43,10 @@ PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale"
 samples used as they come out of the denoiser (no count transform, no validity projection): the column beside our
 default GODA, so readers see what this project's changes to the paper's method do"""
 GATE_SWITCHES = ("no_gated_skip", "no_gated_residual", "skip_without_gate", "residual_without_gate")
+"""the AGC denoiser's gate ablations (augment's --no-gated-skip ...): a variant sets one to true"""
 GODA_CHOICES = ("goal_ranking", "conditioning", "count_transform", "validity")
 """GODA's [augment] choices that enter the cache key (and its command line) only when set, so that grids from before
 each existed keep their cache entries"""
-"""the AGC denoiser's gate ablations (augment's --no-gated-skip ...): a variant sets one to true"""
 VARIANT_KEYS = ("goal_scale", "top_n", "goal_selection", "goal_ranking", "conditioning", "samples",
                 "synthetic_weight", "count_transform", *GATE_SWITCHES)
 """what a `[[variants]]` entry of a grid may override (GODA ablations); synthetic_weight goes to train"""

@@ -76,6 +76,13 @@ def city_logs(pairs) -> dict[str, list[str]]:
     return {c: [x for x in order if all(x in logs for logs in scens.values())] for c, scens in by.items()}
 
 
+def left_out_of_city_averages(pairs) -> list[str]:
+    """'scenario log' for each (scenario, log) pair that city_logs keeps out of its city's average."""
+    pairs = list(dict.fromkeys(pairs))
+    kept = city_logs(pairs)
+    return [f"{s} {x}" for s, x in pairs if x not in kept[city(s)]]
+
+
 def travel_time_table(df: pd.DataFrame, beh: pd.DataFrame | None = None,
                       metric: str = "average_travel_time") -> tuple[pd.DataFrame, str]:
     """(numeric table with mean/std columns, markdown) for `metric`; the markdown of the average travel time
@@ -144,9 +151,7 @@ def _coverage_note(t: pd.DataFrame, learners) -> str:
         if short:
             parts.append(f"{r['scenario']} ({int(r['rows'])} rows): " + ", ".join(short))
     rows = t[t["controller"] != ""]
-    logs = city_logs(zip(rows["scenario"], rows["controller"], strict=True))
-    left = [f"{s} {x}" for s, x in zip(rows["scenario"], rows["controller"], strict=True)
-            if x not in logs[city(s)]]
+    left = left_out_of_city_averages(zip(rows["scenario"], rows["controller"], strict=True))
     note = ""
     if left:
         note += ("City averages take the logs every scenario of the city has, so that each scenario weighs the "
@@ -771,8 +776,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            "covers a true difference about 80 % of the time, not 95 % (results/statistics/coverage.py): a * "
            "without † is a weak claim.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
-    left = [f"{s} {x}" for s, x in dict.fromkeys(zip(df["scenario"], df["controller"], strict=True))
-            if x not in kept[city(s)]]
+    left = left_out_of_city_averages(zip(df["scenario"], df["controller"], strict=True))
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
             "interval resamples seeds within every cell" + ("; over the logs every scenario of the city has, so "
                                                             "that each scenario weighs the same, leaving out "
