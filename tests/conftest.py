@@ -33,23 +33,38 @@ def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) 
     return res
 
 
-def interrupt_when(module: str, *args: str, ready, what: str) -> tuple[int, str]:
-    """Run `python -m module args`, send it SIGINT (a terminal's Ctrl-C) once `ready()` is true, and return its exit
-    code and stderr. `what` names the awaited state in the failure message."""
+def interrupt_when(module: str, *args: str, ready, what: str, sig: int | None = None, group: bool = False,
+                   env: dict | None = None) -> tuple[int, str]:
+    """Run `python -m module args`, send it `sig` (default SIGINT, a terminal's Ctrl-C) once `ready()` is true, and
+    return its exit code and stderr. `what` names the awaited state in the failure message; `group`: the signal
+    goes to the process and every process it started (`kill -- -PGID`, as `timeout` and batch systems stop a job);
+    `env`: extra environment variables."""
     import signal
     import time
 
+    sig = signal.SIGINT if sig is None else sig
     # a suite started in the background of a non-interactive shell inherits SIGINT ignored (POSIX), and Python keeps
     # an ignored SIGINT ignored: give the child the default disposition, as a terminal's Ctrl-C would find it
     proc = subprocess.Popen([sys.executable, "-m", module, *map(str, args)], cwd=ROOT, stderr=subprocess.PIPE,
-                            stdout=subprocess.DEVNULL, text=True,
+                            stdout=subprocess.DEVNULL, text=True, start_new_session=True,
+                            env=dict(os.environ, **(env or {})),
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + 120
-    while not ready():
-        assert time.time() < deadline and proc.poll() is None, f"{module}: {what} never happened"
-        time.sleep(0.2)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    try:
+        deadline = time.time() + 120
+        while not ready():
+            assert time.time() < deadline and proc.poll() is None, f"{module}: {what} never happened"
+            time.sleep(0.2)
+        if group:
+            os.killpg(proc.pid, sig)
+        else:
+            proc.send_signal(sig)
+        _, err = proc.communicate(timeout=60)
+    finally:  # its own session: a failed wait leaves no process of it running
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait()
     return proc.returncode, err
 
 

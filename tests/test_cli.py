@@ -41,3 +41,31 @@ def test_stages_without_out_or_inputs_use_default_run_folders(tmp_path):
     assert f"most recent policy: {run / 'policy.pt'}" in res.stdout
     m = runs / "evaluate" / f"single_intersection__{run.name}__seed0" / "metrics.json"
     assert json.loads(m.read_text())["inserted"] > 0
+
+
+def test_a_staged_output_removes_the_staging_folders_killed_processes_left(tmp_path):
+    """SIGKILL (or a power cut) gives a stage no chance to remove its staging folder: the next stage writing the same
+    output removes the folders of processes that no longer run, and keeps those of a running one (a second stage
+    writing there now) and those of other outputs."""
+    from tsc_goda import cli
+
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    running = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        out = tmp_path / "log"
+        stale = tmp_path / f".log.partial-{dead.pid}-abc"
+        (stale / "episodes").mkdir(parents=True)
+        (stale / "episodes" / "episode_0000.npz").write_bytes(b"x")
+        live = tmp_path / f".log.partial-{running.pid}-def"
+        other = tmp_path / f".other.partial-{dead.pid}-ghi"
+        live.mkdir()
+        other.mkdir()
+        with cli.staged_output(out, overwrite=False) as stage:
+            assert stage.name.startswith(f".log.partial-{os.getpid()}-")
+            (stage / "dataset.npz").write_bytes(b"y")
+        assert (out / "dataset.npz").read_bytes() == b"y"
+        assert not stale.exists() and live.is_dir() and other.is_dir()
+    finally:
+        running.kill()
+        running.wait()

@@ -78,6 +78,24 @@ def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_sigterm_to_the_job_leaves_no_staging_folder_and_no_sumo_files(tmp_path):
+    """`kill -- -PGID` (how `timeout` and batch systems stop a job) while two worker processes each run a SUMO
+    episode and a finished one sits in the staging folder: the stage says what it left and exits 143; neither the
+    staging folder nor any SUMO output folder (in the temp directory the job was given) remains."""
+    import signal
+
+    out, tmp = tmp_path / "killed", tmp_path / "tmp"
+    tmp.mkdir()
+    rc, err = interrupt_when("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "100000",
+                             "--workers", "2", "--out", out, "--quiet", sig=signal.SIGTERM, group=True,
+                             env={"TMPDIR": str(tmp)}, what="an episode staged while both workers run SUMO",
+                             ready=lambda: list(tmp_path.glob(".killed.partial-*/episodes/episode_*.npz"))
+                             and len(list(tmp.glob("tsc_goda_sumo_*"))) >= 2)
+    assert rc == 128 + signal.SIGTERM and "terminated: nothing was written" in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
+    assert list(tmp.iterdir()) == []
+
+
 def test_dry_run_prints_the_resolved_config():
     res = run_cli("tsc_goda.collect", "--scenario", "jinan_2", "--out", "x", "--dry-run", check=True)
     cfg = json.loads(res.stdout)

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT, run_cli
+from tests.conftest import ROOT, interrupt_when, run_cli
 from tsc_goda.errors import UsageError
 from tsc_goda.experiment import load_grid, run_grid, validate_grid
 
@@ -524,3 +524,22 @@ def test_a_grid_that_fails_keeps_the_results_it_reached(local_run, tmp_path, mon
     log = next(p for p in (out / "cache" / "train").glob("*/stdout.log") if "no_such_log" in p.read_text())
     assert err.startswith("error: tsc_goda.train failed (exit code 2)") and str(log) in err, err
     assert "no_such_log" in err and "run the same command again" in err
+
+
+def test_a_terminated_grid_passes_sigterm_on_to_the_stage_it_runs(tmp_path):
+    """`kill PID` of the grid alone, while a training runs: the grid does not wait for the training (which would
+    run for hours here) but terminates it, so the training keeps its checkpoint and says so in its log, and the
+    grid exits 143 saying that the same command continues."""
+    import signal
+
+    toml = tmp_path / "g.toml"
+    toml.write_text('scenarios = ["single_intersection"]\ncontrollers = ["fixed_time"]\naugmentations = ["none"]\n'
+                    'learners = ["cql"]\nseeds = [0]\n[collect]\nsamples = 48\nepsilon = 0.2\n'
+                    '[train]\nsteps = 10000000\nlog_every = 50\ncheckpoint_every = 50\n[evaluate]\nepisodes = 1\n')
+    out = tmp_path / "out"
+    rc, err = interrupt_when("tsc_goda.experiment", toml, "--out", out, "--workers", "1", "--quiet",
+                             sig=signal.SIGTERM, what="a training checkpoint",
+                             ready=lambda: list(out.glob("cache/train/*/run/checkpoint.pt")))
+    assert rc == 128 + signal.SIGTERM and "terminated: finished tasks are kept in the cache" in err, err
+    log = next(out.glob("cache/train/*/stdout.log")).read_text()
+    assert "terminated: the last checkpoint" in log, log

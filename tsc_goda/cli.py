@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import argparse
 import contextvars
+import os
+import re
 import shutil
+import signal
 import sys
 import tempfile
+import threading
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
@@ -48,7 +52,7 @@ def parser(prog: str, description: str) -> argparse.ArgumentParser:
     return _Parser(prog=prog, description=description, formatter_class=argparse.ArgumentDefaultsHelpFormatter)
 
 
-# What an interrupted stage leaves, said on Ctrl-C (each stage's main passes the one that is true of it)
+# What an interrupted stage leaves, said on Ctrl-C or SIGTERM (each stage's main passes the one that is true of it)
 NOTHING_WRITTEN = "nothing was written"
 RESUME_CHECKPOINT = ("the last checkpoint, once one was reached, is kept in --out: the same command with --resume "
                      "continues from it")
@@ -56,19 +60,46 @@ RESUME_CACHE = "finished tasks are kept in the cache: the same command with the 
 PARTIAL_FILES = "files written before the interrupt are kept; run the same command again for a complete set"
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (`kill`, `timeout`, a batch system's stop) raised in the main thread, so that a stage cleans up as on
+    Ctrl-C (its staging folder, SUMO's output folder; a checkpoint stays) instead of dying mid-write."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+@contextmanager
+def terminate_as_interrupt():
+    """Inside: SIGTERM raises Terminated (main thread only; a SIGTERM handler someone else set is kept)."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGTERM) not in (signal.SIG_DFL, _raise_terminated):
+        yield
+        return
+    before = signal.signal(signal.SIGTERM, _raise_terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, before)
+
+
 def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None,
              interrupted: str = PARTIAL_FILES) -> int:
     """Run a stage's main: a UsageError becomes one line on stderr and exit code 2, a StageFailed its message and
-    exit code 1; Ctrl-C exits 130 with one line that says what the interrupt left (`interrupted`: what is true of
-    this stage)."""
+    exit code 1; Ctrl-C exits 130 and SIGTERM 143, each with one line that says what the interrupt left
+    (`interrupted`: what is true of this stage)."""
     try:
-        return int(main(argv) or 0)
+        with terminate_as_interrupt():
+            return int(main(argv) or 0)
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except StageFailed as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    except Terminated:
+        print(f"terminated: {interrupted}", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print(f"interrupted: {interrupted}", file=sys.stderr)
         return 130
@@ -152,11 +183,34 @@ def resumable_out_dir(out: str | Path, resume: bool, overwrite: bool) -> Path:
     return out
 
 
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
+def remove_stale_stages(out: Path) -> list[Path]:
+    """Remove the staging folders of `out` (`.NAME.partial-PID-*`) whose process no longer runs: one killed
+    outright (SIGKILL, out of memory, a power cut) had no chance to remove its own. Returns those removed."""
+    pattern = re.compile(rf"\.{re.escape(out.name)}\.partial-(\d+)-")
+    stale = [p for p in out.parent.glob(f".{out.name}.partial-*")
+             if (m := pattern.match(p.name)) and int(m.group(1)) != os.getpid() and not _alive(int(m.group(1)))]
+    for p in stale:
+        shutil.rmtree(p, ignore_errors=True)
+    return stale
+
+
 @contextmanager
 def staged_output(out: Path, overwrite: bool):
-    """Yield a temporary folder beside `out`; on success it replaces `out` in one rename, else it is removed."""
-    out = Path(out)
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.resolve().parent))
+    """Yield a temporary folder beside `out` (named with this process's id); on success it replaces `out` in one
+    rename, else it is removed. Staging folders of `out` left by killed processes are removed first."""
+    out = Path(out).resolve()
+    remove_stale_stages(out)
+    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-{os.getpid()}-", dir=out.parent))
     try:
         yield stage
         if out.exists():

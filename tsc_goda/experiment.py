@@ -392,6 +392,19 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
     return rows
 
 
+_RUNNING: set[subprocess.Popen] = set()
+"""the stage processes this process's run_task calls wait for (a terminated grid passes its SIGTERM on to them)"""
+
+
+def _pass_on_sigterm(exc_type, exc, tb) -> bool:
+    """Leaving the run loop on SIGTERM: terminate the running stages too (each removes its staging folder and keeps
+    its checkpoint), rather than wait for them to finish. On Ctrl-C the terminal has already interrupted them."""
+    if exc_type is not None and issubclass(exc_type, cli.Terminated):
+        for proc in list(_RUNNING):
+            proc.terminate()
+    return False
+
+
 def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
     """Run one stage process; on success write task.json (the cache's completion mark) with its wall and CPU
     seconds (the child's and its children's user + system time, from wait4)."""
@@ -407,7 +420,11 @@ def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
     t0 = time.perf_counter()
     with open(out / "stdout.log", "w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
-        _, status, usage = os.wait4(proc.pid, 0)
+        _RUNNING.add(proc)
+        try:
+            _, status, usage = os.wait4(proc.pid, 0)
+        finally:
+            _RUNNING.discard(proc)
         proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.perf_counter() - t0
     if proc.returncode != 0:
@@ -503,6 +520,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             raise unknown("executor", executor, ("local", "ray"))
         pending = {t.hash: t for t in todo}
         running: dict = {}
+        stack.push(_pass_on_sigterm)  # runs before the pool waits for its threads
         while pending or running:
             ready = sorted((t for t in pending.values() if all(d in done for d in t.deps)),
                            key=lambda t: -prio[t.hash])

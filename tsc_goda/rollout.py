@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import signal
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -45,6 +46,13 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
     from tsc_goda.env import parallel_env
 
     env = parallel_env(**(env_kwargs if travel_time else dict(env_kwargs, travel_time_outputs=False)))
+    try:  # closed however the episode ends (an error, Ctrl-C, SIGTERM): SUMO's output folder goes with it
+        return _play(env, controller, seed, record, on_step, views)
+    finally:
+        env.close()
+
+
+def _play(env, controller: dict, seed: int, record: bool, on_step, views: tuple[str, ...]) -> dict:
     ctrl = build_controller(controller, env, seed)
     obs, infos = env.reset(seed=seed)
     ctrl.reset(list(env.agents), env.n_phases, seed)
@@ -87,7 +95,6 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
     metrics["mean_queue"] = float(np.mean([queues[a] for a in agents]) / max(step, 1))
     metrics["per_intersection"] = {a: {"return": returns[a], "mean_queue": queues[a] / max(step, 1)}
                                    for a in agents}
-    env.close()
     out = {"metrics": metrics, "transitions": None, "steps": step}
     if record:
         n_steps, n_agents = len(rows["act"]), len(agents)
@@ -113,6 +120,20 @@ def run_episode(env_kwargs: dict, controller: dict, seed: int, record: bool = Tr
     return out
 
 
+def _close_and_die(signum, frame) -> None:
+    """A worker's SIGTERM (the stage's whole process group stopped by `kill`, `timeout`): close the simulation, so
+    that its output folder goes, then die of the signal as before."""
+    from tsc_goda.env.tsc_env import close_all
+
+    close_all()
+    signal.signal(signum, signal.SIG_DFL)
+    os.kill(os.getpid(), signum)
+
+
+def _worker_init() -> None:
+    signal.signal(signal.SIGTERM, _close_and_die)
+
+
 def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: int = 1, record: bool = True,
                  on_done: Callable[[int, dict], None] | None = None,
                  on_step: Callable[[int, int], None] | None = None, views: tuple[str, ...] = (),
@@ -126,7 +147,8 @@ def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: 
                 on_done(i, results[i])
         return results
     threads = max(1, (os.cpu_count() or 1) // workers)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
+                             initializer=_worker_init) as pool:
         futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads, views, travel_time): i
                    for i, s in enumerate(seeds)}
         for fut in as_completed(futures):

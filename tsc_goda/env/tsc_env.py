@@ -13,6 +13,7 @@ run needs, whose behaviour controller is evaluated on its own.
 
 from __future__ import annotations
 
+import atexit
 import functools
 import shutil
 import tempfile
@@ -38,6 +39,16 @@ from tsc_goda.env.observations import (
 from tsc_goda.errors import UsageError
 
 _ACTIVE: list[TrafficSignalEnv] = []  # libsumo runs one simulation per process
+
+
+def close_all() -> None:
+    """Close every open simulation of this process (at exit too: a script that forgets `env.close()` leaves no
+    SUMO output folder behind in the temp directory)."""
+    for env in list(_ACTIVE):
+        env.close()
+
+
+atexit.register(close_all)
 
 
 class TrafficSignalEnv(ParallelEnv):
@@ -113,6 +124,7 @@ class TrafficSignalEnv(ParallelEnv):
             if other is not self and self.backend_name == "libsumo":
                 other.close()
         self._outdir = Path(tempfile.mkdtemp(prefix="tsc_goda_sumo_"))
+        _ACTIVE.append(self)  # from here on close() (close_all at exit or on a worker's SIGTERM) removes the folder
         cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
                "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
                "--end", str(self.num_seconds), "--step-length", "1", "--no-step-log", "true",
@@ -136,28 +148,27 @@ class TrafficSignalEnv(ParallelEnv):
             self._sim.start(cmd)
         except Exception as exc:  # noqa: BLE001 - libsumo raises its own error types
             self._sim = None
+            self.close()
             raise UsageError(f"SUMO could not load scenario '{self.scenario.name}' "
                              f"({self.scenario.net_file}, {self.scenario.route_file}): {exc}") from exc
-        _ACTIVE.append(self)
 
     def close(self) -> None:
-        if self._sim is not None:
-            try:
+        try:
+            if self._sim is not None:
                 self._sim.close()
-            finally:
-                self._sim = None
-                if self in _ACTIVE:
-                    _ACTIVE.remove(self)
-        if self._outdir is not None:
-            shutil.rmtree(self._outdir, ignore_errors=True)
-            self._outdir = None
+        finally:
+            self._sim = None
+            if self._outdir is not None:
+                shutil.rmtree(self._outdir, ignore_errors=True)
+                self._outdir = None
+            if self in _ACTIVE:
+                _ACTIVE.remove(self)
 
     def _finish_episode(self) -> dict:
         sim_time = float(self._sim.simulation.getTime())
         outdir = self._outdir
         self._sim.close()
         self._sim = None
-        _ACTIVE.remove(self)
         if self.travel_time_outputs:
             metrics = episode_metrics(outdir / "vehroute.xml", outdir / "tripinfo.xml", outdir / "statistics.xml",
                                       sim_time, self._controlled_edges)
@@ -166,8 +177,7 @@ class TrafficSignalEnv(ParallelEnv):
                        "throughput": int(self.arrived), "teleports": int(self.teleports)}
         metrics["seed"] = self._episode_seed
         metrics["observations_out_of_bounds"] = self.out_of_bounds
-        shutil.rmtree(outdir, ignore_errors=True)
-        self._outdir = None
+        self.close()  # the output folder, and this env off the list of open ones
         self.last_episode_metrics = metrics
         return metrics
 

@@ -19,13 +19,12 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import shutil
 import subprocess
-import tempfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from tsc_goda._sumo import sumo_binary, sumo_version
+from tsc_goda.cli import staged_output
 from tsc_goda.errors import UsageError
 
 DEFAULT_HORIZON = 3600  # the published datasets' and the literature's episode length
@@ -232,9 +231,8 @@ def import_cityflow(roadnet_path: str | Path, flow_path: str | Path, out: str | 
         raise UsageError(f"output '{out}' already exists; pass --overwrite to replace it")
     name = name or out.name
     out.parent.mkdir(parents=True, exist_ok=True)
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-", dir=out.parent))
     horizon = int(num_seconds or DEFAULT_HORIZON)
-    try:
+    with staged_output(out, overwrite) as stage:
         net, summary = write_plain(lookups, flow, stage, name, horizon)
         (stage / f"{name}.sumocfg").write_text(
             f'<configuration>\n  <input>\n    <net-file value="{name}.net.xml"/>\n'
@@ -256,10 +254,4 @@ def import_cityflow(roadnet_path: str | Path, flow_path: str | Path, out: str | 
             f"{summary['first_departure']}..{summary['last_departure']} s); episode {horizon} s.\n"
             f"- TLS ids: {', '.join(tls)}.\n"
             "- CityFlow lane i of an n-lane road is SUMO lane n - 1 - i (CityFlow counts from the inside).\n")
-        if out.exists():
-            shutil.rmtree(out)
-        stage.rename(out)
-    finally:
-        if stage.exists():
-            shutil.rmtree(stage, ignore_errors=True)
     return out, summary
