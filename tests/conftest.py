@@ -34,11 +34,11 @@ def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) 
 
 
 def interrupt_when(module: str, *args: str, ready, what: str, sig: int | None = None, group: bool = False,
-                   env: dict | None = None) -> tuple[int, str]:
+                   env: dict | None = None, timeout: float = 60) -> tuple[int, str]:
     """Run `python -m module args`, send it `sig` (default SIGINT, a terminal's Ctrl-C) once `ready()` is true, and
     return its exit code and stderr. `what` names the awaited state in the failure message; `group`: the signal
     goes to the process and every process it started (`kill -- -PGID`, as `timeout` and batch systems stop a job);
-    `env`: extra environment variables."""
+    `env`: extra environment variables; `timeout`: seconds it may take to exit after the signal."""
     import signal
     import time
 
@@ -58,7 +58,7 @@ def interrupt_when(module: str, *args: str, ready, what: str, sig: int | None = 
             os.killpg(proc.pid, sig)
         else:
             proc.send_signal(sig)
-        _, err = proc.communicate(timeout=60)
+        _, err = proc.communicate(timeout=timeout)
     finally:  # its own session: a failed wait leaves no process of it running
         try:
             os.killpg(proc.pid, signal.SIGKILL)

@@ -1,6 +1,7 @@
 import json
 
 import numpy as np
+import pytest
 
 from tests.conftest import interrupt_when, run_cli
 from tsc_goda import data
@@ -78,20 +79,25 @@ def test_ctrl_c_leaves_no_half_written_dataset(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_sigterm_to_the_job_leaves_no_staging_folder_and_no_sumo_files(tmp_path):
-    """`kill -- -PGID` (how `timeout` and batch systems stop a job) while two worker processes each run a SUMO
-    episode and a finished one sits in the staging folder: the stage says what it left and exits 143; neither the
-    staging folder nor any SUMO output folder (in the temp directory the job was given) remains."""
+@pytest.mark.parametrize("sig,group,said", [("SIGTERM", True, "terminated"), ("SIGINT", True, "interrupted"),
+                                             ("SIGTERM", False, "terminated")])
+def test_a_stopped_collection_with_workers_stops_at_once_leaving_no_files(tmp_path, sig, group, said):
+    """Stopped while two worker processes each run a SUMO episode and a finished one sits in the staging folder:
+    by `kill -- -PGID` (how `timeout` and batch systems stop a job), by a terminal's Ctrl-C (SIGINT to the group),
+    or by `kill PID` of the stage alone. It stops at once (the episodes still to run would take minutes), says what
+    it left, exits 143 / 130, and neither the staging folder nor any SUMO output folder (in the temp directory the
+    job was given) remains."""
     import signal
 
     out, tmp = tmp_path / "killed", tmp_path / "tmp"
     tmp.mkdir()
+    signum = getattr(signal, sig)
     rc, err = interrupt_when("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "100000",
-                             "--workers", "2", "--out", out, "--quiet", sig=signal.SIGTERM, group=True,
+                             "--workers", "2", "--out", out, "--quiet", sig=signum, group=group,
                              env={"TMPDIR": str(tmp)}, what="an episode staged while both workers run SUMO",
                              ready=lambda: list(tmp_path.glob(".killed.partial-*/episodes/episode_*.npz"))
-                             and len(list(tmp.glob("tsc_goda_sumo_*"))) >= 2)
-    assert rc == 128 + signal.SIGTERM and "terminated: nothing was written" in err, err
+                             and len(list(tmp.glob("tsc_goda_sumo_*"))) >= 2, timeout=30)
+    assert rc == (143 if sig == "SIGTERM" else 130) and f"{said}: nothing was written" in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
     assert list(tmp.iterdir()) == []
 

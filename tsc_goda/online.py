@@ -21,11 +21,9 @@ from __future__ import annotations
 
 import csv
 import json
-import multiprocessing as mp
 import os
 import platform
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict
 from pathlib import Path
 
@@ -34,6 +32,7 @@ import numpy as np
 import tsc_goda
 from tsc_goda import cli
 from tsc_goda.errors import UsageError
+from tsc_goda.rollout import spawn_pool, stop_pool
 
 ALGOS = ("advanced_colight",)
 CURVE_COLUMNS = ("episode", "scenario", "seed", "epsilon", "average_travel_time", "delay_inclusive_travel_time",
@@ -312,8 +311,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                                                  "network": asdict(trainer.cfg), **trainer.meta}, indent=2))
     bar = cli.progress(args.episodes, f"online {args.algo}", args.quiet, unit="episode")
     bar.update(trainer.episode)
-    pool = (ProcessPoolExecutor(max_workers=args.workers, mp_context=mp.get_context("spawn"))
-            if args.workers > 1 else None)
+    pool = spawn_pool(args.workers) if args.workers > 1 else None
     cfg = asdict(trainer.cfg)
     n_scen = len(env_kwargs_list)
     wall0 = time.perf_counter()
@@ -376,6 +374,10 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                 print(f"episode {trainer.episode}/{args.episodes}: travel time "
                       f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
                       + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
+    except BaseException:  # Ctrl-C, SIGTERM, a failed episode: the running episodes are stopped, not awaited
+        if pool is not None:
+            stop_pool(pool)
+        raise
     finally:
         bar.close()
         if pool is not None:

@@ -12,6 +12,7 @@ import os
 import signal
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -131,7 +132,36 @@ def _close_and_die(signum, frame) -> None:
 
 
 def _worker_init() -> None:
+    # Ctrl-C reaches the whole process group: the main process handles it and stops the workers with SIGTERM
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _close_and_die)
+
+
+def spawn_pool(workers: int) -> ProcessPoolExecutor:
+    """Spawned processes for episodes (libsumo: one simulation per process; spawned, so no SUMO state is
+    inherited); each ignores Ctrl-C (the main process handles it) and closes its simulation on SIGTERM."""
+    return ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init)
+
+
+def stop_pool(pool: ProcessPoolExecutor) -> None:
+    """Start no more of the pool's episodes and stop the running ones (SIGTERM: each closes its simulation), instead
+    of waiting for them: what a stage does when it is interrupted or an episode failed."""
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in mp.active_children():  # the stages start no other multiprocessing children
+        proc.terminate()
+
+
+@contextmanager
+def worker_pool(workers: int):
+    """`spawn_pool` that is stopped (`stop_pool`) when the block is left by an exception, Ctrl-C or SIGTERM."""
+    pool = spawn_pool(workers)
+    try:
+        yield pool
+    except BaseException:
+        stop_pool(pool)
+        raise
+    finally:
+        pool.shutdown(wait=True)
 
 
 def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: int = 1, record: bool = True,
@@ -147,8 +177,7 @@ def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: 
                 on_done(i, results[i])
         return results
     threads = max(1, (os.cpu_count() or 1) // workers)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                             initializer=_worker_init) as pool:
+    with worker_pool(workers) as pool:
         futures = {pool.submit(run_episode, env_kwargs, controller, s, record, None, threads, views, travel_time): i
                    for i, s in enumerate(seeds)}
         for fut in as_completed(futures):
