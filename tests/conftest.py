@@ -35,17 +35,19 @@ def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) 
 
 def interrupt_when(module: str, *args: str, ready, what: str, sig: int | None = None, group: bool = False,
                    env: dict | None = None, timeout: float = 60) -> tuple[int, str]:
-    """Run `python -m module args`, send it `sig` (default SIGINT, a terminal's Ctrl-C) once `ready()` is true, and
-    return its exit code and stderr. `what` names the awaited state in the failure message; `group`: the signal
-    goes to the process and every process it started (`kill -- -PGID`, as `timeout` and batch systems stop a job);
-    `env`: extra environment variables; `timeout`: seconds it may take to exit after the signal."""
+    """Run `python -m module args` (`python module args` for a .py file), send it `sig` (default SIGINT, a
+    terminal's Ctrl-C) once `ready()` is true, and return its exit code and stderr. `what` names the awaited state
+    in the failure message; `group`: the signal goes to the process and every process it started (`kill -- -PGID`,
+    as `timeout` and batch systems stop a job); `env`: extra environment variables; `timeout`: seconds it may take
+    to exit after the signal."""
     import signal
     import time
 
     sig = signal.SIGINT if sig is None else sig
     # a suite started in the background of a non-interactive shell inherits SIGINT ignored (POSIX), and Python keeps
     # an ignored SIGINT ignored: give the child the default disposition, as a terminal's Ctrl-C would find it
-    proc = subprocess.Popen([sys.executable, "-m", module, *map(str, args)], cwd=ROOT, stderr=subprocess.PIPE,
+    cmd = [sys.executable, module] if module.endswith(".py") else [sys.executable, "-m", module]
+    proc = subprocess.Popen([*cmd, *map(str, args)], cwd=ROOT, stderr=subprocess.PIPE,
                             stdout=subprocess.DEVNULL, text=True, start_new_session=True,
                             env=dict(os.environ, **(env or {})),
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))

@@ -49,6 +49,37 @@ def test_evaluate_many_runs_each_job_on_the_seeds_asked_and_resumes(tmp_path):
         evaluate_many(bad, seed=0, episodes=1, workers=1, quiet=True)
 
 
+def test_a_terminated_evaluate_many_stops_its_running_job_and_starts_no_more(tmp_path):
+    """`kill PID` of a batch of 40 evaluations (one at a time) while its second runs: that evaluation is terminated
+    too (its log says nothing was written), not awaited, and no other job starts; the batch exits 143."""
+    import signal
+    import time
+
+    from tests.conftest import interrupt_when
+
+    out = tmp_path / "evals"
+    script = tmp_path / "batch.py"
+    script.write_text(
+        "from tsc_goda import cli\nfrom tsc_goda.evaluate import evaluate_many\n"
+        f"jobs = [{{'json': f'{out}/j{{i:02d}}.json', 'scenario': 'single_intersection', 'controller': 'fixed_time'}}"
+        " for i in range(40)]\n"
+        "raise SystemExit(cli.run_main(lambda argv: evaluate_many(jobs, 100, episodes=1, workers=1, quiet=True) and 0,"
+        " interrupted=cli.PARTIAL_FILES))\n")
+    log, seen = out / "logs" / "j01" / "stdout.log", []
+
+    def second_running() -> bool:  # its log opened a second ago (an evaluation here takes several)
+        if log.exists() and not seen:
+            seen.append(time.time())
+        return bool(seen) and time.time() > seen[0] + 1.0
+
+    rc, err = interrupt_when(str(script), sig=signal.SIGTERM, what="the second evaluation's start",
+                             ready=second_running, timeout=30)
+    assert rc == 143 and "terminated:" in err, err
+    assert "terminated: nothing was written" in log.read_text(), log.read_text()
+    assert sorted(p.name for p in (out / "logs").iterdir()) == ["j00", "j01"]
+    assert (out / "j00.json").exists() and not (out / "j01.json").exists()
+
+
 def test_evaluate_many_evaluates_again_a_policy_file_that_changed(tmp_path, single_log):
     """A policy's evaluation is reused only while its file holds the same bytes: a run folder trained again in place
     (same path, another policy) is evaluated again, not credited with the old policy's travel time."""

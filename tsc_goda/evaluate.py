@@ -89,9 +89,8 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
     run again, so an interrupted batch continues where it stopped; a JSON of another policy is refused before
     anything runs. Returns each job's metrics, in the order given."""
     import json
-    from concurrent.futures import ThreadPoolExecutor
 
-    from tsc_goda.experiment import run_task
+    from tsc_goda.experiment import run_task, stage_threads
 
     if workers < 1:
         raise UsageError(f"workers must be positive; got {workers}")
@@ -125,7 +124,7 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
         run_task(args, str(f.parent / "logs" / f.stem), 1, {"job": {k: str(v) for k, v in j.items()}, "seed": seed})
         bar.update(1)
 
-    with ThreadPoolExecutor(workers) as ex:
+    with stage_threads(workers) as ex:  # interrupted: no job is started after the interrupt
         list(ex.map(run, todo))
     bar.close()
     return [json.loads(Path(j["json"]).read_text()) for j in jobs]

@@ -26,7 +26,7 @@ import time
 import tomllib
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
-from contextlib import ExitStack
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -396,13 +396,22 @@ _RUNNING: set[subprocess.Popen] = set()
 """the stage processes this process's run_task calls wait for (a terminated grid passes its SIGTERM on to them)"""
 
 
-def _pass_on_sigterm(exc_type, exc, tb) -> bool:
-    """Leaving the run loop on SIGTERM: terminate the running stages too (each removes its staging folder and keeps
-    its checkpoint), rather than wait for them to finish. On Ctrl-C the terminal has already interrupted them."""
-    if exc_type is not None and issubclass(exc_type, cli.Terminated):
-        for proc in list(_RUNNING):
-            proc.terminate()
-    return False
+@contextmanager
+def stage_threads(workers: int):
+    """Threads that each wait for stage processes (`run_task`). Left by an exception, the calls not started are
+    cancelled, and on SIGTERM the running stages are terminated too (each removes its staging folder and keeps its
+    checkpoint) rather than awaited; on Ctrl-C the terminal has interrupted them already."""
+    pool = ThreadPoolExecutor(max_workers=max(workers, 1))
+    try:
+        yield pool
+    except BaseException as exc:
+        pool.shutdown(wait=False, cancel_futures=True)
+        if isinstance(exc, cli.Terminated):
+            for proc in list(_RUNNING):
+                proc.terminate()
+        raise
+    finally:
+        pool.shutdown(wait=True)
 
 
 def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
@@ -505,7 +514,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                 except StageFailed as exc:  # Ray's wrapper (a StageFailed too) carries the worker's traceback
                     raise (getattr(exc, "cause", None) or exc) from None
         elif executor == "local":
-            pool = stack.enter_context(ThreadPoolExecutor(max_workers=max(workers, 1)))
+            pool = stack.enter_context(stage_threads(workers))
             slots = max(workers, 1)
 
             def submit(t: Task):
@@ -520,7 +529,6 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             raise unknown("executor", executor, ("local", "ray"))
         pending = {t.hash: t for t in todo}
         running: dict = {}
-        stack.push(_pass_on_sigterm)  # runs before the pool waits for its threads
         while pending or running:
             ready = sorted((t for t in pending.values() if all(d in done for d in t.deps)),
                            key=lambda t: -prio[t.hash])
