@@ -526,20 +526,29 @@ def test_a_grid_that_fails_keeps_the_results_it_reached(local_run, tmp_path, mon
     assert "no_such_log" in err and "run the same command again" in err
 
 
-def test_a_terminated_grid_passes_sigterm_on_to_the_stage_it_runs(tmp_path):
+@pytest.mark.parametrize("executor", ["local", "ray"])
+def test_a_terminated_grid_stops_the_stage_it_runs(tmp_path, executor):
     """`kill PID` of the grid alone, while a training runs: the grid does not wait for the training (which would
-    run for hours here) but terminates it, so the training keeps its checkpoint and says so in its log, and the
-    grid exits 143 saying that the same command continues."""
+    run for hours here) but stops it, and exits 143 saying that the same command continues; no stage process of it
+    is left running. The local executor passes SIGTERM on, so the training says in its log that its checkpoint is
+    kept; Ray stops its own workers (Ray's SIGTERM handler, which aborts the driver, is not left in place)."""
     import signal
+    import subprocess
+    import time
 
     toml = tmp_path / "g.toml"
     toml.write_text('scenarios = ["single_intersection"]\ncontrollers = ["fixed_time"]\naugmentations = ["none"]\n'
                     'learners = ["cql"]\nseeds = [0]\n[collect]\nsamples = 48\nepsilon = 0.2\n'
                     '[train]\nsteps = 10000000\nlog_every = 50\ncheckpoint_every = 50\n[evaluate]\nepisodes = 1\n')
     out = tmp_path / "out"
-    rc, err = interrupt_when("tsc_goda.experiment", toml, "--out", out, "--workers", "1", "--quiet",
-                             sig=signal.SIGTERM, what="a training checkpoint",
+    rc, err = interrupt_when("tsc_goda.experiment", toml, "--out", out, "--workers", "1", "--executor", executor,
+                             "--quiet", sig=signal.SIGTERM, what="a training checkpoint",
                              ready=lambda: list(out.glob("cache/train/*/run/checkpoint.pt")))
     assert rc == 128 + signal.SIGTERM and "terminated: finished tasks are kept in the cache" in err, err
-    log = next(out.glob("cache/train/*/stdout.log")).read_text()
-    assert "terminated: the last checkpoint" in log, log
+    deadline = time.time() + 20
+    while subprocess.run(["pgrep", "-f", f"tsc_goda.train .*{out}"], capture_output=True).returncode == 0:
+        assert time.time() < deadline, "the training outlived the grid"
+        time.sleep(0.5)
+    if executor == "local":
+        log = next(out.glob("cache/train/*/stdout.log")).read_text()
+        assert "terminated: the last checkpoint" in log, log

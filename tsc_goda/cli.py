@@ -65,7 +65,11 @@ class Terminated(KeyboardInterrupt):
     Ctrl-C (its staging folder, SUMO's output folder; a checkpoint stays) instead of dying mid-write."""
 
 
+_SIGTERM_SEEN = threading.Event()  # a library that turns Terminated into a plain KeyboardInterrupt (Ray) loses the type
+
+
 def _raise_terminated(signum, frame):
+    _SIGTERM_SEEN.set()
     raise Terminated()
 
 
@@ -97,10 +101,10 @@ def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | N
     except StageFailed as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
-    except Terminated:
-        print(f"terminated: {interrupted}", file=sys.stderr)
-        return 128 + signal.SIGTERM
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        if isinstance(exc, Terminated) or _SIGTERM_SEEN.is_set():
+            print(f"terminated: {interrupted}", file=sys.stderr)
+            return 128 + signal.SIGTERM
         print(f"interrupted: {interrupted}", file=sys.stderr)
         return 130
     except BrokenPipeError:  # output piped into `head` and the like

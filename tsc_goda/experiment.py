@@ -20,6 +20,7 @@ import io
 import json
 import os
 import platform
+import signal
 import subprocess
 import sys
 import time
@@ -495,8 +496,10 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             except ImportError as exc:
                 raise UsageError("--executor ray needs Ray: pip install 'tsc_goda[ray]'") from exc
             if not ray.is_initialized():
+                before = signal.getsignal(signal.SIGTERM)
                 ray.init(address=address, num_cpus=None if address else workers, include_dashboard=False,
                          log_to_driver=False)
+                signal.signal(signal.SIGTERM, before)  # Ray's own handler aborts the driver with a stack dump
                 stack.callback(ray.shutdown)
             remote = ray.remote(num_cpus=1)(run_task)
             # a cluster (--address) runs as many at once as it has CPUs; a local Ray, `workers`
