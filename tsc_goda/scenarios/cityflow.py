@@ -24,7 +24,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from tsc_goda._sumo import sumo_binary, sumo_version
-from tsc_goda.cli import staged_output
+from tsc_goda.cli import check_out_dir, staged_output
 from tsc_goda.errors import UsageError
 
 DEFAULT_HORIZON = 3600  # the published datasets' and the literature's episode length
@@ -226,11 +226,8 @@ def import_cityflow(roadnet_path: str | Path, flow_path: str | Path, out: str | 
     roadnet = _read_json(Path(roadnet_path), "roadnet")
     flow = _read_json(Path(flow_path), "flow")
     lookups = validate(roadnet, flow)
-    out = Path(out)
-    if out.exists() and any(out.iterdir()) and not overwrite:
-        raise UsageError(f"output '{out}' already exists; pass --overwrite to replace it")
+    out = check_out_dir(out, overwrite)
     name = name or out.name
-    out.parent.mkdir(parents=True, exist_ok=True)
     horizon = int(num_seconds or DEFAULT_HORIZON)
     with staged_output(out, overwrite) as stage:
         net, summary = write_plain(lookups, flow, stage, name, horizon)
