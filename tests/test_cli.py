@@ -69,3 +69,31 @@ def test_a_staged_output_removes_the_staging_folders_killed_processes_left(tmp_p
     finally:
         running.kill()
         running.wait()
+
+
+def test_a_worker_pool_keeps_its_scratch_folder_only_while_it_runs_and_sweeps_those_of_killed_stages(tmp_path,
+                                                                                                  monkeypatch):
+    """Workers' temporary files go into the pool's scratch folder (in the temp directory, named with the stage's
+    process id), removed when the pool closes; a pool removes the scratch folders of stages that no longer run (a
+    stage killed outright) and keeps those of running ones."""
+    import tempfile
+
+    from tsc_goda import rollout
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    running = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        stale = tmp_path / f"tsc_goda_workers-{dead.pid}-abc"
+        (stale / "tsc_goda_sumo_x").mkdir(parents=True)
+        live = tmp_path / f"tsc_goda_workers-{running.pid}-def"
+        live.mkdir()
+        with rollout.worker_pool(2) as pool:
+            assert pool.scratch.parent == tmp_path and pool.scratch.name.startswith(f"tsc_goda_workers-{os.getpid()}-")
+            assert pool.submit(tempfile.gettempdir).result() == str(pool.scratch)
+            assert not stale.exists() and live.is_dir()
+        assert sorted(p.name for p in tmp_path.iterdir()) == [live.name]
+    finally:
+        running.kill()
+        running.wait()

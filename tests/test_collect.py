@@ -1,4 +1,6 @@
 import json
+import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -96,8 +98,43 @@ def test_a_stopped_collection_with_workers_stops_at_once_leaving_no_files(tmp_pa
                              "--workers", "2", "--out", out, "--quiet", sig=signum, group=group,
                              env={"TMPDIR": str(tmp)}, what="an episode staged while both workers run SUMO",
                              ready=lambda: list(tmp_path.glob(".killed.partial-*/episodes/episode_*.npz"))
-                             and len(list(tmp.glob("tsc_goda_sumo_*"))) >= 2, timeout=30)
+                             and len(list(tmp.glob("*/tsc_goda_sumo_*"))) >= 2, timeout=30)
     assert rc == (143 if sig == "SIGTERM" else 130) and f"{said}: nothing was written" in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
+    assert list(tmp.iterdir()) == []
+
+
+def test_a_worker_killed_outright_fails_the_collection_and_leaves_no_files(tmp_path):
+    """A worker killed with SIGKILL in mid-episode (the out-of-memory killer) cannot remove its SUMO output folder
+    itself: the stage fails, says why, and its workers' scratch folder goes with everything in it."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out, tmp = tmp_path / "failed", tmp_path / "tmp"
+    tmp.mkdir()
+    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "single_intersection",
+                             "--samples", "100000", "--workers", "2", "--out", str(out), "--quiet"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            env=dict(os.environ, TMPDIR=str(tmp)))
+    try:
+        deadline = time.time() + 120
+        while len(list(tmp.glob("*/tsc_goda_sumo_*"))) < 2:
+            assert time.time() < deadline and proc.poll() is None, "two workers never ran SUMO at once"
+            time.sleep(0.1)
+        children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
+        workers = [int(c) for c in children if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
+        assert len(workers) == 2, children
+        os.kill(workers[0], signal.SIGKILL)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait()
+    assert proc.returncode == 1 and "terminated abruptly" in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
     assert list(tmp.iterdir()) == []
 

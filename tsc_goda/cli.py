@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextvars
+import glob
 import os
 import re
 import shutil
@@ -197,15 +198,20 @@ def _alive(pid: int) -> bool:
     return True
 
 
-def remove_stale_stages(out: Path) -> list[Path]:
-    """Remove the staging folders of `out` (`.NAME.partial-PID-*`) whose process no longer runs: one killed
-    outright (SIGKILL, out of memory, a power cut) had no chance to remove its own. Returns those removed."""
-    pattern = re.compile(rf"\.{re.escape(out.name)}\.partial-(\d+)-")
-    stale = [p for p in out.parent.glob(f".{out.name}.partial-*")
+def remove_dead_folders(parent: Path, prefix: str) -> list[Path]:
+    """Remove the folders `parent/PREFIX-PID-*` whose process no longer runs: one killed outright (SIGKILL, out of
+    memory, a power cut) had no chance to remove its own. Returns those removed."""
+    pattern = re.compile(rf"{re.escape(prefix)}-(\d+)-")
+    stale = [p for p in Path(parent).glob(f"{glob.escape(prefix)}-*")
              if (m := pattern.match(p.name)) and int(m.group(1)) != os.getpid() and not _alive(int(m.group(1)))]
     for p in stale:
         shutil.rmtree(p, ignore_errors=True)
     return stale
+
+
+def remove_stale_stages(out: Path) -> list[Path]:
+    """Remove the staging folders of `out` (`.NAME.partial-PID-*`) of processes that no longer run."""
+    return remove_dead_folders(out.parent, f".{out.name}.partial")
 
 
 @contextmanager

@@ -32,7 +32,7 @@ import numpy as np
 import tsc_goda
 from tsc_goda import cli
 from tsc_goda.errors import UsageError
-from tsc_goda.rollout import spawn_pool, stop_pool
+from tsc_goda.rollout import close_pool, spawn_pool, stop_pool
 
 ALGOS = ("advanced_colight",)
 CURVE_COLUMNS = ("episode", "scenario", "seed", "epsilon", "average_travel_time", "delay_inclusive_travel_time",
@@ -381,7 +381,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
     finally:
         bar.close()
         if pool is not None:
-            pool.shutdown()
+            close_pool(pool)
     train_rows = [r for r in trainer.rows if r["seed"] != ""]
     summary = {"episodes": trainer.episode, "best_validation_travel_time": trainer.best,
                "wall_seconds_this_run": round(time.perf_counter() - wall0, 1),

@@ -9,12 +9,17 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import shutil
 import signal
+import tempfile
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
+
+from tsc_goda import cli
 
 
 def build_controller(spec: dict, env, seed: int):
@@ -131,29 +136,60 @@ def _close_and_die(signum, frame) -> None:
     os.kill(os.getpid(), signum)
 
 
-def _worker_init() -> None:
+def _worker_init(scratch: str) -> None:
     # Ctrl-C reaches the whole process group: the main process handles it and stops the workers with SIGTERM
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _close_and_die)
+    # temporary files (SUMO's output folders) in the pool's scratch folder, which the main process removes
+    tempfile.tempdir = scratch
+    os.environ["TMPDIR"] = scratch
+
+
+SCRATCH_PREFIX = "tsc_goda_workers"
 
 
 def spawn_pool(workers: int) -> ProcessPoolExecutor:
     """Spawned processes for episodes (libsumo: one simulation per process; spawned, so no SUMO state is
-    inherited); each ignores Ctrl-C (the main process handles it) and closes its simulation on SIGTERM."""
-    return ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init)
+    inherited); each ignores Ctrl-C (the main process handles it) and closes its simulation on SIGTERM. The workers'
+    temporary files go into a scratch folder of this process's (`pool.scratch`, named with its process id) that
+    `close_pool` removes once the workers are gone, so that a worker killed outright (SIGKILL, out of memory) leaves
+    nothing behind either; scratch folders of main processes killed outright are removed here, before."""
+    tmp = Path(tempfile.gettempdir())
+    cli.remove_dead_folders(tmp, SCRATCH_PREFIX)
+    scratch = Path(tempfile.mkdtemp(prefix=f"{SCRATCH_PREFIX}-{os.getpid()}-", dir=tmp))
+    try:
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
+                                   initializer=_worker_init, initargs=(str(scratch),))
+    except BaseException:
+        shutil.rmtree(scratch, ignore_errors=True)
+        raise
+    pool.scratch = scratch
+    return pool
 
 
 def stop_pool(pool: ProcessPoolExecutor) -> None:
     """Start no more of the pool's episodes and stop the running ones (SIGTERM: each closes its simulation), instead
-    of waiting for them: what a stage does when it is interrupted or an episode failed."""
+    of waiting for them: what a stage does when it is interrupted or an episode failed. `close_pool` follows."""
     pool.shutdown(wait=False, cancel_futures=True)
     for proc in mp.active_children():  # the stages start no other multiprocessing children
         proc.terminate()
 
 
+def close_pool(pool: ProcessPoolExecutor) -> None:
+    """Wait for the pool's workers to end (after `stop_pool` too: its shutdown no longer waits), then remove their
+    scratch folder with whatever a worker could not remove itself."""
+    try:
+        pool.shutdown(wait=True)
+        for proc in mp.active_children():  # its shutdown after stop_pool's returns at once
+            proc.join(timeout=60)
+    finally:
+        shutil.rmtree(pool.scratch, ignore_errors=True)
+
+
 @contextmanager
 def worker_pool(workers: int):
-    """`spawn_pool` that is stopped (`stop_pool`) when the block is left by an exception, Ctrl-C or SIGTERM."""
+    """`spawn_pool` that is stopped (`stop_pool`) when the block is left by an exception, Ctrl-C or SIGTERM, and
+    closed (`close_pool`) however it is left."""
     pool = spawn_pool(workers)
     try:
         yield pool
@@ -161,7 +197,7 @@ def worker_pool(workers: int):
         stop_pool(pool)
         raise
     finally:
-        pool.shutdown(wait=True)
+        close_pool(pool)
 
 
 def run_episodes(env_kwargs: dict, controller: dict, seeds: list[int], workers: int = 1, record: bool = True,
