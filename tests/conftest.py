@@ -34,12 +34,13 @@ def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False) 
 
 
 def interrupt_when(module: str, *args: str, ready, what: str, sig: int | None = None, group: bool = False,
-                   env: dict | None = None, timeout: float = 60) -> tuple[int, str]:
+                   env: dict | None = None, timeout: float = 60, target=None) -> tuple[int, str]:
     """Run `python -m module args` (`python module args` for a .py file), send it `sig` (default SIGINT, a
     terminal's Ctrl-C) once `ready()` is true, and return its exit code and stderr. `what` names the awaited state
     in the failure message; `group`: the signal goes to the process and every process it started (`kill -- -PGID`,
     as `timeout` and batch systems stop a job); `env`: extra environment variables; `timeout`: seconds it may take
-    to exit after the signal."""
+    to exit after the signal; `target`: a function of the stage's pid giving the pid to signal instead (one of its
+    workers)."""
     import signal
     import time
 
@@ -56,7 +57,9 @@ def interrupt_when(module: str, *args: str, ready, what: str, sig: int | None = 
         while not ready():
             assert time.time() < deadline and proc.poll() is None, f"{module}: {what} never happened"
             time.sleep(0.2)
-        if group:
+        if target is not None:
+            os.kill(target(proc.pid), sig)
+        elif group:
             os.killpg(proc.pid, sig)
         else:
             proc.send_signal(sig)

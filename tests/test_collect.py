@@ -1,5 +1,4 @@
 import json
-import os
 from pathlib import Path
 
 import numpy as np
@@ -108,33 +107,20 @@ def test_a_worker_killed_outright_fails_the_collection_and_leaves_no_files(tmp_p
     """A worker killed with SIGKILL in mid-episode (the out-of-memory killer) cannot remove its SUMO output folder
     itself: the stage fails, says why, and its workers' scratch folder goes with everything in it."""
     import signal
-    import subprocess
-    import sys
-    import time
+
+    def a_worker(pid: int) -> int:
+        children = Path(f"/proc/{pid}/task/{pid}/children").read_text().split()
+        workers = [int(c) for c in children if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
+        assert len(workers) == 2, children
+        return workers[0]
 
     out, tmp = tmp_path / "failed", tmp_path / "tmp"
     tmp.mkdir()
-    proc = subprocess.Popen([sys.executable, "-m", "tsc_goda.collect", "--scenario", "single_intersection",
-                             "--samples", "100000", "--workers", "2", "--out", str(out), "--quiet"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
-                            env=dict(os.environ, TMPDIR=str(tmp)))
-    try:
-        deadline = time.time() + 120
-        while len(list(tmp.glob("*/tsc_goda_sumo_*"))) < 2:
-            assert time.time() < deadline and proc.poll() is None, "two workers never ran SUMO at once"
-            time.sleep(0.1)
-        children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
-        workers = [int(c) for c in children if b"spawn_main" in Path(f"/proc/{c}/cmdline").read_bytes()]
-        assert len(workers) == 2, children
-        os.kill(workers[0], signal.SIGKILL)
-        _, err = proc.communicate(timeout=60)
-    finally:
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        proc.wait()
-    assert proc.returncode == 1 and "terminated abruptly" in err, err
+    rc, err = interrupt_when("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "100000",
+                             "--workers", "2", "--out", out, "--quiet", sig=signal.SIGKILL, target=a_worker,
+                             env={"TMPDIR": str(tmp)}, what="two workers running SUMO at once",
+                             ready=lambda: len(list(tmp.glob("*/tsc_goda_sumo_*"))) >= 2)
+    assert rc == 1 and "terminated abruptly" in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
     assert list(tmp.iterdir()) == []
 
