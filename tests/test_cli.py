@@ -86,7 +86,7 @@ def test_a_worker_pool_keeps_its_scratch_folder_only_while_it_runs_and_sweeps_th
     running = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
     try:
         stale = tmp_path / f"tsc_goda_workers-{dead.pid}-abc"
-        (stale / "tsc_goda_sumo_x").mkdir(parents=True)
+        (stale / "tsc_goda_sumo-1-x").mkdir(parents=True)
         live = tmp_path / f"tsc_goda_workers-{running.pid}-def"
         live.mkdir()
         with rollout.worker_pool(2) as pool:

@@ -97,7 +97,7 @@ def test_a_stopped_collection_with_workers_stops_at_once_leaving_no_files(tmp_pa
                              "--workers", "2", "--out", out, "--quiet", sig=signum, group=group,
                              env={"TMPDIR": str(tmp)}, what="an episode staged while both workers run SUMO",
                              ready=lambda: list(tmp_path.glob(".killed.partial-*/episodes/episode_*.npz"))
-                             and len(list(tmp.glob("*/tsc_goda_sumo_*"))) >= 2, timeout=30)
+                             and len(list(tmp.glob("*/tsc_goda_sumo-*"))) >= 2, timeout=30)
     assert rc == (143 if sig == "SIGTERM" else 130) and f"{said}: nothing was written" in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
     assert list(tmp.iterdir()) == []
@@ -119,9 +119,29 @@ def test_a_worker_killed_outright_fails_the_collection_and_leaves_no_files(tmp_p
     rc, err = interrupt_when("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "100000",
                              "--workers", "2", "--out", out, "--quiet", sig=signal.SIGKILL, target=a_worker,
                              env={"TMPDIR": str(tmp)}, what="two workers running SUMO at once",
-                             ready=lambda: len(list(tmp.glob("*/tsc_goda_sumo_*"))) >= 2)
+                             ready=lambda: len(list(tmp.glob("*/tsc_goda_sumo-*"))) >= 2)
     assert rc == 1 and "terminated abruptly" in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tmp"]
+    assert list(tmp.iterdir()) == []
+
+
+def test_what_a_stage_killed_outright_leaves_is_removed_by_the_next_run(tmp_path):
+    """A one-process collection SIGKILLed in mid-episode runs no cleanup: its staging folder and SUMO's output
+    folder stay. The next collection into the same place removes both (they are named with a process id that no
+    longer runs) and leaves only its own log."""
+    import signal
+
+    out, tmp = tmp_path / "log", tmp_path / "tmp"
+    tmp.mkdir()
+    rc, _ = interrupt_when("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "100000",
+                           "--workers", "1", "--out", out, "--quiet", sig=signal.SIGKILL,
+                           env={"TMPDIR": str(tmp)}, what="SUMO running in the stage's own process",
+                           ready=lambda: list(tmp.glob("tsc_goda_sumo-*/")))
+    assert rc == -signal.SIGKILL
+    assert len(list(tmp.glob("tsc_goda_sumo-*"))) == 1 and len(list(tmp_path.glob(".log.partial-*"))) == 1
+    run_cli("tsc_goda.collect", "--scenario", "single_intersection", "--samples", "48", "--out", out, "--quiet",
+            env={"TMPDIR": str(tmp)}, check=True)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["log", "tmp"]
     assert list(tmp.iterdir()) == []
 
 

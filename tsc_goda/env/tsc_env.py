@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import atexit
 import functools
+import os
 import shutil
 import tempfile
 import warnings
@@ -24,7 +25,7 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from tsc_goda import scenarios
+from tsc_goda import cli, scenarios
 from tsc_goda._sumo import load_backend, sumo_binary
 from tsc_goda.env.metrics import episode_metrics
 from tsc_goda.env.network import MOVEMENTS, build_maps
@@ -38,6 +39,7 @@ from tsc_goda.env.observations import (
 )
 from tsc_goda.errors import UsageError
 
+SUMO_PREFIX = "tsc_goda_sumo"  # the temp-directory folders SUMO writes an episode's outputs into: SUMO_PREFIX-PID-*
 _ACTIVE: list[TrafficSignalEnv] = []  # libsumo runs one simulation per process
 
 
@@ -123,7 +125,11 @@ class TrafficSignalEnv(ParallelEnv):
         for other in list(_ACTIVE):
             if other is not self and self.backend_name == "libsumo":
                 other.close()
-        self._outdir = Path(tempfile.mkdtemp(prefix="tsc_goda_sumo_"))
+        # SUMO's outputs go in a folder named with this process's id; those of processes that no longer run (killed
+        # outright, so their close() never ran) are removed first
+        tmp = Path(tempfile.gettempdir())
+        cli.remove_dead_folders(tmp, SUMO_PREFIX)
+        self._outdir = Path(tempfile.mkdtemp(prefix=f"{SUMO_PREFIX}-{os.getpid()}-", dir=tmp))
         _ACTIVE.append(self)  # from here on close() (close_all at exit or on a worker's SIGTERM) removes the folder
         cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
                "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
