@@ -178,3 +178,23 @@ def test_shipped_weights_run_on_a_fresh_install(tmp_path):
     assert res.returncode == 0, res.stderr
     meta = json.loads((tmp_path / "log" / "metadata.json").read_text())
     assert "advanced_colight_jinan_1.pt" in json.dumps(meta)
+
+
+def test_training_with_workers_stopped_by_sigterm_stops_at_once_leaving_no_temp_files(tmp_path):
+    """Online training with two worker processes, stopped (`kill -- -PGID`) while both run a SUMO episode: it exits
+    143 without waiting for the episodes, and the workers' scratch folder (their SUMO outputs in it) is gone. (PyTorch's
+    optimiser step makes its own per-user cache folder, `torchinductor_USER`, in the temp directory and keeps it, as
+    every PyTorch program does: not this stage's to remove.)"""
+    import signal
+
+    from tests.conftest import interrupt_when
+
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    rc, err = interrupt_when("tsc_goda.online", "--scenario", "single_intersection", "--episodes", "200",
+                             "--eval-every", "0", "--updates", "5", "--workers", "2", "--out", tmp_path / "acl",
+                             "--quiet", sig=signal.SIGTERM, group=True, env={"TMPDIR": str(tmp)}, timeout=30,
+                             what="both workers running SUMO",
+                             ready=lambda: len(list(tmp.glob("tsc_goda_workers-*/tsc_goda_sumo-*"))) >= 2)
+    assert rc == 143, err
+    assert [p.name for p in tmp.iterdir() if not p.name.startswith("torchinductor_")] == []

@@ -32,7 +32,7 @@ import numpy as np
 import tsc_goda
 from tsc_goda import cli
 from tsc_goda.errors import UsageError
-from tsc_goda.rollout import close_pool, spawn_pool, stop_pool
+from tsc_goda.rollout import worker_pool
 
 ALGOS = ("advanced_colight",)
 CURVE_COLUMNS = ("episode", "scenario", "seed", "epsilon", "average_travel_time", "delay_inclusive_travel_time",
@@ -311,20 +311,19 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                                                  "network": asdict(trainer.cfg), **trainer.meta}, indent=2))
     bar = cli.progress(args.episodes, f"online {args.algo}", args.quiet, unit="episode")
     bar.update(trainer.episode)
-    pool = spawn_pool(args.workers) if args.workers > 1 else None
     cfg = asdict(trainer.cfg)
     n_scen = len(env_kwargs_list)
     wall0 = time.perf_counter()
 
-    def validate() -> float:
+    def validate(pool) -> float:
         sd = trainer.state_dict()
         jobs = [(kw, cfg, sd, 0.0, args.eval_seed, 1) for kw in env_kwargs_list]
         res = list(pool.map(run_episode, *zip(*jobs, strict=True))) if pool else [run_episode(*j) for j in jobs]
         return float(np.mean([r["metrics"]["average_travel_time"] for r in res]))
 
-    try:
+    def loop(pool) -> None:  # pool: the episodes' worker processes, or None to run them here
         if trainer.episode == 0 and args.eval_every:  # the untrained network's greedy score: the curve's start
-            v0 = validate()
+            v0 = validate(pool)
             trainer.rows.append({c: "" for c in CURVE_COLUMNS} | {"episode": 0, "scenario": trainer.meta["scenario"],
                                                                   "validation_travel_time": round(v0, 3)})
         while trainer.episode < args.episodes:
@@ -346,7 +345,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
             val = ""
             if args.eval_every and (trainer.episode % args.eval_every < len(eps_ids)
                                     or trainer.episode == args.episodes):
-                val = round(validate(), 3)
+                val = round(validate(pool), 3)
                 if val < trainer.best:
                     trainer.best = val
                     save_weights(out / "advanced_colight.pt", trainer.net, trainer.cfg, trainer.weights_meta(val))
@@ -374,14 +373,15 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                 print(f"episode {trainer.episode}/{args.episodes}: travel time "
                       f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
                       + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
-    except BaseException:  # Ctrl-C, SIGTERM, a failed episode: the running episodes are stopped, not awaited
-        if pool is not None:
-            stop_pool(pool)
-        raise
+
+    try:
+        if args.workers > 1:  # Ctrl-C, SIGTERM, a failed episode: the running episodes are stopped, not awaited
+            with worker_pool(args.workers) as pool:
+                loop(pool)
+        else:
+            loop(None)
     finally:
         bar.close()
-        if pool is not None:
-            close_pool(pool)
     train_rows = [r for r in trainer.rows if r["seed"] != ""]
     summary = {"episodes": trainer.episode, "best_validation_travel_time": trainer.best,
                "wall_seconds_this_run": round(time.perf_counter() - wall0, 1),
