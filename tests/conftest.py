@@ -29,7 +29,7 @@ def run_cli(module: str, *args: str, timeout: float = 600, check: bool = False,
     """Run `python -m module args` in a fresh process (libsumo allows one simulation per process); `env`: extra
     environment variables."""
     res = subprocess.run([sys.executable, "-m", module, *map(str, args)], capture_output=True, text=True,
-                         timeout=timeout, cwd=ROOT, env=dict(os.environ, **(env or {})) if env else None)
+                         timeout=timeout, cwd=ROOT, env=dict(os.environ, **env) if env else None)
     if check and res.returncode != 0:
         raise AssertionError(f"{module} {args} failed ({res.returncode}):\n{res.stdout}\n{res.stderr}")
     return res

@@ -15,7 +15,7 @@ from behavior_policies.advanced_colight import (
     road_distances,
     save_weights,
 )
-from tests.conftest import ROOT, run_cli
+from tests.conftest import ROOT, interrupt_when, run_cli
 
 JINAN = ROOT / "scenarios" / "jinan_1" / "jinan_1.net.xml"
 
@@ -186,8 +186,6 @@ def test_training_with_workers_stopped_by_sigterm_stops_at_once_leaving_no_temp_
     optimiser step makes its own per-user cache folder, `torchinductor_USER`, in the temp directory and keeps it, as
     every PyTorch program does: not this stage's to remove.)"""
     import signal
-
-    from tests.conftest import interrupt_when
 
     tmp = tmp_path / "tmp"
     tmp.mkdir()
