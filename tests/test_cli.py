@@ -46,7 +46,8 @@ def test_stages_without_out_or_inputs_use_default_run_folders(tmp_path):
 def test_a_staged_output_removes_the_staging_folders_killed_processes_left(tmp_path):
     """SIGKILL (or a power cut) gives a stage no chance to remove its staging folder: the next stage writing the same
     output removes the folders of processes that no longer run, and keeps those of a running one (a second stage
-    writing there now) and those of other outputs."""
+    writing there now), those of other outputs, and those made on another machine or in another container (a shared
+    filesystem or /tmp), whose process ids mean nothing here."""
     from tsc_goda import cli
 
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
@@ -54,18 +55,20 @@ def test_a_staged_output_removes_the_staging_folders_killed_processes_left(tmp_p
     running = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
     try:
         out = tmp_path / "log"
-        stale = tmp_path / f".log.partial-{dead.pid}-abc"
+        stale = tmp_path / (cli.owned_prefix(".log.partial", dead.pid) + "abc")
         (stale / "episodes").mkdir(parents=True)
         (stale / "episodes" / "episode_0000.npz").write_bytes(b"x")
-        live = tmp_path / f".log.partial-{running.pid}-def"
-        other = tmp_path / f".other.partial-{dead.pid}-ghi"
-        live.mkdir()
-        other.mkdir()
+        live = tmp_path / (cli.owned_prefix(".log.partial", running.pid) + "def")
+        other = tmp_path / (cli.owned_prefix(".other.partial", dead.pid) + "ghi")
+        elsewhere = "00000000" if cli._machine_tag() != "00000000" else "11111111"  # another machine or container
+        foreign = tmp_path / f".log.partial-{dead.pid}-{elsewhere}-jkl"
+        for p in (live, other, foreign):
+            p.mkdir()
         with cli.staged_output(out, overwrite=False) as stage:
-            assert stage.name.startswith(f".log.partial-{os.getpid()}-")
+            assert stage.name.startswith(cli.owned_prefix(".log.partial"))
             (stage / "dataset.npz").write_bytes(b"y")
         assert (out / "dataset.npz").read_bytes() == b"y"
-        assert not stale.exists() and live.is_dir() and other.is_dir()
+        assert not stale.exists() and live.is_dir() and other.is_dir() and foreign.is_dir()
     finally:
         running.kill()
         running.wait()
@@ -78,19 +81,20 @@ def test_a_worker_pool_keeps_its_scratch_folder_only_while_it_runs_and_sweeps_th
     stage killed outright) and keeps those of running ones."""
     import tempfile
 
-    from tsc_goda import rollout
+    from tsc_goda import cli, rollout
 
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
     dead.wait()
     running = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
     try:
-        stale = tmp_path / f"tsc_goda_workers-{dead.pid}-abc"
+        stale = tmp_path / (cli.owned_prefix("tsc_goda_workers", dead.pid) + "abc")
         (stale / "tsc_goda_sumo-1-x").mkdir(parents=True)
-        live = tmp_path / f"tsc_goda_workers-{running.pid}-def"
+        live = tmp_path / (cli.owned_prefix("tsc_goda_workers", running.pid) + "def")
         live.mkdir()
         with rollout.worker_pool(2) as pool:
-            assert pool.scratch.parent == tmp_path and pool.scratch.name.startswith(f"tsc_goda_workers-{os.getpid()}-")
+            assert pool.scratch.parent == tmp_path
+            assert pool.scratch.name.startswith(cli.owned_prefix("tsc_goda_workers"))
             assert pool.submit(tempfile.gettempdir).result() == str(pool.scratch)
             assert not stale.exists() and live.is_dir()
         assert sorted(p.name for p in tmp_path.iterdir()) == [live.name]

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import argparse
 import contextvars
+import functools
 import glob
+import hashlib
 import os
 import re
 import shutil
 import signal
+import socket
 import sys
 import tempfile
 import threading
@@ -198,19 +201,40 @@ def _alive(pid: int) -> bool:
     return True
 
 
+@functools.cache
+def _machine_tag() -> str:
+    """8 hex digits naming this machine (its host name) and PID namespace (its container): a process id means
+    something only there, so a sweep judges no folder of another machine (an output folder on a shared filesystem)
+    or another container (a shared /tmp), where the same number is someone else's live process."""
+    try:
+        namespace = os.readlink("/proc/self/ns/pid")
+    except OSError:  # no /proc (macOS): the host name alone
+        namespace = ""
+    return hashlib.sha1(f"{socket.gethostname()}\0{namespace}".encode()).hexdigest()[:8]
+
+
+def owned_prefix(prefix: str, pid: int | None = None) -> str:
+    """`PREFIX-PID-TAG-`: the start of a temporary folder's name that says which process (default this one) on which
+    machine and container owns it, so that `remove_dead_folders` can tell when its owner is gone."""
+    return f"{prefix}-{os.getpid() if pid is None else pid}-{_machine_tag()}-"
+
+
 def remove_dead_folders(parent: Path, prefix: str) -> list[Path]:
-    """Remove the folders `parent/PREFIX-PID-*` whose process no longer runs: one killed outright (SIGKILL, out of
-    memory, a power cut) had no chance to remove its own. Returns those removed."""
-    pattern = re.compile(rf"{re.escape(prefix)}-(\d+)-")
+    """Remove the folders `parent/PREFIX-PID-TAG-*` (`owned_prefix`) of this machine and container whose process no
+    longer runs: one killed outright (SIGKILL, out of memory, a power cut) had no chance to remove its own. Folders
+    of other machines or containers are left alone: their process ids cannot be checked from here. Returns those
+    removed."""
+    pattern = re.compile(rf"{re.escape(prefix)}-(\d+)-([0-9a-f]{{8}})-")
     stale = [p for p in Path(parent).glob(f"{glob.escape(prefix)}-*")
-             if (m := pattern.match(p.name)) and int(m.group(1)) != os.getpid() and not _alive(int(m.group(1)))]
+             if (m := pattern.match(p.name)) and m.group(2) == _machine_tag()
+             and int(m.group(1)) != os.getpid() and not _alive(int(m.group(1)))]
     for p in stale:
         shutil.rmtree(p, ignore_errors=True)
     return stale
 
 
 def remove_stale_stages(out: Path) -> list[Path]:
-    """Remove the staging folders of `out` (`.NAME.partial-PID-*`) of processes that no longer run."""
+    """Remove the staging folders of `out` (`.NAME.partial-PID-TAG-*`) of processes that no longer run."""
     return remove_dead_folders(out.parent, f".{out.name}.partial")
 
 
@@ -220,7 +244,7 @@ def staged_output(out: Path, overwrite: bool):
     rename, else it is removed. Staging folders of `out` left by killed processes are removed first."""
     out = Path(out).resolve()
     remove_stale_stages(out)
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.partial-{os.getpid()}-", dir=out.parent))
+    stage = Path(tempfile.mkdtemp(prefix=owned_prefix(f".{out.name}.partial"), dir=out.parent))
     try:
         yield stage
         if out.exists():

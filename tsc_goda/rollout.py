@@ -156,7 +156,7 @@ def spawn_pool(workers: int) -> ProcessPoolExecutor:
     nothing behind either; scratch folders of main processes killed outright are removed here, before."""
     tmp = Path(tempfile.gettempdir())
     cli.remove_dead_folders(tmp, SCRATCH_PREFIX)
-    scratch = Path(tempfile.mkdtemp(prefix=f"{SCRATCH_PREFIX}-{os.getpid()}-", dir=tmp))
+    scratch = Path(tempfile.mkdtemp(prefix=cli.owned_prefix(SCRATCH_PREFIX), dir=tmp))
     try:
         pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
                                    initializer=_worker_init, initargs=(str(scratch),))

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import atexit
 import functools
-import os
 import shutil
 import tempfile
 import warnings
@@ -39,7 +38,7 @@ from tsc_goda.env.observations import (
 )
 from tsc_goda.errors import UsageError
 
-SUMO_PREFIX = "tsc_goda_sumo"  # the temp-directory folders SUMO writes an episode's outputs into: SUMO_PREFIX-PID-*
+SUMO_PREFIX = "tsc_goda_sumo"  # the temp-directory folders SUMO writes an episode's outputs into: SUMO_PREFIX-PID-TAG-*
 _ACTIVE: list[TrafficSignalEnv] = []  # libsumo runs one simulation per process
 
 
@@ -129,7 +128,7 @@ class TrafficSignalEnv(ParallelEnv):
         # outright, so their close() never ran) are removed first
         tmp = Path(tempfile.gettempdir())
         cli.remove_dead_folders(tmp, SUMO_PREFIX)
-        self._outdir = Path(tempfile.mkdtemp(prefix=f"{SUMO_PREFIX}-{os.getpid()}-", dir=tmp))
+        self._outdir = Path(tempfile.mkdtemp(prefix=cli.owned_prefix(SUMO_PREFIX), dir=tmp))
         _ACTIVE.append(self)  # from here on close() (close_all at exit or on a worker's SIGTERM) removes the folder
         cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
                "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
