@@ -233,9 +233,11 @@ def remove_dead_folders(parent: Path, prefix: str) -> list[Path]:
     return stale
 
 
-def remove_stale_stages(out: Path) -> list[Path]:
-    """Remove the staging folders of `out` (`.NAME.partial-PID-TAG-*`) of processes that no longer run."""
-    return remove_dead_folders(out.parent, f".{out.name}.partial")
+def owned_folder(parent: Path, prefix: str) -> Path:
+    """A new folder `parent/PREFIX-PID-TAG-*` of this process's; those that processes no longer running left under the
+    same prefix (killed outright) are removed first."""
+    remove_dead_folders(parent, prefix)
+    return Path(tempfile.mkdtemp(prefix=owned_prefix(prefix), dir=parent))
 
 
 @contextmanager
@@ -243,8 +245,7 @@ def staged_output(out: Path, overwrite: bool):
     """Yield a temporary folder beside `out` (named with this process's id); on success it replaces `out` in one
     rename, else it is removed. Staging folders of `out` left by killed processes are removed first."""
     out = Path(out).resolve()
-    remove_stale_stages(out)
-    stage = Path(tempfile.mkdtemp(prefix=owned_prefix(f".{out.name}.partial"), dir=out.parent))
+    stage = owned_folder(out.parent, f".{out.name}.partial")
     try:
         yield stage
         if out.exists():

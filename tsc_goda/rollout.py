@@ -154,9 +154,7 @@ def spawn_pool(workers: int) -> ProcessPoolExecutor:
     temporary files go into a scratch folder of this process's (`pool.scratch`, named with its process id) that
     `close_pool` removes once the workers are gone, so that a worker killed outright (SIGKILL, out of memory) leaves
     nothing behind either; scratch folders of main processes killed outright are removed here, before."""
-    tmp = Path(tempfile.gettempdir())
-    cli.remove_dead_folders(tmp, SCRATCH_PREFIX)
-    scratch = Path(tempfile.mkdtemp(prefix=cli.owned_prefix(SCRATCH_PREFIX), dir=tmp))
+    scratch = cli.owned_folder(Path(tempfile.gettempdir()), SCRATCH_PREFIX)
     try:
         pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
                                    initializer=_worker_init, initargs=(str(scratch),))

@@ -126,9 +126,7 @@ class TrafficSignalEnv(ParallelEnv):
                 other.close()
         # SUMO's outputs go in a folder named with this process's id; those of processes that no longer run (killed
         # outright, so their close() never ran) are removed first
-        tmp = Path(tempfile.gettempdir())
-        cli.remove_dead_folders(tmp, SUMO_PREFIX)
-        self._outdir = Path(tempfile.mkdtemp(prefix=cli.owned_prefix(SUMO_PREFIX), dir=tmp))
+        self._outdir = cli.owned_folder(Path(tempfile.gettempdir()), SUMO_PREFIX)
         _ACTIVE.append(self)  # from here on close() (close_all at exit or on a worker's SIGTERM) removes the folder
         cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
                "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
