@@ -578,13 +578,14 @@ def _transitions(g: pd.DataFrame) -> str:
 
 
 def plot_log_size(table: pd.DataFrame, out: Path) -> list[Path]:
-    """Travel time against the share of the log: per (scenario, log) one panel per learner, a line per training
-    data (whiskers: std over seeds, only where there are >= 2)."""
+    """Travel time against the share of the log: per (scenario, log) one panel per learner on a shared y axis, a line
+    per training data (whiskers: std over seeds, only where there are >= 2)."""
     plt = _plt()
     paths = []
     for (scen, ctrl), sub in table.groupby(["scenario", "controller"], sort=False):
         learners = list(dict.fromkeys(sub["learner"]))
-        fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
+        # one y scale for every learner's panel, so that a flat line reads as flat beside a steep one
+        fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False, sharey=True)
         for ax, ln in zip(axes[0], learners, strict=True):
             for a in AUG_LABELS:
                 g = sub[(sub.learner == ln) & (sub.augmentation == a)].sort_values("log_fraction")
