@@ -428,6 +428,18 @@ def test_pooled_tables_list_the_learners_in_one_order_in_every_group(tmp_path):
     assert amp == ["BCQ", "CQL"]
 
 
+def test_learners_are_spelled_as_the_papers_do_and_variants_keep_their_suffix(tmp_path):
+    rows = [("jinan_1", "fixed_time", a, ln, k, t + k) for ln in ("datalight", "bcq_tau0.1", "my_algo")
+            for a, t in (("none", 300.0), ("synther", 295.0), ("goda", 290.0)) for k in range(2)]
+    out = report_of(tmp_path, rows)
+    head = (out / "travel_time.md").read_text()
+    assert "DataLight-GODA" in head and "BCQ tau0.1-Original" in head and "my_algo-SynthER" in head
+    learners = [ln.split("|")[2].strip() for ln in (out / "statistics.md").read_text().splitlines()
+                if ln.startswith("| Jinan |")]
+    assert learners == ["DataLight", "BCQ tau0.1", "my_algo"]  # in the CSV's order, each spelled once
+    assert "DATALIGHT" not in head + (out / "cells.md").read_text()
+
+
 def test_reward_histogram_has_one_set_per_synthetic_file_labelled_by_its_learners(tmp_path):
     """A cell mixing observation views has a GODA file per view (CQL's amp view, DataLight's own): the figure shows
     each, not the first row's only."""

@@ -18,6 +18,8 @@ from tsc_goda import cli
 from tsc_goda.errors import UsageError
 
 AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_paper": "GODA-paper"}
+LEARNER_LABELS = {"bc": "BC", "bcq": "BCQ", "cql": "CQL", "datalight": "DataLight"}
+"""how the report spells the learners (as the papers do); a grid's [learner_variants] keep their suffix as written"""
 METRIC_NOTE = ("The table shows **average travel time** (s, the XLight/GODA definition): per vehicle that entered "
                "the network, the time spent on the incoming roads of the signalised intersections it crossed "
                "(vehicles still in the network counted up to the end), averaged over vehicles; lower is better. "
@@ -30,6 +32,15 @@ DELAY_TOLERANCE = 0.01
 REFERENCES = {"max_pressure": "Max pressure", "advanced_max_pressure": "Advanced-MP",
               "advanced_colight": "Advanced-CoLight"}
 """controllers shown beside the behaviour log's own in every row, where behavior.csv has them"""
+
+
+def learner_label(name: str) -> str:
+    """'datalight' -> 'DataLight', a variant 'bcq_tau0.1' -> 'BCQ tau0.1'; a name the table does not know stays as
+    written (it is also what `experiment --only learners=...` takes)."""
+    if name in LEARNER_LABELS:
+        return LEARNER_LABELS[name]
+    base, sep, rest = name.partition("_")
+    return f"{LEARNER_LABELS[base]} {rest}" if sep and base in LEARNER_LABELS else name
 
 
 def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, Path]:
@@ -146,7 +157,7 @@ def _coverage_note(t: pd.DataFrame, learners) -> str:
     learner cover fewer than the average's rows."""
     parts = []
     for _, r in t[t["controller"] == ""].iterrows():
-        short = [f"{ln.upper()} {int(r[f'{ln}/cells'])}" for ln in learners
+        short = [f"{learner_label(ln)} {int(r[f'{ln}/cells'])}" for ln in learners
                  if f"{ln}/cells" in t and int(r[f"{ln}/cells"]) < int(r["rows"])]
         if short:
             parts.append(f"{r['scenario']} ({int(r['rows'])} rows): " + ", ".join(short))
@@ -182,7 +193,7 @@ def _markdown(t: pd.DataFrame, learners, augs, with_behavior: bool, second: pd.D
     head = ["Traffic", "Dataset"] + (["Behaviour"] if with_behavior else [])
     refs = [c for c in t.columns if c.startswith("ref/")]
     head += [REFERENCES[c[4:]] for c in refs]
-    head += [f"{ln.upper()}-{AUG_LABELS[a]}" for ln in learners for a in augs]
+    head += [f"{learner_label(ln)}-{AUG_LABELS[a]}" for ln in learners for a in augs]
     note = [METRIC_NOTE] + ([DELAY_NOTE.format(tol=DELAY_TOLERANCE)] if second is not None else [])
     lines = [" ".join(note), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for i, r in t.iterrows():
@@ -245,7 +256,7 @@ def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
             m = [sub[(sub.learner == ln) & (sub.augmentation == a)]["average_travel_time"] for ln in learners]
             ax.bar(np.arange(len(learners)) + j * width, [x.mean() for x in m], width,
                    yerr=spread(m), capsize=3, label=AUG_LABELS[a])
-        ax.set_xticks(np.arange(len(learners)) + width * (len(augs) - 1) / 2, [ln.upper() for ln in learners])
+        ax.set_xticks(np.arange(len(learners)) + width * (len(augs) - 1) / 2, [learner_label(ln) for ln in learners])
         ax.set_ylabel("average travel time (s)")
         ax.set_title(f"{scen}, {ctrl} log")
         ax.legend(title="training data")
@@ -339,7 +350,7 @@ def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
                 if len(runs) > 1:
                     sd = ys.std(0, ddof=1)
                     ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
-            ax.set_title(ln.upper())
+            ax.set_title(learner_label(ln))
             ax.set_xlabel("gradient step")
             ax.set_ylabel("average travel time (s)")
             ax.legend(title="training data", fontsize=7)
@@ -382,7 +393,7 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
         diff = {a: means[of][a] - means[versus][a] for a in means[of]}
         fig, ax = plt.subplots(figsize=(6.5, 5))
         netmap.draw(ax, net_file, diff, "mean queue difference (halting vehicles)", diverging=True)
-        ax.set_title(f"{scen}, {ctrl} log, {ln.upper()}: {AUG_LABELS[of]} - {AUG_LABELS[versus]} (blue: "
+        ax.set_title(f"{scen}, {ctrl} log, {learner_label(ln)}: {AUG_LABELS[of]} - {AUG_LABELS[versus]} (blue: "
                      f"{AUG_LABELS[of]} queues less)", fontsize=8)
         _save(fig, out / f"queue_map_{scen}_{ctrl}_{ln}.png", paths)
     return paths
@@ -405,7 +416,7 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
                     m = pd.read_csv(Path(str(r["policy"])).with_name("metrics.csv"))  # all there (above)
                     ax.plot(m["step"], m["loss"], color=f"C{list(AUG_LABELS).index(a)}", alpha=0.8,
                             label=AUG_LABELS[a] if k == 0 else None)
-            ax.set_title(ln.upper())
+            ax.set_title(learner_label(ln))
             ax.set_xlabel("gradient step")
             ax.set_ylabel("training loss")
             ax.set_yscale("log")
@@ -477,7 +488,7 @@ def cell_table(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
             if len(b):
                 r = b.loc[b[metric].idxmin()]
                 ref = f"{r['controller']} {r[metric]:.1f}"
-        cells = [scen, log, ref, ln.upper()]
+        cells = [scen, log, ref, learner_label(ln)]
         for a in augs:
             txt = _mean_sd(by[a]) if len(by[a]) else ""
             cells.append(f"**{txt}**" if txt and means[a] == best else txt)
@@ -504,7 +515,7 @@ def variant_table(df: pd.DataFrame, metric: str = "average_travel_time") -> str:
                 diff = f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]" if min(len(x), len(base)) > 1 else \
                     f"{d:+.1f} (one seed: no interval)"
             label = AUG_LABELS.get(aug, aug) + (f" ({var})" if var else "")
-            lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {label} | {len(x)} | {cell} | {diff} |")
+            lines.append(f"| {scen} | {ctrl} | {learner_label(ln)} | {label} | {len(x)} | {cell} | {diff} |")
     return "\n".join(lines) + "\n"
 
 
@@ -550,7 +561,8 @@ def log_size(df: pd.DataFrame, metric: str = "average_travel_time") -> tuple[str
             diffs = [_ci([x["goda"]], [x[b]])
                      if len(x.get("goda", [])) and len(x.get(b, [])) else "" for b in ("none", "synther")]
             n = _transitions(g)
-            lines.append(f"| {scen} | {ctrl} | {ln.upper()} | {f:.0%} | {n} | " + " | ".join(cells + diffs) + " |")
+            lines.append(f"| {scen} | {ctrl} | {learner_label(ln)} | {f:.0%} | {n} | "
+                         + " | ".join(cells + diffs) + " |")
             for a, v in x.items():
                 if len(v):
                     recs.append({"scenario": scen, "controller": ctrl, "learner": ln, "log_fraction": f,
@@ -598,7 +610,7 @@ def plot_log_size(table: pd.DataFrame, out: Path) -> list[Path]:
             ax.minorticks_off()
             ax.set_xlabel("share of the log")
             ax.set_ylabel("average travel time (s)")
-            ax.set_title(f"{ln.upper()}: {scen}, {ctrl} log", fontsize=9)
+            ax.set_title(f"{learner_label(ln)}: {scen}, {ctrl} log", fontsize=9)
             ax.legend(title="training data", fontsize=7)
         _save(fig, out / f"log_size_{scen}_{ctrl}.png", paths)
     return paths
@@ -684,7 +696,7 @@ def _pooled_rows(groups: dict, pairs, what: str, count: str, learners: list[str]
     rank = {ln: i for i, ln in enumerate(learners)}
     keys = sorted(dict.fromkeys((k[0], k[1]) for k in groups), key=lambda k: (order[k[0]], rank.get(k[1], len(rank))))
     for g, ln in keys:
-        row = [g, ln.upper(), str(len(groups[(g, ln, *pairs[0])]["a"]))]
+        row = [g, learner_label(ln), str(len(groups[(g, ln, *pairs[0])]["a"]))]
         for a, b in pairs:
             v = groups.get((g, ln, a, b))
             row.append(_ci(v["a"], v["b"]) if v and v["a"] else "")
@@ -717,7 +729,7 @@ def _across_rows(across: dict, pairs, learners: list[str]) -> list[str]:
                                             f"{AUG_LABELS[a]} − {AUG_LABELS[b]}, cells resampled" for a, b in pairs)
             + " |", "|" + "---|" * (2 + 2 * len(pairs))]
     for ln in [x for x in learners if any(k[0] == x for k in across)]:
-        row = [ln.upper(), str(max(len(across.get((ln, a, b), [])) for a, b in pairs))]
+        row = [learner_label(ln), str(max(len(across.get((ln, a, b), [])) for a, b in pairs))]
         for a, b in pairs:
             d = np.asarray(across.get((ln, a, b), []), float)
             if not len(d):
@@ -758,7 +770,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         best = min(by, key=lambda a: by[a].mean())
         n_cells += 1
         n_best += best == "goda"
-        row = [scen, ctrl, ln.upper(), AUG_LABELS.get(best, best)]
+        row = [scen, ctrl, learner_label(ln), AUG_LABELS.get(best, best)]
         for a, b in pairs:
             row.append(_ci([by[a]], [by[b]]) if a in by and b in by else "")
             groups = [logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})]
@@ -804,7 +816,7 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
             if p_.empty or b[metric].isna().all():
                 continue
             bb, pp = b.loc[b[metric].idxmin()], p_.loc[p_[metric].idxmin()]
-            rows.append(f"| {scen} | {bb['controller']} | {bb[metric]:.1f} | {pp['learner'].upper()} on the "
+            rows.append(f"| {scen} | {bb['controller']} | {bb[metric]:.1f} | {learner_label(pp['learner'])} on the "
                         f"{pp['controller']} log, seed {pp['seed']}: {pp[metric]:.1f} | "
                         f"{pp[metric] - bb[metric]:+.1f} ({100 * (pp[metric] - bb[metric]) / bb[metric]:+.1f} %) |")
         out += ["Best GODA-trained policy against the best controller evaluated on the same seeds (a single "
