@@ -44,7 +44,8 @@ def main() -> None:
         s, m = math.sqrt(var.mean()), sub["average_travel_time"].mean()
         n1, n3 = seeds_for(0.01, s, m), seeds_for(0.03, s, m)
         need.append((ctrl, n1, n3))
-        rows.append(f"| {scen} | {ctrl} | {learner_label(ln)} | {m:.1f} | {s:.1f} | {n1 or '> 200'} | {n3 or '> 200'} |")
+        rows.append(f"| {scen} | {ctrl} | {learner_label(ln)} | {m:.1f} | {s:.1f} | {n1 or '> 200'} | "
+                    f"{n3 or '> 200'} |")
     within = {c: sum(1 for cc, n1, _ in need if cc == c and n1 and n1 <= 3) for c, _, _ in need}
     total = {c: sum(1 for cc, _, _ in need if cc == c) for c, _, _ in need}
     summary = "; ".join(f"{c}: {within[c]} of {total[c]} cells resolve 1 % with 3 seeds" for c in total)
