@@ -440,6 +440,12 @@ def test_learners_are_spelled_as_the_papers_do_and_variants_keep_their_suffix(tm
     assert "DATALIGHT" not in head + (out / "cells.md").read_text()
 
 
+def test_learner_labels_are_the_algorithms_class_names():
+    from tsc_goda.algos import ALGOS
+    from tsc_goda.report import LEARNER_LABELS
+    assert LEARNER_LABELS == {name: cls.__name__ for name, cls in ALGOS.items()}
+
+
 def test_reward_histogram_has_one_set_per_synthetic_file_labelled_by_its_learners(tmp_path):
     """A cell mixing observation views has a GODA file per view (CQL's amp view, DataLight's own): the figure shows
     each, not the first row's only."""

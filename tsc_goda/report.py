@@ -19,7 +19,8 @@ from tsc_goda.errors import UsageError
 
 AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_paper": "GODA-paper"}
 LEARNER_LABELS = {"bc": "BC", "bcq": "BCQ", "cql": "CQL", "datalight": "DataLight"}
-"""how the report spells the learners (as the papers do); a grid's [learner_variants] keep their suffix as written"""
+"""how the report spells the learners: tsc_goda.algos.ALGOS's class names (a test keeps the two equal; spelled out
+here so that the report does not import torch); a grid's [learner_variants] keep their suffix as written"""
 METRIC_NOTE = ("The table shows **average travel time** (s, the XLight/GODA definition): per vehicle that entered "
                "the network, the time spent on the incoming roads of the signalised intersections it crossed "
                "(vehicles still in the network counted up to the end), averaged over vehicles; lower is better. "
