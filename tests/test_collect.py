@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import interrupt_when, run_cli
-from tsc_goda import data
+from tsc_goda import _sumo, data
 
 
 def test_collected_log_follows_the_schema(single_log):
@@ -26,6 +26,7 @@ def test_collected_log_follows_the_schema(single_log):
                 "observation_spec", "action_phases", "reward", "counts", "behavior_travel_time"):
         assert key in meta, key
     assert meta["episode_seeds"] == [3, 4, 5, 6]
+    assert meta["backend"] == "libsumo" and meta["sumo_version"] == _sumo.sumo_version("libsumo")  # not the tools'
     assert meta["controller"] == {"controller": "fixed_time", "epsilon": 0.2, "params": {}}
     assert len(meta["observation_features"]) == d["observations"].shape[1]
     assert len(meta["behavior_travel_time"]["episodes"]) == 4

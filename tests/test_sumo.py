@@ -27,3 +27,15 @@ def test_sumo_home_from_the_installed_package(monkeypatch):
     monkeypatch.delenv("SUMO_HOME", raising=False)
     home = _sumo.sumo_home()
     assert (home / "bin").is_dir() and _sumo.sumo_binary("netconvert").endswith("netconvert")
+
+
+def test_the_version_recorded_is_the_simulator_that_ran(monkeypatch):
+    # libsumo's wheel is released apart from eclipse-sumo's and can lag it (1.28.0 beside 1.29.0 on PyPI): a log
+    # stepped by libsumo must name libsumo's SUMO, the tools (netconvert, `sumo` over TraCI) eclipse-sumo's
+    import libsumo
+
+    monkeypatch.setattr(libsumo, "getVersion", lambda: (22, "SUMO 9.8.7"))
+    assert _sumo.sumo_version("libsumo") == "9.8.7"
+    from importlib.metadata import version
+
+    assert _sumo.sumo_version("traci") == _sumo.sumo_version() == version("eclipse-sumo")

@@ -62,10 +62,31 @@ def load_backend(name: str = "libsumo"):
     raise UsageError(f"unknown SUMO backend '{name}'; valid: libsumo, traci")
 
 
-def sumo_version() -> str:
-    try:
-        from importlib.metadata import version
+def sumo_version(backend: str | None = None) -> str:
+    """The version of the SUMO that does the work. With backend "libsumo" that is libsumo's own built-in simulator:
+    its wheel is released separately from eclipse-sumo's and can lag it (on PyPI on 2026-12-22: libsumo 1.28.0
+    beside eclipse-sumo 1.29.0, both admitted by the project's ranges), so a log collected through libsumo records
+    libsumo's version, not the tools'. Otherwise (backend "traci", which drives the `sumo` binary, or None for the
+    tools: netconvert for the scenario generator and CityFlow import) eclipse-sumo's, or, for a SUMO_HOME install
+    without wheel metadata, what `sumo --version` prints."""
+    if backend == "libsumo":
+        try:
+            import libsumo
 
+            return str(libsumo.getVersion()[1]).removeprefix("SUMO").strip() or "unknown"
+        except Exception:  # noqa: BLE001 - recorded as unknown rather than stopping a collection
+            return "unknown"
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
         return version("eclipse-sumo")
-    except Exception:  # noqa: BLE001 - a SUMO_HOME install has no wheel metadata
+    except PackageNotFoundError:
+        pass
+    import subprocess
+
+    try:
+        out = subprocess.run([sumo_binary("sumo"), "--version"], capture_output=True, text=True, timeout=30).stdout
+    except Exception:  # noqa: BLE001 - no SUMO found, or it did not answer
         return "unknown"
+    first = out.splitlines()[0].split() if out.strip() else []  # "Eclipse SUMO sumo 1.29.0"
+    return first[-1] if first else "unknown"

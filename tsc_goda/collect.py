@@ -121,7 +121,7 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
     meta = {
         "package_version": tsc_goda.__version__,
         "scenario": probe.scenario.describe(),
-        "sumo_version": sumo_version(),
+        "sumo_version": sumo_version(probe.backend_name),  # the simulator that ran it
         "backend": probe.backend_name,
         "controller": controller,
         "seed": seed,

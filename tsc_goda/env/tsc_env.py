@@ -147,6 +147,7 @@ class TrafficSignalEnv(ParallelEnv):
             cmd += ["--start", "true", "--quit-on-end", "true"]
         cmd += list(self.sumo_args)
         self._sim = load_backend(self.backend_name)
+        self.backend_name = self._sim.__name__  # "traci" where libsumo was asked for but is not installed
         try:
             self._sim.start(cmd)
         except Exception as exc:  # noqa: BLE001 - libsumo raises its own error types
