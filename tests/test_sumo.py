@@ -39,3 +39,32 @@ def test_the_version_recorded_is_the_simulator_that_ran(monkeypatch):
     from importlib.metadata import version
 
     assert _sumo.sumo_version("traci") == _sumo.sumo_version() == version("eclipse-sumo")
+
+
+def test_a_log_names_traci_where_libsumo_is_missing(monkeypatch):
+    # the metadata is written from the probe env, which never starts a simulation: it must still name the module
+    # that stepped the episodes (traci, driving eclipse-sumo's `sumo`) and that SUMO's version, not "libsumo" and
+    # "unknown"
+    from importlib.metadata import version
+
+    from tsc_goda.collect import collect
+
+    monkeypatch.setitem(sys.modules, "libsumo", None)  # `import libsumo` fails as if it were not installed
+    arrays, meta = collect(dict(scenario="single_intersection", num_seconds=120),
+                           {"controller": "fixed_time", "epsilon": 0.0, "params": {}}, samples=8, seed=0, quiet=True)
+    assert len(arrays["actions"]) == 8
+    assert meta["backend"] == "traci" and meta["sumo_version"] == version("eclipse-sumo")
+
+
+def test_the_version_of_a_sumo_home_install_is_what_sumo_prints(monkeypatch):
+    # a SUMO built from source and found through SUMO_HOME has no eclipse-sumo wheel metadata: `sumo --version`
+    # answers instead; eclipse-sumo's binary must print the version its wheel says
+    import importlib.metadata as md
+
+    real = md.version("eclipse-sumo")
+
+    def no_wheel(name):
+        raise md.PackageNotFoundError(name)
+
+    monkeypatch.setattr(md, "version", no_wheel)
+    assert _sumo.sumo_version("traci") == real

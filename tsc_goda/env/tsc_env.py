@@ -74,7 +74,9 @@ class TrafficSignalEnv(ParallelEnv):
         if self.num_seconds % self.delta_time:
             raise UsageError(f"num_seconds ({self.num_seconds}) must be a multiple of delta_time ({self.delta_time})")
         self.seed_value = int(seed)
-        self.backend_name = "traci" if gui else backend
+        # the module that will step the simulation, resolved now so that a log's metadata (written from an env
+        # that never starts) names it: "traci" where libsumo was asked for but is not installed
+        self.backend_name = load_backend("traci" if gui else backend).__name__
         self.gui = gui
         self.depart_offset, self.time_to_teleport = float(depart_offset), int(time_to_teleport)
         self.sumo_args = tuple(sumo_args)
@@ -147,7 +149,6 @@ class TrafficSignalEnv(ParallelEnv):
             cmd += ["--start", "true", "--quit-on-end", "true"]
         cmd += list(self.sumo_args)
         self._sim = load_backend(self.backend_name)
-        self.backend_name = self._sim.__name__  # "traci" where libsumo was asked for but is not installed
         try:
             self._sim.start(cmd)
         except Exception as exc:  # noqa: BLE001 - libsumo raises its own error types
