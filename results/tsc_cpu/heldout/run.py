@@ -4,7 +4,11 @@ sets, on every log whose policy files are on this machine, evaluated again on SU
 episodes it was not measured on. Writes heldout.csv (one row per policy) and heldout.md (per log and pooled: mean
 GODA - GODA-paper with a 95 % bootstrap interval over seeds, beside the table's own difference on seeds 100-102).
 
+With --keep, the rows already in heldout.csv for logs not evaluated now (their policy files are on another machine)
+stay, and the earlier runs' provenance is kept under "earlier" in provenance.json.
+
 Usage: python results/tsc_cpu/heldout/run.py [--results results/tsc_cpu/results.csv] [--evals DIR] [--workers 2]
+       [--keep]
 """
 
 import argparse
@@ -32,6 +36,7 @@ def main() -> None:
     p.add_argument("--learner", default="cql")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--seed", type=int, default=200)
+    p.add_argument("--keep", action="store_true", help="keep heldout.csv's rows of logs not evaluated now")
     args = p.parse_args()
     df = headline_runs(pd.read_csv(args.results))
     df = df[(df.learner == args.learner) & df.augmentation.isin(["goda", "goda_paper"])]
@@ -53,9 +58,22 @@ def main() -> None:
                      r.average_travel_time})
     res = pd.DataFrame(recs)
     out = Path(args.out)
+    earlier = []
+    if args.keep and (out / "heldout.csv").exists():
+        old = pd.read_csv(out / "heldout.csv")
+        now = set(zip(res.scenario, res.controller, strict=True)) if len(res) else set()
+        old = old[[(s, c) not in now for s, c in zip(old.scenario, old.controller, strict=True)]]
+        res = pd.concat([old, res], ignore_index=True)
+        if (out / "provenance.json").exists():
+            prev = json.loads((out / "provenance.json").read_text())
+            earlier = [*prev.pop("earlier", []), prev]
+    if res.empty:
+        raise SystemExit(f"no {args.learner} GODA / GODA-paper policy file of {args.results} is on this machine")
     res.to_csv(out / "heldout.csv", index=False)
+    command = shlex.join(["python", *sys.argv]) + (" (and before: " + "; ".join(
+        shlex.join(["python", *e["command"]]) for e in earlier) + ")" if earlier else "")
     md = [f"# GODA against GODA-paper on held-out SUMO seeds ({args.learner.upper()})", "",
-          f"`{shlex.join(['python', *sys.argv])}`: each policy on seeds {args.seed}-{args.seed + 2} (the table: "
+          f"`{command}`: each policy on seeds {args.seed}-{args.seed + 2} (the table: "
           "100-102). GODA − GODA-paper, mean over training seeds with a 95 % bootstrap interval (* / *† as in "
           "statistics.md).", "",
           "| scenario | log | held-out GODA | held-out GODA-paper | held-out GODA − GODA-paper "
@@ -78,7 +96,10 @@ def main() -> None:
                   f"{_ci(pooled['t_goda'], pooled['t_goda_paper'])} |")
     (out / "heldout.md").write_text("\n".join(md) + "\n")
     prov = dict(provenance(sys.argv), wall_seconds=round(time.time() - t0, 1), evaluation_seeds=[args.seed + i
-                                                                                               for i in range(3)])
+                                                                                               for i in range(3)],
+                logs_evaluated=sorted({f"{r.scenario} {r.controller}" for r in rows}))
+    if earlier:
+        prov["earlier"] = earlier
     (out / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
     print("\n".join(md))
 
