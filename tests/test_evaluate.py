@@ -193,3 +193,75 @@ def test_heldout_table_joins_an_earlier_machines_rows_to_new_evaluations(tmp_pat
         ("lambda=1.0", "0", 229.0), ("lambda=1.0", "1", 231.0)]
     table = (out / "heldout.md").read_text()
     assert "| goda | 228.5 ± 0.7 | -2.0 [" in table and "| lambda=1.0 | 230.0 ± 1.4 | -0.5 [" in table
+
+
+def _tsc_rows(tt):
+    return [{"scenario": "jinan_1", "controller": c, "log_fraction": 1.0, "augmentation": a, "variant": "",
+             "learner": "cql", "seed": k, "average_travel_time": tt + k + (a == "goda"), "throughput": 5000.0,
+             "episode_return": -700.0, "policy": f"/gone/{c}_{a}{k}.pt"}
+            for c in ("advanced_max_pressure", "fixed_time") for a in ("goda", "goda_paper") for k in (0, 1)]
+
+
+def test_retrained_policies_are_checked_against_the_committed_table(tmp_path):
+    """results/tsc_cpu/heldout/retrained.py: policies trained again that equal the committed runs on every metric
+    are written with an entry saying so; one value off refuses, writing nothing; --accept-differences writes them,
+    says by how much they differ, and run.py's held-out table then marks their log (‡), in the paper's order."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import pandas as pd
+
+    root = Path(__file__).resolve().parents[1]
+    here = root / "results" / "tsc_cpu" / "heldout"
+    committed, grid, out = tmp_path / "committed", tmp_path / "grid", tmp_path / "heldout"
+    for d in (committed, grid, out):
+        d.mkdir()
+    pd.DataFrame(_tsc_rows(220.0)).to_csv(committed / "results.csv", index=False)
+    pd.DataFrame(_tsc_rows(220.0)).to_csv(grid / "results.csv", index=False)
+    beh = pd.DataFrame([{"scenario": "jinan_1", "controller": "fixed_time", "average_travel_time": 378.9}])
+    beh.to_csv(committed / "behavior.csv", index=False)
+    beh.to_csv(grid / "behavior.csv", index=False)
+    (grid / "grid.json").write_text(json.dumps({"only": "scenarios=jinan_1", "tasks": 9, "wall_seconds": 1.0}))
+    check = [sys.executable, str(here / "retrained.py"), str(grid), "--committed", str(committed), "--out", str(out)]
+
+    res = subprocess.run(check, capture_output=True, text=True, cwd=root)
+    assert res.returncode == 0, res.stderr
+    name = "retrained_jinan_1_fixed_time_advanced_max_pressure.csv"  # the paper's order of logs
+    entry = json.loads((out / "provenance.json").read_text())["retrained"][0]
+    assert entry["file"] == name and entry["equal"] and entry["differences"] == 0 and (out / name).exists()
+    (out / name).unlink()
+
+    pd.DataFrame(_tsc_rows(220.0)).assign(throughput=lambda d: d.throughput + (d.index == 5) * 1e-3).to_csv(
+        grid / "results.csv", index=False)
+    res = subprocess.run(check, capture_output=True, text=True, cwd=root)
+    assert res.returncode != 0 and "throughput" in res.stdout and "seed=1" in res.stdout and not (out / name).exists()
+
+    moved = pd.DataFrame(_tsc_rows(220.0)).assign(average_travel_time=lambda d: d.average_travel_time
+                                                  + (d.controller == "fixed_time") * 2.5)
+    moved.to_csv(grid / "results.csv", index=False)
+    res = subprocess.run([*check, "--accept-differences"], capture_output=True, text=True, cwd=root)
+    assert res.returncode == 0, res.stderr
+    entries = json.loads((out / "provenance.json").read_text())["retrained"]
+    assert len(entries) == 1 and not entries[0]["equal"] and entries[0]["max_abs_travel_time_difference"] == 2.5
+    written = pd.read_csv(out / name)
+    assert (written.average_travel_time - written.committed_average_travel_time).round(6).tolist() == [
+        0.0] * 4 + [2.5] * 4
+
+    # run.py on a machine without any of the policy files: the kept rows, in the paper's order, the differing
+    # retrained log marked (here only fixed_time's rows differ, but the entry names both logs it retrained)
+    entries[0]["logs"] = ["jinan_1 fixed_time"]
+    prov = json.loads((out / "provenance.json").read_text())
+    (out / "provenance.json").write_text(json.dumps(dict(prov, retrained=entries)))
+    pd.DataFrame([{"scenario": "jinan_1", "controller": c, "augmentation": a, "seed": k, "policy": "/gone/p.pt",
+                   "eval_seeds": "200;201;202", "average_travel_time": 220.0 + k + (a == "goda"),
+                   "table_average_travel_time": 220.0 + k} for c in ("advanced_max_pressure", "fixed_time")
+                  for a in ("goda", "goda_paper") for k in (0, 1)]).to_csv(out / "heldout.csv", index=False)
+    res = subprocess.run([sys.executable, str(here / "run.py"), "--results", str(grid / "results.csv"), "--keep",
+                          "--out", str(out), "--evals", str(tmp_path / "evals")], capture_output=True, text=True,
+                         cwd=root)
+    assert res.returncode == 0, res.stderr
+    table = (out / "heldout.md").read_text()
+    assert table.index("| jinan_1 | fixed_time ‡ |") < table.index("| jinan_1 | advanced_max_pressure |")
+    assert "‡ policies trained again" in table and name in table and "+1.0 [" in table
+    assert json.loads((out / "provenance.json").read_text())["retrained"] == entries

@@ -79,6 +79,9 @@ def test_grid_json_records_what_produced_the_results(local_run):
     assert prov["commit"] == (head.stdout.strip() if head.returncode == 0 else None)
     assert prov["versions"]["torch"] == torch.__version__ and prov["versions"]["libsumo"]
     assert f"{os.cpu_count()} cores" in prov["machine"]
+    # the CPU and torch's kernel level: runs reproduce to the digit only between like CPUs
+    assert prov["cpu"].endswith(f"(torch kernels: {torch.backends.cpu.get_cpu_capability()})")
+    assert prov["cpu"] != f" (torch kernels: {torch.backends.cpu.get_cpu_capability()})"
 
 
 def test_grid_reports_what_the_stages_measure_on_its_evaluation_seeds(local_run, tmp_path):

@@ -632,9 +632,23 @@ def write_csv(path: Path, rows: list[dict], columns) -> None:
 PROVENANCE_PACKAGES = ("torch", "numpy", "pandas", "eclipse-sumo", "libsumo", "sumolib", "pettingzoo")
 
 
+def cpu_model() -> str:
+    """The CPU's model name ('AMD EPYC', 'Intel(R) Xeon(R) ...'; platform.processor() where /proc/cpuinfo is
+    missing, 'unknown' where that is empty too)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.lower().startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
 def provenance(command: list[str] | None = None) -> dict:
     """What produced a result: the code's git commit (and whether the checkout had uncommitted changes), the
-    versions of Python, tsc_goda and the packages that decide the numbers, the machine, and the command line."""
+    versions of Python, tsc_goda and the packages that decide the numbers, the machine, the CPU (its model and the
+    vector instructions torch's kernels use: float results of the diffusion and learner stages differ between CPUs
+    whose kernels differ, so a run reproduces to the digit on a like machine only), and the command line."""
     def version(pkg: str) -> str | None:
         try:
             return metadata.version(pkg)
@@ -654,12 +668,14 @@ def provenance(command: list[str] | None = None) -> dict:
         import torch
 
         gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else None
+        kernels = torch.backends.cpu.get_cpu_capability()
     except ImportError:
-        gpu = None
+        gpu, kernels = None, None
     return {"commit": commit, "uncommitted_changes": dirty,
             "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__,
                          **{k: version(k) for k in PROVENANCE_PACKAGES}},
             "machine": f"{platform.machine()}, {os.cpu_count() or 1} cores, " + (gpu or "no GPU"),
+            "cpu": cpu_model() + (f" (torch kernels: {kernels})" if kernels else ""),
             "command": command}
 
 

@@ -24,7 +24,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
-from tsc_goda.experiment import provenance  # noqa: E402
+from tsc_goda.experiment import load_grid, provenance  # noqa: E402
 from tsc_goda.report import _ci, headline_runs  # noqa: E402
 
 
@@ -58,7 +58,9 @@ def main() -> None:
                      r.average_travel_time})
     res = pd.DataFrame(recs)
     out = Path(args.out)
-    earlier = []
+    earlier, retrained = [], None
+    if (out / "provenance.json").exists():  # retrained.py's entries describe this folder's files: always kept
+        retrained = json.loads((out / "provenance.json").read_text()).get("retrained")
     if args.keep and (out / "heldout.csv").exists():
         old = pd.read_csv(out / "heldout.csv")
         now = set(zip(res.scenario, res.controller, strict=True)) if len(res) else set()
@@ -66,9 +68,18 @@ def main() -> None:
         res = pd.concat([old, res], ignore_index=True)
         if (out / "provenance.json").exists():
             prev = json.loads((out / "provenance.json").read_text())
-            earlier = [*prev.pop("earlier", []), prev]
+            prev.pop("retrained", None)
+            earlier = [*prev.pop("earlier", []), *([prev] if "command" in prev else [])]  # run.py's own runs
     if res.empty:
         raise SystemExit(f"no {args.learner} GODA / GODA-paper policy file of {args.results} is on this machine")
+    # rows in the paper's order (the grid's scenarios, then its logs), whichever machine evaluated them
+    grid = load_grid(ROOT / "experiments" / "paper_tsc_cpu.toml")
+    scen_rank = {x: i for i, x in enumerate(grid["scenarios"])}
+    log_rank = {x: i for i, x in enumerate(grid["controllers"])}
+    res = (res.assign(_s=res.scenario.map(scen_rank).fillna(len(scen_rank)),
+                      _c=res.controller.map(log_rank).fillna(len(log_rank)))
+           .sort_values(["_s", "_c", "augmentation", "seed"], kind="stable")
+           .drop(columns=["_s", "_c"]).reset_index(drop=True))
     res.to_csv(out / "heldout.csv", index=False)
     command = shlex.join(["python", *sys.argv]) + (" (and before: " + "; ".join(
         shlex.join(["python", *e["command"]]) for e in earlier) + ")" if earlier else "")
@@ -79,6 +90,8 @@ def main() -> None:
           "| scenario | log | held-out GODA | held-out GODA-paper | held-out GODA − GODA-paper "
           "| table's GODA − GODA-paper |",
           "|---|---|---|---|---|---|"]
+    retrained = [retrained] if isinstance(retrained, dict) else (retrained or [])
+    unlike = {log: e["file"] for e in retrained if not e.get("equal", True) for log in e.get("logs", [])}
     pooled = {"goda": [], "goda_paper": [], "t_goda": [], "t_goda_paper": []}
     for (scen, ctrl), g in res.groupby(["scenario", "controller"], sort=False):
         a = {k: x["average_travel_time"].to_numpy(float) for k, x in g.groupby("augmentation")}
@@ -88,18 +101,26 @@ def main() -> None:
         for k in ("goda", "goda_paper"):
             pooled[k].append(a[k])
             pooled["t_" + k].append(t[k])
-        md.append(f"| {scen} | {ctrl} | {a['goda'].mean():.1f} ± {a['goda'].std(ddof=1):.1f} | "
+        mark = " ‡" if f"{scen} {ctrl}" in unlike else ""
+        md.append(f"| {scen} | {ctrl}{mark} | {a['goda'].mean():.1f} ± {a['goda'].std(ddof=1):.1f} | "
                   f"{a['goda_paper'].mean():.1f} ± {a['goda_paper'].std(ddof=1):.1f} | "
                   f"{_ci([a['goda']], [a['goda_paper']])} | {_ci([t['goda']], [t['goda_paper']])} |")
     if len(pooled["goda"]) > 1:
         md.append(f"| all {len(pooled['goda'])} logs | | | | {_ci(pooled['goda'], pooled['goda_paper'])} | "
                   f"{_ci(pooled['t_goda'], pooled['t_goda_paper'])} |")
+    if unlike:
+        md += ["", "‡ policies trained again on a later machine (their files were gone) whose travel times differ from "
+               "the committed table's (" + ", ".join(sorted(set(unlike.values()))) + "): float results of the "
+               "diffusion and learner stages differ between CPUs, so these are the same configuration and seeds "
+               "trained again, and their \"table\" column is their own seeds 100-102, not results.csv's."]
     (out / "heldout.md").write_text("\n".join(md) + "\n")
     prov = dict(provenance(sys.argv), wall_seconds=round(time.time() - t0, 1), evaluation_seeds=[args.seed + i
                                                                                                for i in range(3)],
                 logs_evaluated=sorted({f"{r.scenario} {r.controller}" for r in rows}))
     if earlier:
         prov["earlier"] = earlier
+    if retrained:
+        prov["retrained"] = retrained  # retrained.py's checks of policies trained again, kept at the top
     (out / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
     print("\n".join(md))
 
