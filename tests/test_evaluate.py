@@ -264,4 +264,5 @@ def test_retrained_policies_are_checked_against_the_committed_table(tmp_path):
     table = (out / "heldout.md").read_text()
     assert table.index("| jinan_1 | fixed_time ‡ |") < table.index("| jinan_1 | advanced_max_pressure |")
     assert "‡ policies trained again" in table and name in table and "+1.0 [" in table
+    assert "held out: GODA-paper ahead in 2 of 2 logs (sign test p 0.500), GODA − GODA-paper +1.0 [+1.0, +1.0]" in table
     assert json.loads((out / "provenance.json").read_text())["retrained"] == entries

@@ -44,7 +44,8 @@ def compare(new: pd.DataFrame, old: pd.DataFrame, key: list[str], rtol: float) -
     both = merged[merged._merge == "both"]
     for m in metrics:
         a, b = both[m].to_numpy(float), both[m + "_committed"].to_numpy(float)
-        bad = ~np.isclose(a, b, rtol=rtol, atol=0.0, equal_nan=True)
+        # a metric the committed run did not record yet (older parts have no transitions column) is not compared
+        bad = ~np.isclose(a, b, rtol=rtol, atol=0.0, equal_nan=True) & ~np.isnan(b)
         for i in np.flatnonzero(bad):
             row = both.iloc[i]
             where = ", ".join(f"{k}={row[k]}" for k in key)

@@ -25,7 +25,16 @@ ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
 from tsc_goda.experiment import load_grid, provenance  # noqa: E402
-from tsc_goda.report import _ci, headline_runs  # noqa: E402
+from tsc_goda.report import _ci, across_cells, headline_runs, sign_test  # noqa: E402
+
+
+def _across(goda: list, paper: list, what: str) -> str:
+    """'what: GODA-paper ahead in k of n logs (sign test p), mean of the logs' differences [logs resampled]'."""
+    diffs = [g.mean() - q.mean() for g, q in zip(goda, paper, strict=True)]
+    ahead, behind = sum(d > 0 for d in diffs), sum(d < 0 for d in diffs)
+    mean, lo, hi = across_cells(diffs)
+    return (f"{what}: GODA-paper ahead in {ahead} of {len(diffs)} logs (sign test p {sign_test(ahead, behind):.3f}), "
+            f"GODA − GODA-paper {mean:+.1f} [{lo:+.1f}, {hi:+.1f}] with the logs resampled")
 
 
 def main() -> None:
@@ -108,6 +117,10 @@ def main() -> None:
     if len(pooled["goda"]) > 1:
         md.append(f"| all {len(pooled['goda'])} logs | | | | {_ci(pooled['goda'], pooled['goda_paper'])} | "
                   f"{_ci(pooled['t_goda'], pooled['t_goda_paper'])} |")
+        md += ["", "Across logs (each log one cell, as in statistics.md's across-logs table): " + "; ".join(
+            _across(pooled[p + "goda"], pooled[p + "goda_paper"], what) for p, what in (("", "held out"),
+                                                                                        ("t_", "table's seeds")))
+            + "."]
     if unlike:
         md += ["", "‡ policies trained again on a later machine (their files were gone) whose travel times differ from "
                "the committed table's (" + ", ".join(sorted(set(unlike.values()))) + "): float results of the "
