@@ -20,7 +20,6 @@ Usage: python results/tsc_cpu/heldout/retrained.py GRID [--committed results/tsc
 import argparse
 import json
 import sys
-import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -28,6 +27,9 @@ import pandas as pd
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+sys.path.insert(0, str(HERE.parent))
+from finish import paper_order  # noqa: E402
+
 RUN_KEY = ["scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed"]
 METRICS = ["average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled", "inserted",
            "insertion_backlog", "throughput", "teleports", "collisions", "episode_return", "mean_queue", "transitions"]
@@ -86,10 +88,8 @@ def main() -> None:
     differing = int((~np.isclose(new.average_travel_time, new.committed_average_travel_time, rtol=args.rtol,
                                  atol=0.0)).sum())
     grid = json.loads((args.grid / "grid.json").read_text())
-    order = tomllib.loads((ROOT / "experiments" / "paper_tsc_cpu.toml").read_text())  # the paper's order of logs
-    logs = sorted({(s, c) for s, c in zip(new.scenario, new.controller, strict=True)}, key=lambda x: (
-        order["scenarios"].index(x[0]) if x[0] in order["scenarios"] else len(order["scenarios"]),
-        order["controllers"].index(x[1]) if x[1] in order["controllers"] else len(order["controllers"]), x))
+    pairs = new[["scenario", "controller"]].drop_duplicates()
+    logs = [tuple(x) for x in pairs.iloc[paper_order(pairs)].itertuples(index=False)]  # the paper's order of logs
     name = "_".join([logs[0][0], *[c for _, c in logs]]) if len({s for s, _ in logs}) == 1 else \
         "_".join(f"{s}_{c}" for s, c in logs)
     file = f"retrained_{name}.csv"

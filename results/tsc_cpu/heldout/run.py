@@ -23,8 +23,11 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "results" / "tsc_cpu"))
+from finish import paper_order  # noqa: E402
+
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
-from tsc_goda.experiment import load_grid, provenance  # noqa: E402
+from tsc_goda.experiment import provenance  # noqa: E402
 from tsc_goda.report import _ci, across_cells, headline_runs, sign_test  # noqa: E402
 
 
@@ -67,28 +70,21 @@ def main() -> None:
                      r.average_travel_time})
     res = pd.DataFrame(recs)
     out = Path(args.out)
-    earlier, retrained = [], None
-    if (out / "provenance.json").exists():  # retrained.py's entries describe this folder's files: always kept
-        retrained = json.loads((out / "provenance.json").read_text()).get("retrained")
+    prev = json.loads((out / "provenance.json").read_text()) if (out / "provenance.json").exists() else None
+    retrained = prev.pop("retrained", None) if prev else None  # retrained.py's entries of this folder: always kept
+    earlier = []
     if args.keep and (out / "heldout.csv").exists():
         old = pd.read_csv(out / "heldout.csv")
         now = set(zip(res.scenario, res.controller, strict=True)) if len(res) else set()
         old = old[[(s, c) not in now for s, c in zip(old.scenario, old.controller, strict=True)]]
         res = pd.concat([old, res], ignore_index=True)
-        if (out / "provenance.json").exists():
-            prev = json.loads((out / "provenance.json").read_text())
-            prev.pop("retrained", None)
+        if prev:
             earlier = [*prev.pop("earlier", []), *([prev] if "command" in prev else [])]  # run.py's own runs
     if res.empty:
         raise SystemExit(f"no {args.learner} GODA / GODA-paper policy file of {args.results} is on this machine")
     # rows in the paper's order (the grid's scenarios, then its logs), whichever machine evaluated them
-    grid = load_grid(ROOT / "experiments" / "paper_tsc_cpu.toml")
-    scen_rank = {x: i for i, x in enumerate(grid["scenarios"])}
-    log_rank = {x: i for i, x in enumerate(grid["controllers"])}
-    res = (res.assign(_s=res.scenario.map(scen_rank).fillna(len(scen_rank)),
-                      _c=res.controller.map(log_rank).fillna(len(log_rank)))
-           .sort_values(["_s", "_c", "augmentation", "seed"], kind="stable")
-           .drop(columns=["_s", "_c"]).reset_index(drop=True))
+    res = res.sort_values(["augmentation", "seed"], kind="stable").reset_index(drop=True)
+    res = res.iloc[paper_order(res)].reset_index(drop=True)
     res.to_csv(out / "heldout.csv", index=False)
     command = shlex.join(["python", *sys.argv]) + (" (and before: " + "; ".join(
         shlex.join(["python", *e["command"]]) for e in earlier) + ")" if earlier else "")
