@@ -240,10 +240,13 @@ def test_retrained_policies_are_checked_against_the_committed_table(tmp_path):
     moved = pd.DataFrame(_tsc_rows(220.0)).assign(average_travel_time=lambda d: d.average_travel_time
                                                   + (d.controller == "fixed_time") * 2.5)
     moved.to_csv(grid / "results.csv", index=False)
+    later = {"file": "retrained_jinan_2_fixed_time.csv", "equal": True, "logs": ["jinan_2 fixed_time"]}
+    (out / "provenance.json").write_text(json.dumps({"retrained": [later]}))  # a check that ran first
     res = subprocess.run([*check, "--accept-differences"], capture_output=True, text=True, cwd=root)
     assert res.returncode == 0, res.stderr
     entries = json.loads((out / "provenance.json").read_text())["retrained"]
-    assert len(entries) == 1 and not entries[0]["equal"] and entries[0]["max_abs_travel_time_difference"] == 2.5
+    assert [e["logs"][0] for e in entries] == ["jinan_1 fixed_time", "jinan_2 fixed_time"]  # the paper's order
+    assert not entries[0]["equal"] and entries[0]["max_abs_travel_time_difference"] == 2.5
     written = pd.read_csv(out / name)
     assert (written.average_travel_time - written.committed_average_travel_time).round(6).tolist() == [
         0.0] * 4 + [2.5] * 4

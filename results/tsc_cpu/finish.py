@@ -29,6 +29,28 @@ from tsc_goda.experiment import provenance  # noqa: E402
 from tsc_goda.report import make_report  # noqa: E402
 
 
+def join_committed(new, old, key: list[str], suffixes=("", "_committed")):
+    """`new`'s rows beside `old`'s on `key` (a results.csv or behavior.csv against the committed one): an empty
+    log_fraction reads as 1.0 (the whole log), an empty variant or other text key as "". Returns (the rows found in
+    both, with `old`'s columns under the second suffix; the key of each row of `new` that `old` lacks)."""
+    import pandas as pd
+
+    def keyed(df):
+        df = df.copy()
+        for k in key:
+            if k == "log_fraction":
+                df[k] = (df[k] if k in df else pd.Series(1.0, index=df.index)).fillna(1.0)
+            elif k == "variant" or df[k].dtype == object:
+                v = df[k] if k in df else pd.Series("", index=df.index)
+                df[k] = v.astype(object).where(v.notna(), "")
+        return df
+
+    merged = keyed(new).merge(keyed(old), on=key, how="left", suffixes=suffixes, indicator=True)
+    missing = [dict(zip(key, r, strict=True)) for r in merged.loc[merged._merge == "left_only", key]
+               .itertuples(index=False)]
+    return merged[merged._merge == "both"].drop(columns="_merge").reset_index(drop=True), missing
+
+
 def paper_order(df) -> list[int]:
     """Row positions in the paper grid's order of scenarios (Jinan 1-3, then Hangzhou 1-2) and of behaviour logs
     (fixed time, Advanced-MP, Advanced-CoLight, max pressure), others after; stable within."""

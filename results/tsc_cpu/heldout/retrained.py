@@ -28,7 +28,7 @@ import pandas as pd
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 sys.path.insert(0, str(HERE.parent))
-from finish import paper_order  # noqa: E402
+from finish import join_committed, paper_order  # noqa: E402
 
 RUN_KEY = ["scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed"]
 METRICS = ["average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled", "inserted",
@@ -38,12 +38,8 @@ METRICS = ["average_travel_time", "delay_inclusive_travel_time", "full_trip_trav
 def compare(new: pd.DataFrame, old: pd.DataFrame, key: list[str], rtol: float) -> tuple[int, list[str]]:
     """Rows of `new` matched to `old` on `key`; returns (rows compared, a line per difference or missing row)."""
     metrics = [m for m in METRICS if m in new.columns and m in old.columns]
-    new = new.assign(**{k: new[k].fillna("") for k in key if new[k].dtype == object})
-    old = old.assign(**{k: old[k].fillna("") for k in key if old[k].dtype == object})
-    merged = new.merge(old, on=key, how="left", suffixes=("", "_committed"), indicator=True)
-    problems = [f"not in the committed results: {', '.join(f'{k}={v}' for k, v in zip(key, r, strict=True))}"
-                for r in merged.loc[merged._merge == "left_only", key].itertuples(index=False)]
-    both = merged[merged._merge == "both"]
+    both, missing = join_committed(new, old, key)
+    problems = [f"not in the committed results: {', '.join(f'{k}={v}' for k, v in r.items())}" for r in missing]
     for m in metrics:
         a, b = both[m].to_numpy(float), both[m + "_committed"].to_numpy(float)
         # a metric the committed run did not record yet (older parts have no transitions column) is not compared
@@ -53,6 +49,13 @@ def compare(new: pd.DataFrame, old: pd.DataFrame, key: list[str], rtol: float) -
             where = ", ".join(f"{k}={row[k]}" for k in key)
             problems.append(f"{m} {float(a[i])!r} != committed {float(b[i])!r} ({where})")
     return len(both), problems
+
+
+def in_paper_order(entries: list[dict]) -> list[dict]:
+    """provenance.json's "retrained" entries ordered by their first log in the paper's order (not the order the
+    checks ran in)."""
+    firsts = pd.DataFrame([e["logs"][0].split(" ", 1) for e in entries], columns=["scenario", "controller"])
+    return [entries[i] for i in paper_order(firsts)] if entries else entries
 
 
 def main() -> None:
@@ -115,7 +118,7 @@ def main() -> None:
         "max_abs_travel_time_difference": round(float(delta.max()), 6),
         **({"note": args.note} if args.note else {}),
         **{k: grid.get(k) for k in ("only", "tasks", "computed", "wall_seconds", "cpu_utilisation", "provenance")}})
-    prov["retrained"] = entries
+    prov["retrained"] = in_paper_order(entries)
     prov_path.write_text(json.dumps(prov, indent=1) + "\n")
     print(f"{what}; wrote {args.out / file}")
 

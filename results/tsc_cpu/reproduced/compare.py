@@ -7,23 +7,18 @@ Usage: python results/tsc_cpu/reproduced/compare.py RERUN_GRID_DIR [--committed 
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import pandas as pd
 
-ROOT = Path(__file__).resolve().parents[3]
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+sys.path.insert(0, str(HERE.parent))
+from finish import join_committed  # noqa: E402
+
 KEY = ["scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed"]
 METRICS = ["average_travel_time", "delay_inclusive_travel_time", "throughput", "episode_return", "mean_queue"]
-
-
-def _keyed(df: pd.DataFrame, key: list[str]) -> pd.DataFrame:
-    df = df.copy()
-    if "log_fraction" in key:
-        df["log_fraction"] = df.get("log_fraction", pd.Series(1.0, index=df.index)).fillna(1.0)
-    if "variant" in key:
-        v = df["variant"] if "variant" in df else pd.Series("", index=df.index)
-        df["variant"] = v.astype(object).where(v.notna(), "")
-    return df
 
 
 def compare(rerun: Path, committed: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -32,11 +27,11 @@ def compare(rerun: Path, committed: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     for name, key, metrics in (("results.csv", KEY, METRICS),
                                ("behavior.csv", ["scenario", "controller"], ["average_travel_time",
                                                                              "delay_inclusive_travel_time"])):
-        new, old = _keyed(pd.read_csv(rerun / name), key), _keyed(pd.read_csv(committed / name), key)
+        new, old = pd.read_csv(rerun / name), pd.read_csv(committed / name)
         metrics = [m for m in metrics if m in new and m in old]
-        both = new[key + metrics].merge(old[key + metrics], on=key, how="left", suffixes=("_rerun", "_committed"))
-        if both[[f"{m}_committed" for m in metrics]].isna().any(axis=None):
-            missing = both[both[f"{metrics[0]}_committed"].isna()][key].to_dict("records")
+        both, missing = join_committed(new[[k for k in key if k in new] + metrics],
+                                       old[[k for k in key if k in old] + metrics], key, ("_rerun", "_committed"))
+        if missing:
             raise SystemExit(f"{name}: rerun rows not in the committed results: {missing}")
         for m in metrics:
             both[f"{m}_diff"] = both[f"{m}_rerun"] - both[f"{m}_committed"]
