@@ -4,8 +4,11 @@ Training steps/s at batch 256 (same width and depth) of the real trainer's step 
 EDM loss, NaN check, gradient clipping, Adam, cosine schedule, EMA), sampling throughput of `TransitionDiffusion.
 sample` at augment's batch size (4096) with per-sample noise and 128 Heun steps, peak memory. Each
 measurement runs in its own process so that peak memory is its own. Usage:
-`python benchmarks/bench_diffusion.py [--device cpu|cuda] [--width 512] [--blocks 4] [--threads N]`.
-Ends with `agc_vs_plain_train_step=<ratio>`, `agc_train_steps_per_s=<x>`, `agc_samples_per_s=<x>`.
+`python benchmarks/bench_diffusion.py [--device cpu|cuda] [--width 512] [--blocks 4] [--threads N]
+[--agc-emb-dim 32]`.
+Ends with `agc_vs_plain_train_step=<ratio>`, `agc_train_steps_per_s=<x>`, `agc_samples_per_s=<x>`; with
+`--agc-emb-dim E` also AGC with a conditioning embedding of E instead of 128 (the plain network keeps 128), timed in
+the same alternation: `agc_emb<E>_vs_plain_train_step=`, `agc_emb<E>_vs_plain_linear_macs=`.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples: int, heun: int,
-            threads: int | None) -> dict:
+            threads: int | None, emb_dim: int = 128) -> dict:
     import torch
 
     if threads:
@@ -38,7 +41,7 @@ def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples
     codec = TransitionCodec(obs_dim, n_actions, np.zeros(2 * obs_dim + n_actions + 1), np.ones(2 * obs_dim + 9))
     dim = codec.dim
     method = "goda" if kind == "agc" else "synther"
-    cfg = DenoiserConfig(data_dim=dim, width=width, n_blocks=blocks, emb_dim=128,
+    cfg = DenoiserConfig(data_dim=dim, width=width, n_blocks=blocks, emb_dim=emb_dim if kind == "agc" else 128,
                          conditioning="agc" if kind == "agc" else "none",
                          architecture="agc" if kind == "agc" else "residual_mlp")
     model = TransitionDiffusion(ModelConfig(method, cfg, EDMConfig(num_steps=heun)), codec, device)
@@ -96,24 +99,32 @@ def main() -> None:
     p.add_argument("--heun-steps", type=int, default=128)
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--repeats", type=int, default=3, help="alternating runs of each; the best is kept")
+    p.add_argument("--agc-emb-dim", type=int, default=None, help="also time AGC with this embedding size")
+    p.add_argument("--emb-dim", type=int, default=128, help=argparse.SUPPRESS)  # of one --part
     p.add_argument("--part", default=None, help=argparse.SUPPRESS)
     a = p.parse_args()
     steps = a.steps or (100 if a.device == "cpu" else 1000)
     samples = a.samples or (1024 if a.device == "cpu" else 20_000)
     if a.part:
-        print(json.dumps(measure(a.part, a.device, a.width, a.blocks, steps, samples, a.heun_steps, a.threads)))
+        print(json.dumps(measure(a.part, a.device, a.width, a.blocks, steps, samples, a.heun_steps, a.threads,
+                                 a.emb_dim)))
         return
+    if a.agc_emb_dim is not None and (a.agc_emb_dim < 2 or a.agc_emb_dim % 2):
+        p.error(f"--agc-emb-dim must be even and at least 2: got {a.agc_emb_dim}")
+    variants = {"plain": ("plain", 128), "agc": ("agc", 128)}
+    if a.agc_emb_dim is not None:
+        variants[f"agc_emb{a.agc_emb_dim}"] = ("agc", a.agc_emb_dim)
     res: dict[str, dict] = {}
-    for _ in range(a.repeats):  # alternate the two, keep each one's best run
-        for kind in ("plain", "agc"):
+    for _ in range(a.repeats):  # alternate them, keep each one's best run
+        for name, (kind, emb) in variants.items():
             cmd = [sys.executable, __file__, "--part", kind, "--device", a.device, "--width", str(a.width),
                    "--blocks", str(a.blocks), "--steps", str(steps), "--samples", str(samples), "--heun-steps",
-                   str(a.heun_steps)]
+                   str(a.heun_steps), "--emb-dim", str(emb)]
             if a.threads:
                 cmd += ["--threads", str(a.threads)]
             out = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=ROOT)
             r = json.loads(out.stdout.strip().splitlines()[-1])
-            best = res.setdefault(kind, r)
+            best = res.setdefault(name, r)
             for key in ("train_steps_per_s", "samples_per_s"):
                 best[key] = max(best[key], r[key])
     agc, plain = res["agc"], res["plain"]
@@ -131,6 +142,13 @@ def main() -> None:
     print(f"agc_train_steps_per_s={agc['train_steps_per_s']:.1f}")
     print(f"agc_samples_per_s={agc['samples_per_s']:.1f}")
     print(f"agc_peak_memory_mib={agc['peak_memory_mib']:.0f}")
+    if a.agc_emb_dim is not None:
+        name = f"agc_emb{a.agc_emb_dim}"
+        r = res[name]
+        print(f"{name}_vs_plain_train_step={plain['train_steps_per_s'] / r['train_steps_per_s']:.3f}")
+        print(f"{name}_vs_plain_linear_macs={r['linear_macs_per_sample'] / plain['linear_macs_per_sample']:.3f} "
+              f"({r['linear_macs_per_sample'] / 1e3:.0f} K per sample)")
+        print(f"{name}_vs_plain_sample={plain['samples_per_s'] / r['samples_per_s']:.3f}")
 
 
 if __name__ == "__main__":

@@ -218,10 +218,22 @@ def test_goal_effect_on_a_small_dataset(pressure_log, tmp_path):
     (["--synther-config", "published"], "--synther-config applies to --method synther"),
     (["--top-n", "1.0"], "neither a whole count"),
     (["--top-n", "0"], "neither a whole count"),
+    (["--emb-dim", "33"], "--emb-dim must be even"),
+    (["--method", "synther", "--synther-config", "published", "--emb-dim", "64"], "--emb-dim set the matched"),
 ])
 def test_options_that_cannot_apply_are_refused(toy, tmp_path, extra, message):
     res = run_cli("tsc_goda.augment", "--dataset", toy, "--profile", "test", "--out", tmp_path / "o", *extra)
     assert res.returncode == 2 and message in res.stderr and not (tmp_path / "o").exists(), res.stderr
+
+
+def test_emb_dim_sets_the_denoisers_embedding(toy, tmp_path):
+    out = tmp_path / "aug"
+    run_cli("tsc_goda.augment", "--dataset", toy, "--profile", "test", "--samples", "50", "--emb-dim", "16",
+            "--no-quality", "--out", out, "--quiet", check=True)
+    meta = json.loads((out / "metadata.json").read_text())
+    assert meta["settings"]["profile_settings"]["emb_dim"] == 16
+    net = torch.load(out / "model.pt", weights_only=True)["net"]
+    assert net["noise_emb.fourier.freqs"].shape == (8,) and net["gamma.0.weight"].shape[1] == 16
 
 
 def test_top_n_accepts_counts_fractions_and_percentages():

@@ -114,6 +114,8 @@ def parse_args(argv=None):
     p.add_argument("--heun-steps", type=int, default=None, help="override the profile's sampler steps")
     p.add_argument("--width", type=int, default=None)
     p.add_argument("--blocks", type=int, default=None)
+    p.add_argument("--emb-dim", type=int, default=None, help="noise and goal embedding size (even; default: the "
+                   "profile's, 128): GODA's condition projections cost emb-dim x width per block and gate")
     p.add_argument("--batch-size", type=int, default=None)
     p.add_argument("--lr", type=float, default=None, help="Adam learning rate (default 3e-4)")
     p.add_argument("--sample-batch-size", type=int, default=4096)
@@ -127,7 +129,8 @@ def parse_args(argv=None):
 
 GOAL_DEFAULTS = {"goal_selection": "return", "top_n": 0.1, "goal_scale": 1.2, "goal_ranking": "global"}
 TRAIN_OPTIONS = {"steps": "--steps", "width": "--width", "blocks": "--blocks", "batch_size": "--batch-size",
-                 "lr": "--lr", "conditioning": "--conditioning", "count_transform": "--count-transform"}
+                 "emb_dim": "--emb-dim", "lr": "--lr", "conditioning": "--conditioning",
+                 "count_transform": "--count-transform"}
 ABLATION_FLAGS = {"no_gated_skip": "--no-gated-skip", "no_gated_residual": "--no-gated-residual",
                   "skip_without_gate": "--skip-without-gate", "residual_without_gate": "--residual-without-gate"}
 
@@ -178,8 +181,9 @@ def check_option_scope(args) -> None:
     if args.synther_config is not None and args.method != "synther":
         raise UsageError("--synther-config applies to --method synther")
     args.synther_config = args.synther_config or ("published" if args.profile == "paper" else "matched")
-    if args.method == "synther" and args.synther_config == "published" and (args.width or args.blocks):
-        raise UsageError("--width / --blocks set the matched SynthER; --synther-config published fixes its own")
+    if args.method == "synther" and args.synther_config == "published" and (args.width or args.blocks or args.emb_dim):
+        raise UsageError("--width / --blocks / --emb-dim set the matched SynthER; --synther-config published fixes "
+                         "its own")
     for k, v in GOAL_DEFAULTS.items():
         if getattr(args, k) is None:
             setattr(args, k, v)
@@ -204,7 +208,8 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np
     elif args.method == "synther" and args.profile == "cpu":
         prof["steps"] = SYNTHER_MATCHED_CPU_STEPS
     for key, val in (("steps", args.steps), ("heun_steps", args.heun_steps), ("width", args.width),
-                     ("n_blocks", args.blocks), ("batch_size", args.batch_size)):
+                     ("n_blocks", args.blocks), ("batch_size", args.batch_size),
+                     ("emb_dim", args.emb_dim)):
         if val is not None:
             prof[key] = val
     synther = args.method == "synther"
@@ -231,7 +236,10 @@ def check_options(args) -> None:
     """Refuse options that cannot apply or bad values before any file is read (the grid runs this for each of its
     augmentations before it starts any stage); then fill in the defaults."""
     check_option_scope(args)
-    cli.require_positive(args, "samples", "steps", "heun_steps", "width", "blocks", "batch_size", "sample_batch_size")
+    cli.require_positive(args, "samples", "steps", "heun_steps", "width", "blocks", "batch_size", "sample_batch_size",
+                        "emb_dim")
+    if args.emb_dim is not None and args.emb_dim % 2:
+        raise UsageError(f"--emb-dim must be even (half Fourier cosines, half sines): got {args.emb_dim}")
     if args.method != "goda":
         return
     if args.goal_selection not in GOAL_SELECTIONS:
