@@ -345,6 +345,45 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     assert "jinan_3" in (out / "report" / "cells.md").read_text()
 
 
+def test_throughput_cell_sums_each_kind_of_task(tmp_path):
+    """results/throughput/cell.py: a bench_grid cell's tasks summed per kind (a policy's evaluation named by the
+    learner that trained it, GODA-paper told from GODA by its settings, BCQ's tau variant by its params)."""
+    cell = tmp_path / "cell"
+
+    def task(stage, name, key, wall, cpu):
+        (cell / "cache" / stage / name).mkdir(parents=True)
+        (cell / "cache" / stage / name / "task.json").write_text(json.dumps(
+            {"key": key, "wall_seconds": wall, "cpu_seconds": cpu, "threads": 1}))
+
+    task("collect", "c", {"controller": "fixed_time", "observations": ["amp", "datalight"]}, 90.0, 120.0)
+    for name, ct in (("g", None), ("gp", "none")):
+        task("augment", name, {"method": "goda", "observation": "amp", "count_transform": ct,
+                               "validity": ct}, 500.0, 480.0)
+    task("augment", "s", {"method": "synther", "observation": "datalight"}, 300.0, 290.0)
+    task("train", "t1", {"algo": "bcq", "params": {"bcq_threshold": 0.1}}, 50.0, 49.0)
+    task("train", "t2", {"algo": "bcq", "params": {}}, 40.0, 39.0)
+    task("train", "t3", {"algo": "bcq", "params": {}}, 44.0, 43.0)
+    task("evaluate", "e1", {"policy": "t1", "scenario": "jinan_1"}, 30.0, 29.0)
+    task("evaluate", "e2", {"controller": "max_pressure", "scenario": "jinan_1"}, 20.0, 19.0)
+    (cell / "cache" / "train" / "running").mkdir()  # a task without task.json is not finished: left out
+    (cell / "grid.json").write_text(json.dumps({
+        "only": "scenarios=jinan_1;controllers=fixed_time", "workers": 2, "cores": 2, "wall_seconds": 700.0,
+        "cpu_utilisation": 0.8, "machine_utilisation": 0.81, "computed": 9, "cached": 0,
+        "stage_seconds": {"collect": 90.0}, "provenance": {"commit": "abc", "cpu": "AMD EPYC (avx2)"}}))
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "throughput" / "cell.py"), cell, "--out",
+                          tmp_path / "out"], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    md = (tmp_path / "out" / "cell.md").read_text()
+    for row in ("| augment | GODA, amp view | 1 | 500 | 480 |", "| augment | GODA-paper, amp view | 1 | 500 |",
+                "| augment | SynthER, datalight view | 1 | 300 |", "| train | training bcq | 2 | 84 | 82 | 42.0 |",
+                "| train | training bcq tau 0.1 | 1 | 50 |",
+                "| evaluate | evaluation of a bcq tau 0.1 policy | 1 | 30 |",
+                "| evaluate | evaluation of a controller | 1 | 20 |", "cell_wall_s=700", "AMD EPYC (avx2)"):
+        assert row in md, (row, md)
+    summary = json.loads((tmp_path / "out" / "cell.json").read_text())
+    assert summary["tasks"] == 9 and summary["busy_core_seconds"] == 120 + 480 * 2 + 290 + 49 + 39 + 43 + 29 + 19
+
+
 def test_reproduced_compare_finds_every_difference_from_the_committed_runs(tmp_path):
     """results/tsc_cpu/reproduced/compare.py: a rerun's runs and controllers beside the committed ones; a changed
     value shows as its difference, a rerun row the committed results lack is refused."""
