@@ -109,8 +109,12 @@ def main() -> None:
         print(json.dumps(measure(a.part, a.device, a.width, a.blocks, steps, samples, a.heun_steps, a.threads,
                                  a.emb_dim)))
         return
-    if a.agc_emb_dim is not None and (a.agc_emb_dim < 2 or a.agc_emb_dim % 2):
-        p.error(f"--agc-emb-dim must be even and at least 2: got {a.agc_emb_dim}")
+    if a.agc_emb_dim is not None:
+        from tsc_goda.diffusion.denoiser import check_emb_dim
+        try:
+            check_emb_dim(a.agc_emb_dim)
+        except ValueError as exc:
+            p.error(f"--agc-emb-dim: {exc}")
     variants = {"plain": ("plain", 128), "agc": ("agc", 128)}
     if a.agc_emb_dim is not None:
         variants[f"agc_emb{a.agc_emb_dim}"] = ("agc", a.agc_emb_dim)

@@ -218,7 +218,7 @@ def test_goal_effect_on_a_small_dataset(pressure_log, tmp_path):
     (["--synther-config", "published"], "--synther-config applies to --method synther"),
     (["--top-n", "1.0"], "neither a whole count"),
     (["--top-n", "0"], "neither a whole count"),
-    (["--emb-dim", "33"], "--emb-dim must be even"),
+    (["--emb-dim", "33"], "--emb-dim: the embedding size must be even"),
     (["--method", "synther", "--synther-config", "published", "--emb-dim", "64"], "--emb-dim set the matched"),
 ])
 def test_options_that_cannot_apply_are_refused(toy, tmp_path, extra, message):

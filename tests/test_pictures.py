@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import ROOT, run_cli, write_csv
+from tsc_goda.experiment import PAPER_GODA
 from tsc_goda.report import make_report, spread
 
 
@@ -356,9 +357,10 @@ def test_throughput_cell_sums_each_kind_of_task(tmp_path):
             {"key": key, "wall_seconds": wall, "cpu_seconds": cpu, "threads": 1}))
 
     task("collect", "c", {"controller": "fixed_time", "observations": ["amp", "datalight"]}, 90.0, 120.0)
-    for name, ct in (("g", None), ("gp", "none")):
-        task("augment", name, {"method": "goda", "observation": "amp", "count_transform": ct,
-                               "validity": ct}, 500.0, 480.0)
+    goda = {"method": "goda", "observation": "amp", "goal_selection": "return", "goal_scale": 1.2, "top_n": 0.1}
+    task("augment", "g", goda, 500.0, 480.0)
+    task("augment", "gp", {**goda, **PAPER_GODA}, 500.0, 480.0)
+    task("augment", "gv", {**goda, "validity": "none"}, 500.0, 480.0)  # one of the paper's settings is not enough
     task("augment", "s", {"method": "synther", "observation": "datalight"}, 300.0, 290.0)
     task("train", "t1", {"algo": "bcq", "params": {"bcq_threshold": 0.1}}, 50.0, 49.0)
     task("train", "t2", {"algo": "bcq", "params": {}}, 40.0, 39.0)
@@ -374,14 +376,14 @@ def test_throughput_cell_sums_each_kind_of_task(tmp_path):
                           tmp_path / "out"], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     md = (tmp_path / "out" / "cell.md").read_text()
-    for row in ("| augment | GODA, amp view | 1 | 500 | 480 |", "| augment | GODA-paper, amp view | 1 | 500 |",
+    for row in ("| augment | GODA, amp view | 2 | 1000 | 960 |", "| augment | GODA-paper, amp view | 1 | 500 |",
                 "| augment | SynthER, datalight view | 1 | 300 |", "| train | training bcq | 2 | 84 | 82 | 42.0 |",
                 "| train | training bcq tau 0.1 | 1 | 50 |",
                 "| evaluate | evaluation of a bcq tau 0.1 policy | 1 | 30 |",
                 "| evaluate | evaluation of a controller | 1 | 20 |", "cell_wall_s=700", "AMD EPYC (avx2)"):
         assert row in md, (row, md)
     summary = json.loads((tmp_path / "out" / "cell.json").read_text())
-    assert summary["tasks"] == 9 and summary["busy_core_seconds"] == 120 + 480 * 2 + 290 + 49 + 39 + 43 + 29 + 19
+    assert summary["tasks"] == 10 and summary["busy_core_seconds"] == 120 + 480 * 3 + 290 + 49 + 39 + 43 + 29 + 19
 
 
 def test_reproduced_compare_finds_every_difference_from_the_committed_runs(tmp_path):

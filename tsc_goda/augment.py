@@ -25,7 +25,7 @@ import torch
 
 import tsc_goda
 from tsc_goda import cli, data
-from tsc_goda.diffusion.denoiser import CONDITIONINGS, DenoiserConfig, count_parameters
+from tsc_goda.diffusion.denoiser import CONDITIONINGS, DenoiserConfig, check_emb_dim, count_parameters
 from tsc_goda.diffusion.edm import EDMConfig
 from tsc_goda.diffusion.goals import GOAL_RANKINGS, GOAL_SELECTIONS, goal_pool, rtg_baseline, sample_goals, scale_goals
 from tsc_goda.diffusion.model import ModelConfig, TrainConfig, TransitionDiffusion
@@ -238,8 +238,11 @@ def check_options(args) -> None:
     check_option_scope(args)
     cli.require_positive(args, "samples", "steps", "heun_steps", "width", "blocks", "batch_size", "sample_batch_size",
                         "emb_dim")
-    if args.emb_dim is not None and args.emb_dim % 2:
-        raise UsageError(f"--emb-dim must be even (half Fourier cosines, half sines): got {args.emb_dim}")
+    if args.emb_dim is not None:
+        try:
+            check_emb_dim(args.emb_dim)
+        except ValueError as exc:
+            raise UsageError(f"--emb-dim: {exc}") from None
     if args.method != "goda":
         return
     if args.goal_selection not in GOAL_SELECTIONS:

@@ -12,17 +12,23 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections import defaultdict
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1]))
+
+from tsc_goda.experiment import PAPER_GODA  # noqa: E402
+
 STAGES = ("collect", "augment", "train", "evaluate")
 
 
 def augmentation_name(key: dict) -> str:
+    """SynthER, GODA, or GODA-paper: the grid's GODA with every one of the paper's settings (its PAPER_GODA)."""
     if key["method"] == "synther":
         return "SynthER"
-    return "GODA-paper" if key.get("count_transform") == "none" and key.get("validity") == "none" else "GODA"
+    return "GODA-paper" if all(key.get(k) == v for k, v in PAPER_GODA.items()) else "GODA"
 
 
 def learner_name(key: dict) -> str:
@@ -68,6 +74,8 @@ def summarise(cell: Path) -> dict:
         k["cpu_seconds"] += r["cpu_seconds"] or 0.0
     by_kind = [{"stage": s, "kind": kind, **v, "mean_wall_seconds": v["wall_seconds"] / v["tasks"]}
                for (s, kind), v in sorted(kinds.items(), key=lambda kv: (STAGES.index(kv[0][0]), kv[0][1]))]
+    # the listed tasks' CPU seconds, the shares' denominator (grid.json's cpu_seconds counts only what the grid's
+    # last run computed: less than this in a resumed cell)
     busy = sum(r["cpu_seconds"] or 0.0 for r in rows)
     return {"cell": {k: grid.get(k) for k in ("only", "workers", "cores", "wall_seconds", "cpu_seconds",
                                               "cpu_utilisation", "machine_utilisation", "computed", "cached",
@@ -103,8 +111,8 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=None)
     args = p.parse_args(argv)
     s = summarise(args.cell)
-    only = dict(part.split("=", 1) for part in (s["cell"]["only"] or "").split(";") if "=" in part)
-    out = args.out or HERE / f"{only.get('scenarios', 'cell')}_{only.get('controllers', '')}".rstrip("_")
+    grid = json.loads((args.cell / "grid.json").read_text()).get("grid", {})  # the (sliced) grid it ran
+    out = args.out or HERE / "_".join("+".join(grid.get(k) or ["all"]) for k in ("scenarios", "controllers"))
     out.mkdir(parents=True, exist_ok=True)
     (out / "cell.json").write_text(json.dumps(s, indent=2) + "\n")
     (out / "cell.md").write_text(markdown(s))

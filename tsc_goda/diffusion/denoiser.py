@@ -64,6 +64,16 @@ class DenoiserConfig:
     block_linears: int = 2
     """residual_mlp: linear layers per block: 2 (matched: Linear-act-Linear) or 1 (published: x + Linear(act(x)))"""
 
+    def __post_init__(self):
+        check_emb_dim(self.emb_dim)
+
+
+def check_emb_dim(emb_dim: int) -> None:
+    """The noise and goal embeddings are half cosines, half sines (and the goal's half RTG, half timestep)."""
+    if emb_dim < 2 or emb_dim % 2:
+        raise ValueError(f"the embedding size must be even and at least 2 (half Fourier cosines, half sines): "
+                         f"got {emb_dim}")
+
 
 def sinusoidal(t: torch.Tensor, dim: int, max_period: float) -> torch.Tensor:
     half = dim // 2
