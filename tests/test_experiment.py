@@ -77,11 +77,35 @@ def test_grid_json_records_what_produced_the_results(local_run):
     prov = json.loads((out / "grid.json").read_text())["provenance"]
     head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True)
     assert prov["commit"] == (head.stdout.strip() if head.returncode == 0 else None)
+    assert ("uncommitted_diff_sha256" in prov) == bool(prov["uncommitted_changes"])  # which changes, when any
     assert prov["versions"]["torch"] == torch.__version__ and prov["versions"]["libsumo"]
     assert f"{os.cpu_count()} cores" in prov["machine"]
     # the CPU and torch's kernel level: runs reproduce to the digit only between like CPUs
     assert prov["cpu"].endswith(f"(torch kernels: {torch.backends.cpu.get_cpu_capability()})")
     assert prov["cpu"] != f" (torch kernels: {torch.backends.cpu.get_cpu_capability()})"
+
+
+def test_grid_json_records_the_code_at_the_grids_start_and_flags_a_change(local_run, tmp_path, monkeypatch):
+    """A long grid's provenance is the checkout its stages started from, not the one it finished in; a checkout
+    changed while the grid ran is flagged with what it became. (The grid re-run from its cache: no stage runs.)"""
+    import shutil
+
+    from tsc_goda import experiment
+
+    out = tmp_path / "again"
+    shutil.copytree(local_run[0], out)
+    seen = iter([{"commit": "aaa", "uncommitted_changes": False}, {"commit": "aaa", "uncommitted_changes": False},
+                 {"commit": "aaa", "uncommitted_changes": False},
+                 {"commit": "aaa", "uncommitted_changes": True, "uncommitted_diff_sha256": "d1"}])
+    monkeypatch.setattr(experiment, "provenance", lambda command=None: dict(next(seen), command=command))
+    run_grid(_grid(), out, "local", workers=1, quiet=True)
+    prov = json.loads((out / "grid.json").read_text())["provenance"]
+    assert prov["commit"] == "aaa" and not prov["uncommitted_changes"] and "code_changed_during_grid" not in prov
+    run_grid(_grid(), out, "local", workers=1, quiet=True)
+    prov = json.loads((out / "grid.json").read_text())["provenance"]
+    assert prov["commit"] == "aaa" and not prov["uncommitted_changes"]
+    assert prov["code_changed_during_grid"] == {"commit": "aaa", "uncommitted_changes": True,
+                                                "uncommitted_diff_sha256": "d1"}
 
 
 def test_grid_reports_what_the_stages_measure_on_its_evaluation_seeds(local_run, tmp_path):

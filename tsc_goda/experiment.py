@@ -6,7 +6,8 @@ simulation per process) and its output is cached under DIR/cache/<stage>/<hash o
 a `task.json` written last: a re-run after a crash, or of an extended grid, computes only what is missing.
 Results: DIR/results.csv, one row per (scenario, controller, augmentation, learner, seed), rewritten as each
 evaluation finishes (a grid that fails or is interrupted keeps the rows it reached); DIR/grid.json (timings,
-provenance) once the whole grid is done.
+provenance: the code at the grid's start, and what it was at the end if the checkout changed meanwhile) once the
+whole grid is done.
 
 Each worker gets an explicit torch thread budget (cores / workers): on 2 cores, two torch processes with 2 threads
 each were measured 1.4-50x slower than one at a time.
@@ -644,6 +645,10 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
+CODE_IDENTITY = ("commit", "uncommitted_changes", "uncommitted_diff_sha256")
+"""the provenance fields that name the code (run_grid compares them at a grid's start and end)"""
+
+
 def provenance(command: list[str] | None = None) -> dict:
     """What produced a result: the code's git commit (and whether the checkout had uncommitted changes), the
     versions of Python, tsc_goda and the packages that decide the numbers, the machine, the CPU (its model and the
@@ -659,11 +664,14 @@ def provenance(command: list[str] | None = None) -> dict:
     git = ["git", "-C", str(root)]
     head = subprocess.run([*git, "rev-parse", "HEAD"], capture_output=True, text=True)
     commit = head.stdout.strip() if head.returncode == 0 else None
-    dirty = None
+    dirty = diff = None
     if commit:
         status = subprocess.run([*git, "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                                 text=True)
         dirty = bool(status.stdout.strip()) if status.returncode == 0 else None
+        if dirty:  # which uncommitted changes: tells two runs of one dirty checkout apart
+            changes = subprocess.run([*git, "diff", "HEAD"], capture_output=True)
+            diff = hashlib.sha256(changes.stdout).hexdigest() if changes.returncode == 0 else None
     try:  # the grid's parent process does not load torch; its stage processes do, on this machine's device
         import torch
 
@@ -671,7 +679,7 @@ def provenance(command: list[str] | None = None) -> dict:
         kernels = torch.backends.cpu.get_cpu_capability()
     except ImportError:
         gpu, kernels = None, None
-    return {"commit": commit, "uncommitted_changes": dirty,
+    return {"commit": commit, "uncommitted_changes": dirty, **({"uncommitted_diff_sha256": diff} if diff else {}),
             "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__,
                          **{k: version(k) for k in PROVENANCE_PACKAGES}},
             "machine": f"{platform.machine()}, {os.cpu_count() or 1} cores, " + (gpu or "no GPU"),
@@ -709,6 +717,8 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     out.mkdir(parents=True, exist_ok=True)
     cache = out / "cache"
     waves, rows = plan(grid, cache)
+    # the code that runs the grid is the code at its start; a checkout changed while it ran is flagged at the end
+    prov = provenance(command)
     t0, ticks0 = time.perf_counter(), machine_cpu_times()
 
     def reached() -> None:  # the rows of the evaluations finished so far, cached ones included
@@ -732,8 +742,11 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     # busy core-seconds / available core-seconds over the grid's wall time (computed tasks only)
     stats["cpu_utilisation"] = round(stats["cpu_seconds"] / max(stats["wall_seconds"] * stats["cores"], 1e-9), 3) \
         if stats["computed"] else None
+    end = provenance(command)
+    if any(end.get(k) != prov.get(k) for k in CODE_IDENTITY):  # stages started after the change ran changed code
+        prov["code_changed_during_grid"] = {k: end.get(k) for k in CODE_IDENTITY}
     atomic_write_json(out / "grid.json", {"grid": grid, "only": only, "executor": executor, "workers": workers,
-                                          **stats, "provenance": provenance(command)})
+                                          **stats, "provenance": prov})
     return stats
 
 
