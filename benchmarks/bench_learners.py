@@ -8,10 +8,15 @@ depend on the values) — and then DataLight twice more:
 
 - with PyTorch's scaled-dot-product attention forced to its plain "math" kernel instead of the CPU default (flash),
 - under the profiler, to give the share of its step spent in attention (the SDPA kernels, softmax and batched
-  matmuls of the three self-attentions over sequences of 4, 2 and 8 tokens).
+  matmuls of the three self-attentions over sequences of 4, 2 and 8 tokens);
+- with its self-attentions run by `nn.MultiheadAttention`'s own forward (as before issue "Throughput"'s DataLight
+  change) beside DataLight's `SelfAttention` (the same ops with the packed q, k, v split by unbind), alternating,
+  the best of --repeats each, from the same initialisation on the same batches: both end with the same weights.
 
-Prints `datalight_vs_cql_step=`, `datalight_vs_bcq_step=`, `datalight_attention_share=` and
-`datalight_math_vs_flash_step=` (< 1: the math kernel is faster), and the per-step milliseconds.
+Prints `datalight_vs_cql_step=`, `datalight_vs_bcq_step=`, `datalight_attention_share=`,
+`datalight_math_vs_flash_step=` (< 1: the math kernel is faster), `datalight_stock_vs_ours_step=` (> 1: DataLight's
+own split is faster) with `datalight_stock_equals_ours=` (every weight equal to the bit after the steps), and the
+per-step milliseconds.
 Usage: `python benchmarks/bench_learners.py [--steps 40] [--threads 1]`.
 """
 
@@ -29,7 +34,7 @@ sys.path.insert(0, str(ROOT))
 
 from tsc_goda.algos import ALGOS  # noqa: E402
 from tsc_goda.algos.common import LearnerConfig, ReplayData  # noqa: E402
-from tsc_goda.algos.datalight import datalight_structure  # noqa: E402
+from tsc_goda.algos.datalight import SelfAttention, datalight_structure  # noqa: E402
 from tsc_goda.env.network import MOVEMENTS, PHASE_SETS  # noqa: E402
 from tsc_goda.train import ALGO_DEFAULTS  # noqa: E402
 
@@ -71,6 +76,15 @@ def step_ms(lrn, replay: ReplayData, batch: int, steps: int, warmup: int = 5) ->
     return (time.perf_counter() - t) / steps * 1e3
 
 
+def stock_attention(lrn):
+    """lrn with every DataLight SelfAttention run by nn.MultiheadAttention's own forward."""
+    for net in (lrn.q, lrn.q_target):
+        for m in net.modules():
+            if isinstance(m, SelfAttention):
+                m.self_attend = lambda x, m=m: torch.nn.MultiheadAttention.forward(m, x, x, x, need_weights=False)[0]
+    return lrn
+
+
 def attention_share(lrn, replay: ReplayData, batch: int, steps: int) -> float:
     from torch.profiler import ProfilerActivity, profile
 
@@ -90,6 +104,7 @@ def main(argv=None) -> int:
     p.add_argument("--steps", type=int, default=40)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--batch", type=int, default=256)
+    p.add_argument("--repeats", type=int, default=2, help="alternating runs of stock and DataLight's attention")
     args = p.parse_args(argv)
     torch.set_num_threads(args.threads)
     from torch.nn.attention import SDPBackend, sdpa_kernel
@@ -105,6 +120,16 @@ def main(argv=None) -> int:
     with sdpa_kernel(SDPBackend.MATH):
         ms["datalight_math"] = step_ms(learner("datalight", dl_replay, structure), dl_replay, args.batch,
                                        args.steps)
+    pair = {"ours": [], "stock": []}
+    for _ in range(args.repeats):  # alternate them; each run from the same initialisation on the same batches
+        for name in pair:
+            lrn = learner("datalight", dl_replay, structure)
+            pair[name].append((step_ms(lrn if name == "ours" else stock_attention(lrn), dl_replay, args.batch,
+                                       args.steps), lrn.q.state_dict()))
+    ms["datalight_stock"] = min(t for t, _ in pair["stock"])
+    ms["datalight_ours"] = min(t for t, _ in pair["ours"])
+    ours, stock = pair["ours"][-1][1], pair["stock"][-1][1]
+    same = list(ours) == list(stock) and all(torch.equal(ours[k], stock[k]) for k in ours)
     share = attention_share(learner("datalight", dl_replay, structure), dl_replay, args.batch,
                             max(5, args.steps // 4))
     for k, v in ms.items():
@@ -113,6 +138,8 @@ def main(argv=None) -> int:
     print(f"datalight_vs_bcq_step={ms['datalight'] / ms['bcq']:.2f}")
     print(f"datalight_attention_share={share:.3f}")
     print(f"datalight_math_vs_flash_step={ms['datalight_math'] / ms['datalight']:.3f}")
+    print(f"datalight_stock_vs_ours_step={ms['datalight_stock'] / ms['datalight_ours']:.3f}")
+    print(f"datalight_stock_equals_ours={same}")
     return 0
 
 

@@ -224,3 +224,35 @@ def test_learner_step_benchmark_times_datalight_on_its_own_view(capsys):
     out = dict(line.split("=") for line in capsys.readouterr().out.split())
     assert float(out["datalight_vs_cql_step"]) > 1
     assert 0.1 < float(out["datalight_attention_share"]) < 1
+    assert out["datalight_stock_equals_ours"] == "True" and float(out["datalight_stock_vs_ours_step"]) > 0
+
+
+@pytest.mark.parametrize("tokens, batch", [(4, 3072), (2, 2048), (8, 256), (3, 5)])
+def test_datalights_self_attention_is_torchs_float_for_float(tokens, batch):
+    """DataLight's SelfAttention trains with its own cut of the packed projection (strided views split by unbind,
+    not a contiguous copy and three selections): its output, with autograd and without, and every parameter's and
+    the input's gradient must be nn.MultiheadAttention's to the bit, so training results do not move; in evaluation
+    mode it is nn.MultiheadAttention's own forward."""
+    from tsc_goda.algos.datalight import SelfAttention
+
+    torch.manual_seed(0)
+    ours = SelfAttention(32, num_heads=4, batch_first=True)
+    torch.manual_seed(0)
+    stock = torch.nn.MultiheadAttention(32, num_heads=4, batch_first=True)
+    assert all(torch.equal(a, b) for a, b in zip(ours.state_dict().values(), stock.state_dict().values(), strict=True))
+    assert list(ours.state_dict()) == list(stock.state_dict())  # saved policies load unchanged
+    x = torch.randn(batch, tokens, 32)
+    xa, xb = x.clone().requires_grad_(), x.clone().requires_grad_()
+    g = torch.randn(batch, tokens, 32)
+    out_ours, out_stock = ours.self_attend(xa), stock(xb, xb, xb, need_weights=False)[0]
+    assert torch.equal(out_ours, out_stock)
+    (out_ours * g).sum().backward()
+    (out_stock * g).sum().backward()
+    assert torch.equal(xa.grad, xb.grad)
+    for (name, p), q in zip(ours.named_parameters(), stock.parameters(), strict=True):
+        assert torch.equal(p.grad, q.grad), name
+    with torch.no_grad():  # the TD target's forwards: training mode, no autograd
+        assert torch.equal(ours.self_attend(x), stock(x, x, x, need_weights=False)[0])
+    ours.eval(), stock.eval()
+    with torch.no_grad():  # evaluation: torch's fused fast path, the same one for both
+        assert torch.equal(ours.self_attend(x), stock(x, x, x, need_weights=False)[0])

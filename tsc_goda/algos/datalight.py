@@ -16,6 +16,7 @@ always zero and its CQL term summed over the batch).
 from __future__ import annotations
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 from tsc_goda.algos.common import Normalise
@@ -49,20 +50,45 @@ def sinusoidal_positions(n: int, dim: int) -> torch.Tensor:
     return pe
 
 
+class SelfAttention(nn.MultiheadAttention):
+    """`nn.MultiheadAttention` over batch-first tokens attending to themselves (`self_attend(x)`), its output only.
+
+    In training mode the forward is torch's own (`F.multi_head_attention_forward` for self-attention without masks or
+    dropout: the packed in-projection, `scaled_dot_product_attention`, the out-projection) op for op, except how q, k
+    and v are cut from the packed projection: as strided views split by `unbind`, where torch copies the projection
+    into a contiguous [3, T, N, E] tensor and takes three index selections (whose backward allocates a zero tensor
+    of the whole projection for each and sums the three). The floats are the same, forward and backward
+    (tests/test_learners.py, against nn.MultiheadAttention to the bit); the copies and zero-fills were a large part
+    of DataLight's step over 3 072 four-token sequences per batch (benchmarks/bench_learners.py). In evaluation mode,
+    where torch may take its fused fast path, it is `nn.MultiheadAttention` itself. The parameters, their
+    initialisation and the state-dict keys are nn.MultiheadAttention's, so policies saved before load unchanged."""
+
+    def self_attend(self, x: torch.Tensor) -> torch.Tensor:  # [N, T, E] -> [N, T, E]
+        if not self.training or self.dropout or not self._qkv_same_embed_dim \
+                or self.bias_k is not None or self.add_zero_attn or not self.batch_first or x.dim() != 3:
+            return self(x, x, x, need_weights=False)[0]
+        n, t, e = x.shape
+        h = self.num_heads
+        proj = F.linear(x.transpose(1, 0), self.in_proj_weight, self.in_proj_bias)  # [T, N, 3E]
+        q, k, v = (y.permute(1, 2, 0, 3) for y in proj.view(t, n, 3, h, e // h).unbind(2))
+        out = F.scaled_dot_product_attention(q, k, v, None, 0.0, False)
+        out = F.linear(out.permute(2, 0, 1, 3).reshape(n * t, e), self.out_proj.weight, self.out_proj.bias)
+        return out.view(t, n, e).transpose(1, 0)
+
+
 class SelfAttentionPool(nn.Module):
     """Tokens + positional encoding -> multi-head self-attention (residual, LayerNorm) -> mean over the tokens."""
 
     def __init__(self, dim: int, heads: int, n_tokens: int):
         super().__init__()
         self.register_buffer("pos", sinusoidal_positions(n_tokens, dim))
-        self.attn = nn.MultiheadAttention(dim, num_heads=heads, batch_first=True)
+        self.attn = SelfAttention(dim, num_heads=heads, batch_first=True)
         self.norm = nn.LayerNorm(dim)
 
     def forward(self, h: torch.Tensor) -> torch.Tensor:  # [..., T, d] -> [..., d]
         lead = h.shape[:-2]
         x = (h + self.pos).reshape(-1, *h.shape[-2:])
-        a, _ = self.attn(x, x, x, need_weights=False)
-        return self.norm(x + a).mean(1).reshape(*lead, h.shape[-1])
+        return self.norm(x + self.attn.self_attend(x)).mean(1).reshape(*lead, h.shape[-1])
 
 
 class DataLightNet(nn.Module):
@@ -82,7 +108,7 @@ class DataLightNet(nn.Module):
         self.seg_attn = SelfAttentionPool(dim, heads, self.seg_idx.shape[1])
         self.lane_attn = SelfAttentionPool(dim, heads, self.phase_movements.shape[1])
         self.current = nn.Parameter(torch.zeros(dim))
-        self.across = nn.MultiheadAttention(dim, num_heads=heads, batch_first=True)
+        self.across = SelfAttention(dim, num_heads=heads, batch_first=True)
         self.ln = nn.LayerNorm(dim)
         self.advantage = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, 1))
         self.value = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, 1))
@@ -94,8 +120,7 @@ class DataLightNet(nn.Module):
         phases = self.lane_attn(lanes[:, self.phase_movements])  # [B, P, d]
         cur = obs[:, self.phase_idx].unsqueeze(-1)  # raw one-hot
         phases = phases + cur * self.current
-        att, _ = self.across(phases, phases, phases, need_weights=False)
-        phases = self.ln(phases + att)
+        phases = self.ln(phases + self.across.self_attend(phases))
         adv = self.advantage(phases).squeeze(-1)  # [B, P]
         val = self.value(phases.mean(1))  # [B, 1]
         return val + adv - adv.mean(1, keepdim=True)
