@@ -507,3 +507,34 @@ def test_share_dose_fits_the_excess_over_the_same_seed_against_the_synthetic_sha
     assert out["per_10pct_s"] == pytest.approx(2.0)  # 20 s per 100 %: every point on the line
     lo, hi = out["per_10pct_ci"]
     assert lo < 2.0 < hi and hi - lo < 0.2
+
+
+def test_emb_dim_summary_compares_the_two_embeddings_over_augmentation_seeds(tmp_path):
+    """results/throughput/emb_dim/summarize.py: per embedding the mean ± std of each quality measure over the
+    augmentation seeds and 32 − 128 with Welch's interval; a CQL figure first averaged over its augmentation's CQL
+    seeds; the log-alone policies beside."""
+    aug, down = tmp_path / "aug", tmp_path / "down"
+    for v, base in (("e128", -7.0), ("e32", -8.0)):
+        for s in range(3):
+            (aug / f"{v}_s{s}").mkdir(parents=True)
+            (aug / f"{v}_s{s}" / "quality.json").write_text(json.dumps({
+                "real": {"heldout_min_l2": 2.3},
+                "goda": {"mean_rhat": base + 0.1 * s, "min_l2": 2.0, "dynamics_error_vs_real": 1.0,
+                         "before_projection": {"dynamics_error_vs_real": 1.0, "min_l2": 2.1}},
+                "validity": {"needed_projection": 0.3}}))
+            (aug / f"{v}_s{s}" / "metadata.json").write_text(json.dumps({"timings": {"train_seconds": 400.0}}))
+            for c in range(3):  # CQL seeds: travel time 260 + 10 s (e32) + c + s
+                (down / f"{v}_a{s}_c{c}").mkdir(parents=True)
+                (down / f"{v}_a{s}_c{c}" / "m.json").write_text(json.dumps(
+                    {"average_travel_time": 260.0 + (10 if v == "e32" else 0) + c + s}))
+    (down / "none_anone_c0").mkdir()
+    (down / "none_anone_c0" / "m.json").write_text(json.dumps({"average_travel_time": 271.0}))
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "throughput" / "emb_dim" / "summarize.py"), aug, down,
+                          "--out", tmp_path / "out"], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    md = (tmp_path / "out" / "emb_dim.md").read_text()
+    assert "| -6.9 ± 0.1 | -7.9 ± 0.1 | -1 [" in md, md  # r-hat: seeds 0-2 at -7.0, -6.9, -6.8
+    assert "| 262 ± 1 | 272 ± 1 | +10 [" in md, md  # CQL: each augmentation's 3 seeds averaged first
+    assert "CQL on the log alone: 271 s over 1 seeds." in md
+    rows = list(csv.DictReader(open(tmp_path / "out" / "emb_dim.csv")))
+    assert len(rows) == 6 and {r["cql_seeds"] for r in rows} == {"3"}
