@@ -97,7 +97,7 @@ def test_grid_json_records_the_code_at_the_grids_start_and_flags_a_change(local_
     seen = iter([{"commit": "aaa", "uncommitted_changes": False}, {"commit": "aaa", "uncommitted_changes": False},
                  {"commit": "aaa", "uncommitted_changes": False},
                  {"commit": "aaa", "uncommitted_changes": True, "uncommitted_diff_sha256": "d1"}])
-    monkeypatch.setattr(experiment, "provenance", lambda command=None: dict(next(seen), command=command))
+    monkeypatch.setattr(experiment, "code_identity", lambda: next(seen))
     run_grid(_grid(), out, "local", workers=1, quiet=True)
     prov = json.loads((out / "grid.json").read_text())["provenance"]
     assert prov["commit"] == "aaa" and not prov["uncommitted_changes"] and "code_changed_during_grid" not in prov

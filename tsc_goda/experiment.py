@@ -645,21 +645,9 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
-CODE_IDENTITY = ("commit", "uncommitted_changes", "uncommitted_diff_sha256")
-"""the provenance fields that name the code (run_grid compares them at a grid's start and end)"""
-
-
-def provenance(command: list[str] | None = None) -> dict:
-    """What produced a result: the code's git commit (and whether the checkout had uncommitted changes), the
-    versions of Python, tsc_goda and the packages that decide the numbers, the machine, the CPU (its model and the
-    vector instructions torch's kernels use: float results of the diffusion and learner stages differ between CPUs
-    whose kernels differ, so a run reproduces to the digit on a like machine only), and the command line."""
-    def version(pkg: str) -> str | None:
-        try:
-            return metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            return None
-
+def code_identity() -> dict:
+    """The code's git commit, whether the checkout has uncommitted changes to tracked files, and if so the sha256
+    of `git diff HEAD` (which changes: tells two runs of one dirty checkout apart). Cheap: three git calls."""
     root = Path(tsc_goda.__file__).resolve().parents[1]
     git = ["git", "-C", str(root)]
     head = subprocess.run([*git, "rev-parse", "HEAD"], capture_output=True, text=True)
@@ -669,9 +657,23 @@ def provenance(command: list[str] | None = None) -> dict:
         status = subprocess.run([*git, "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                                 text=True)
         dirty = bool(status.stdout.strip()) if status.returncode == 0 else None
-        if dirty:  # which uncommitted changes: tells two runs of one dirty checkout apart
+        if dirty:
             changes = subprocess.run([*git, "diff", "HEAD"], capture_output=True)
             diff = hashlib.sha256(changes.stdout).hexdigest() if changes.returncode == 0 else None
+    return {"commit": commit, "uncommitted_changes": dirty, **({"uncommitted_diff_sha256": diff} if diff else {})}
+
+
+def provenance(command: list[str] | None = None, code: dict | None = None) -> dict:
+    """What produced a result: the code (`code`, default `code_identity()` now), the versions of Python, tsc_goda
+    and the packages that decide the numbers, the machine, the CPU (its model and the vector instructions torch's
+    kernels use: float results of the diffusion and learner stages differ between CPUs whose kernels differ, so a run
+    reproduces to the digit on a like machine only), and the command line."""
+    def version(pkg: str) -> str | None:
+        try:
+            return metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            return None
+
     try:  # the grid's parent process does not load torch; its stage processes do, on this machine's device
         import torch
 
@@ -679,7 +681,7 @@ def provenance(command: list[str] | None = None) -> dict:
         kernels = torch.backends.cpu.get_cpu_capability()
     except ImportError:
         gpu, kernels = None, None
-    return {"commit": commit, "uncommitted_changes": dirty, **({"uncommitted_diff_sha256": diff} if diff else {}),
+    return {**(code_identity() if code is None else code),
             "versions": {"python": platform.python_version(), "tsc_goda": tsc_goda.__version__,
                          **{k: version(k) for k in PROVENANCE_PACKAGES}},
             "machine": f"{platform.machine()}, {os.cpu_count() or 1} cores, " + (gpu or "no GPU"),
@@ -718,7 +720,7 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     cache = out / "cache"
     waves, rows = plan(grid, cache)
     # the code that runs the grid is the code at its start; a checkout changed while it ran is flagged at the end
-    prov = provenance(command)
+    code = code_identity()
     t0, ticks0 = time.perf_counter(), machine_cpu_times()
 
     def reached() -> None:  # the rows of the evaluations finished so far, cached ones included
@@ -742,9 +744,9 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     # busy core-seconds / available core-seconds over the grid's wall time (computed tasks only)
     stats["cpu_utilisation"] = round(stats["cpu_seconds"] / max(stats["wall_seconds"] * stats["cores"], 1e-9), 3) \
         if stats["computed"] else None
-    end = provenance(command)
-    if any(end.get(k) != prov.get(k) for k in CODE_IDENTITY):  # stages started after the change ran changed code
-        prov["code_changed_during_grid"] = {k: end.get(k) for k in CODE_IDENTITY}
+    prov, end = provenance(command, code), code_identity()
+    if end != code:  # stages started after the change ran the changed code
+        prov["code_changed_during_grid"] = end
     atomic_write_json(out / "grid.json", {"grid": grid, "only": only, "executor": executor, "workers": workers,
                                           **stats, "provenance": prov})
     return stats
