@@ -68,7 +68,7 @@ SYNTHER_PUBLISHED = {
 SYNTHER_CONFIGS = ("published", "matched")
 
 
-def parse_args(argv=None):
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.augment", __doc__.splitlines()[0])
     p.add_argument("--dataset", default=None, help="offline log (dataset.npz from tsc_goda.collect); default: the "
                    "most recent log under runs/collect/")
@@ -124,7 +124,11 @@ def parse_args(argv=None):
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
     p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)  # testing aid
-    return p.parse_args(argv)
+    return p
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    return build_parser().parse_args(argv)
 
 
 GOAL_DEFAULTS = {"goal_selection": "return", "top_n": 0.1, "goal_scale": 1.2, "goal_ranking": "global"}
@@ -280,8 +284,9 @@ def synthetic_dataset(valid: dict, rtg: np.ndarray | None, timesteps: np.ndarray
     }
 
 
-def main(argv=None) -> int:
-    args = parse_args(argv)
+def run(args: argparse.Namespace) -> Path | None:
+    """Train the generator `args` describe (the parsed command line) and write its synthetic dataset; returns
+    the output folder (`dataset.npz`, `model.pt`, `metadata.json`, `quality.json`), or None for `--dry-run`."""
     check_options(args)
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -323,7 +328,7 @@ def main(argv=None) -> int:
                 "model": mcfg.to_dict(), "train": asdict(tcfg), "from_model": args.from_model}
     if args.dry_run:
         print(json.dumps(settings, indent=2, default=str))
-        return 0
+        return None
     out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
     print(f"augmenting into {out}", flush=True)
     if not args.resume:
@@ -404,6 +409,11 @@ def main(argv=None) -> int:
           f"{syn['rewards'].mean():.3f} vs real {real['rewards'].mean():.3f}{rhat}; "
           f"{vreport['needed_projection']:.1%} needed projection, {vreport['count_changed_by_more_than_half']:.1%} "
           f"had a count moved by > 0.5; {timings}")
+    return out
+
+
+def main(argv=None) -> int:
+    run(parse_args(argv))
     return 0
 
 
@@ -411,6 +421,9 @@ def _sha256(path) -> str:
     p = Path(path)
     p = p / "dataset.npz" if p.is_dir() else p
     return hashlib.sha256(p.read_bytes()).hexdigest()
+
+
+cli.callable_stage(__name__)  # tsc_goda.augment(...) is tsc_goda.api.augment(...)
 
 
 if __name__ == "__main__":

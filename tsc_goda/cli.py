@@ -15,6 +15,7 @@ import socket
 import sys
 import tempfile
 import threading
+import types
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
@@ -114,6 +115,22 @@ def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | N
     except BrokenPipeError:  # output piped into `head` and the like
         sys.stderr.close()
         return 0
+
+
+class _StageModule(types.ModuleType):
+    """A stage's module that is also its API function: `tsc_goda.collect(...)` calls `tsc_goda.api.collect(...)`,
+    whether `tsc_goda.collect` was reached as the package's attribute or imported as the module it is."""
+
+    def __call__(self, *args, **kwargs):
+        from tsc_goda import api
+
+        return getattr(api, self.__name__.rsplit(".", 1)[-1])(*args, **kwargs)
+
+
+def callable_stage(module_name: str) -> None:
+    """Make the stage module `module_name` callable as its `tsc_goda.api` function (not when run as __main__)."""
+    if module_name != "__main__":
+        sys.modules[module_name].__class__ = _StageModule
 
 
 def add_scenario_args(p: argparse.ArgumentParser, env: bool = True) -> None:

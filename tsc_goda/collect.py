@@ -8,6 +8,7 @@ dataset (the staging folder is removed).
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import platform
@@ -25,7 +26,7 @@ from tsc_goda.errors import UsageError
 from tsc_goda.rollout import run_episodes
 
 
-def parse_args(argv=None):
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.collect", __doc__.splitlines()[0])
     p.add_argument("--controller", default="fixed_time", help="fixed_time, webster, max_pressure, "
                    "efficient_max_pressure, advanced_max_pressure, advanced_colight, random")
@@ -47,7 +48,11 @@ def parse_args(argv=None):
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--dry-run", action="store_true", help="print the resolved configuration and exit")
     cli.add_scenario_args(p)
-    return p.parse_args(argv)
+    return p
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    return build_parser().parse_args(argv)
 
 
 def controller_spec(args) -> dict:
@@ -183,8 +188,9 @@ def check_options(args) -> tuple[dict, dict, tuple[str, ...]]:
     return env_kwargs, controller, tuple(v for v in views if v != args.observation)
 
 
-def main(argv=None) -> int:
-    args = parse_args(argv)
+def run(args: argparse.Namespace) -> Path:
+    """Collect the log `args` describe (the parsed command line); returns its folder (`dataset.npz`,
+    `metadata.json`), or None for `--dry-run`."""
     env_kwargs, controller, views = check_options(args)
     if args.out is None:
         parts = [cli.scenario_label(args), args.controller, f"eps{args.epsilon:g}", f"seed{args.seed}"]
@@ -194,7 +200,7 @@ def main(argv=None) -> int:
     if args.dry_run:
         print(json.dumps({"env": env_kwargs, "controller": controller, "samples": args.samples,
                           "seed": args.seed, "workers": args.workers, "out": args.out}, indent=2))
-        return 0
+        return None
     out = cli.check_out_dir(args.out, args.overwrite)
     print(f"collecting into {out}", flush=True)
     with cli.staged_output(out, args.overwrite) as stage:
@@ -213,7 +219,15 @@ def main(argv=None) -> int:
               else f"{sum(e['arrived'] for e in bt['episodes'])} vehicles arrived (no travel time: --no-travel-time)")
     print(f"wrote {out / 'dataset.npz'}: {meta['counts']['transitions']} transitions from "
           f"{meta['counts']['episodes']} episode(s) x {meta['counts']['intersections']} intersection(s); {travel}")
+    return out
+
+
+def main(argv=None) -> int:
+    run(parse_args(argv))
     return 0
+
+
+cli.callable_stage(__name__)  # tsc_goda.collect(...) is tsc_goda.api.collect(...)
 
 
 if __name__ == "__main__":

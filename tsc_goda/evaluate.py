@@ -11,6 +11,7 @@ others is refused, as are options that only apply to behaviour controllers.
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from tsc_goda import cli
@@ -21,7 +22,7 @@ from tsc_goda.rollout import run_episodes
 from tsc_goda.scenarios.generator import sha256
 
 
-def parse_args(argv=None):
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.evaluate", __doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group()
     src.add_argument("--controller", default=None, help="behaviour controller name")
@@ -39,7 +40,11 @@ def parse_args(argv=None):
     cli.add_scenario_args(p)
     # a policy's own settings unless given (and then they must match); a controller's defaults otherwise
     p.set_defaults(**{k: None for k in POLICY_SETTINGS})
-    return p.parse_args(argv)
+    return p
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    return build_parser().parse_args(argv)
 
 
 POLICY_SETTINGS = {"observation": ("--observation", "amp"), "delta_time": ("--delta-time", 15),
@@ -142,10 +147,11 @@ def check_options(args) -> None:
     cli.require_positive(args, "episodes", "workers")
 
 
-def main(argv=None) -> int:
+def run(args: argparse.Namespace) -> dict:
+    """Evaluate the policy or controller `args` describe (the parsed command line); writes `args.json` and
+    returns its metrics (means over the episodes, with `episodes` holding each one's)."""
     from tsc_goda.collect import controller_spec
 
-    args = parse_args(argv)
     check_options(args)
     if not args.policy and not args.controller:
         latest = cli.latest_run_file("train", "policy.pt", "--policy", None)
@@ -181,7 +187,15 @@ def main(argv=None) -> int:
     print(format_metrics(metrics))
     atomic_write_json(Path(args.json), metrics)
     print(f"wrote {args.json}")
+    return metrics
+
+
+def main(argv=None) -> int:
+    run(parse_args(argv))
     return 0
+
+
+cli.callable_stage(__name__)  # tsc_goda.evaluate(...) is tsc_goda.api.evaluate(...)
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ each were measured 1.4-50x slower than one at a time.
 
 from __future__ import annotations
 
+import argparse
 import csv
 import hashlib
 import io
@@ -752,7 +753,7 @@ def run_grid(grid: dict, out: Path, executor: str = "local", workers: int = 1, a
     return stats
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.experiment", __doc__.splitlines()[0])
     p.add_argument("grid", help="grid file (TOML), e.g. experiments/smoke.toml")
     p.add_argument("--executor", default="local", choices=("local", "ray"))
@@ -764,7 +765,11 @@ def main(argv=None) -> int:
                         f"{', '.join(SLICEABLE)}); a slice's tasks have the whole grid's cache keys, so slices run "
                         "into one --out add up to the whole grid")
     p.add_argument("--quiet", action="store_true")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
     grid = load_grid(args.grid)
     if args.only:
         grid = slice_grid(grid, args.only)

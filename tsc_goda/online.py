@@ -19,6 +19,7 @@ iteration; the best network by validation travel time is kept (theirs: the last 
 
 from __future__ import annotations
 
+import argparse
 import csv
 import json
 import os
@@ -40,7 +41,7 @@ CURVE_COLUMNS = ("episode", "scenario", "seed", "epsilon", "average_travel_time"
                  "update_seconds", "wall_seconds")
 
 
-def parse_args(argv=None):
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.online", __doc__.splitlines()[0])
     p.add_argument("--algo", default="advanced_colight", help="online learner: advanced_colight")
     p.add_argument("--episodes", type=int, default=40, help="training episodes")
@@ -70,8 +71,11 @@ def parse_args(argv=None):
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     cli.add_scenario_args(p)
     p.set_defaults(reward="queue")
-    args = p.parse_args(argv)
-    return args
+    return p
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    return build_parser().parse_args(argv)
 
 
 def _check(args) -> None:

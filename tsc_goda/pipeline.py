@@ -11,6 +11,7 @@ phases appears in the log while the log stays a fixed-time log (about 90 % of it
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
 from pathlib import Path
@@ -52,7 +53,7 @@ def pipeline_grid(profile: str, scenario: str, controller: str, epsilon: float) 
     }, "pipeline")
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.pipeline", __doc__.splitlines()[0])
     p.add_argument("--out", default="runs/pipeline", help="output folder (re-use it to resume)")
     p.add_argument("--profile", default="quick", choices=tuple(PROFILES))
@@ -62,7 +63,11 @@ def main(argv=None) -> int:
     p.add_argument("--executor", default="local", choices=("local", "ray"))
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--quiet", action="store_true")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
     grid = pipeline_grid(args.profile, args.scenario, args.controller, args.epsilon)
     out = Path(args.out)
     t0 = time.perf_counter()

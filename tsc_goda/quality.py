@@ -17,6 +17,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 from pathlib import Path
 
@@ -213,7 +214,7 @@ def plot_quality(points: dict, path: Path, title: str = "") -> None:
     plt.close(fig)
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.quality", __doc__.splitlines()[0])
     p.add_argument("--real", required=True, help="the real dataset (dataset.npz)")
     p.add_argument("--synthetic", nargs="+", required=True, help="NAME=PATH of synthetic datasets (dataset.npz)")
@@ -221,7 +222,11 @@ def main(argv=None) -> int:
     p.add_argument("--profile", default="cpu", choices=tuple(DYNAMICS_STEPS))
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="folder for quality.json and quality.png")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
     real, meta = data.load(args.real)
     syn = {}
     for item in args.synthetic:

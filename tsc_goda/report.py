@@ -8,6 +8,7 @@ controllers' own travel times alongside) and PNG figures.
 
 from __future__ import annotations
 
+import argparse
 import math
 from pathlib import Path
 
@@ -30,6 +31,11 @@ DELAY_NOTE = ("Where the **delay-inclusive travel time** (each vehicle's clock s
               "than {tol:.0%}, the cell shows it too, as `[DI x]`: there the average hides vehicles kept out of the "
               "network.")
 DELAY_TOLERANCE = 0.01
+HEADLINE_NOTE = ("Difference in average travel time, in % of the second training set's, of the policies trained on "
+                 "the log + GODA's samples: the mean over (scenario, log) cells of each cell's difference of seed "
+                 "means, with a 95 % hierarchical bootstrap interval (cells resampled, then the training seeds "
+                 "within each cell). Negative: GODA's policies are faster. `cells`: how many cells each "
+                 "comparison covers.")
 REFERENCES = {"max_pressure": "Max pressure", "advanced_max_pressure": "Advanced-MP",
               "advanced_colight": "Advanced-CoLight"}
 """controllers shown beside the behaviour log's own in every row, where behavior.csv has them"""
@@ -826,6 +832,103 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
     return "\n".join(out)
 
 
+HEADLINE_PAIRS = (("goda", "none"), ("goda", "synther"))
+LOG_LABELS = {"fixed_time": "fixed time", "max_pressure": "max pressure", "advanced_max_pressure": "Advanced-MP",
+              "advanced_colight": "Advanced-CoLight"}
+
+
+def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int = 10_000, level: float = 0.95,
+             seed: int = 0) -> pd.DataFrame:
+    """GODA - Original and GODA - SynthER in % of the second's travel time, per learner and kind of log and over
+    every log ("all"): the mean over (scenario, log) cells of each cell's relative difference of seed means, with a
+    hierarchical percentile bootstrap interval (the cells resampled, then the training seeds within each drawn cell),
+    so the interval says how far the average would move over other cells and seeds like these. Whole logs without an
+    ablation variant only; a cell counts where both training sets ran."""
+    runs = headline_runs(df)
+    rng = np.random.default_rng(seed)
+    rows = []
+    keys = ["learner", "controller", "scenario", "augmentation"]
+    cells = {k: g[metric].to_numpy(float) for k, g in runs.groupby(keys)}
+    learners = list(dict.fromkeys(runs["learner"]))
+    logs = [c for c in (*LOG_LABELS, *dict.fromkeys(runs["controller"])) if c in set(runs["controller"])]
+    for ln in learners:
+        for a, b in HEADLINE_PAIRS:
+            for log in (*dict.fromkeys(logs), "all"):
+                pairs = [(cells[(ln, c, sc, a)], cells[(ln, c, sc, b)]) for (l2, c, sc, aug) in cells
+                         if l2 == ln and aug == a and (log == "all" or c == log) and (ln, c, sc, b) in cells]
+                if not pairs:
+                    continue
+                rel = np.array([100 * (x.mean() - y.mean()) / y.mean() for x, y in pairs])
+                draws = hierarchical_draws(pairs, rng, n_boot)
+                lo, hi = np.quantile(draws, [(1 - level) / 2, 1 - (1 - level) / 2])
+                rows.append({"learner": ln, "log": log, "comparison": f"{AUG_LABELS[a]} − {AUG_LABELS[b]}",
+                             "cells": len(pairs), "difference_pct": round(float(rel.mean()), 2),
+                             "low_pct": round(float(lo), 2), "high_pct": round(float(hi), 2)})
+    return pd.DataFrame(rows)
+
+
+def hierarchical_draws(pairs: list[tuple[np.ndarray, np.ndarray]], rng, n_boot: int) -> np.ndarray:
+    """Bootstrap draws of the mean over cells of 100 (mean a - mean b) / mean b, `pairs` holding each cell's seeds
+    (a, b): each draw picks as many cells as there are with replacement, and each picked cell its seeds of a and of
+    b with replacement, independently of every other pick."""
+    pick = rng.integers(0, len(pairs), (n_boot, len(pairs)))
+    rel = np.empty(pick.shape)
+    for c, (a, b) in enumerate(pairs):
+        where = pick == c
+        m = int(where.sum())
+        ma = a[rng.integers(0, len(a), (m, len(a)))].mean(1)
+        mb = b[rng.integers(0, len(b), (m, len(b)))].mean(1)
+        rel[where] = 100 * (ma - mb) / mb
+    return rel.mean(1)
+
+
+def headline_markdown(table: pd.DataFrame) -> str:
+    """The README's headline table: one row per learner over every log, one column per comparison, each
+    "d % [lo, hi]" (negative: GODA's policies have the shorter travel times)."""
+    comps = list(dict.fromkeys(table["comparison"]))
+    allrows = table[table["log"] == "all"]
+    lines = ["| learner | cells | " + " | ".join(f"{c} (%)" for c in comps) + " |", "|---|---|" + "---|" * len(comps)]
+    for ln in dict.fromkeys(allrows["learner"]):
+        r = allrows[allrows["learner"] == ln].set_index("comparison")
+        cells = "/".join(dict.fromkeys(str(int(r.loc[c, "cells"])) for c in comps if c in r.index))
+        vals = [f"{r.loc[c, 'difference_pct']:+.1f} [{r.loc[c, 'low_pct']:+.1f}, {r.loc[c, 'high_pct']:+.1f}]"
+                if c in r.index else "" for c in comps]
+        lines.append(f"| {learner_label(ln)} | {cells} | " + " | ".join(vals) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_headline(table: pd.DataFrame, out: Path) -> list[Path]:
+    """One panel per comparison: the % difference per learner (rows) and kind of log (markers), 95 % intervals."""
+    plt = _plt()
+    comps = list(dict.fromkeys(table["comparison"]))
+    learners = list(dict.fromkeys(table["learner"]))
+    logs = list(dict.fromkeys(table["log"]))
+    fig, axes = plt.subplots(1, len(comps), figsize=(5.2 * len(comps), 1.0 * len(learners) + 1.6), sharey=True,
+                             squeeze=False)
+    markers = "osD^vP*X"
+    for ax, comp in zip(axes[0], comps, strict=True):
+        sub = table[table["comparison"] == comp]
+        for j, log in enumerate(logs):
+            t = sub[sub["log"] == log].set_index("learner").reindex(learners)
+            y = np.arange(len(learners)) + (j - (len(logs) - 1) / 2) * 0.8 / len(logs)
+            label = "all logs" if log == "all" else LOG_LABELS.get(log, log)
+            ax.errorbar(t["difference_pct"], y, xerr=[t["difference_pct"] - t["low_pct"],
+                                                      t["high_pct"] - t["difference_pct"]],
+                        fmt=markers[j % len(markers)], color="black" if log == "all" else f"C{j}",
+                        capsize=2, ms=5 if log == "all" else 4, label=label)
+        ax.axvline(0, color="grey", lw=0.8)
+        ax.set_yticks(np.arange(len(learners)), [learner_label(ln) for ln in learners])
+        ax.set_xlabel(f"{comp}: travel time difference (%)\n< 0: GODA's policies are faster")
+        ax.grid(axis="x", alpha=0.3)
+    axes[0][0].invert_yaxis()  # the first learner on top (the axes share y: invert once)
+    axes[0][-1].legend(title="behaviour log", fontsize=7, title_fontsize=8, loc="best")
+    fig.suptitle("GODA against the log alone and against SynthER (mean over cells, 95 % interval: cells, then seeds)",
+                 fontsize=9)
+    paths: list[Path] = []
+    _save(fig, out / "headline.png", paths)
+    return paths
+
+
 def make_report(results: str | Path, out: str | Path) -> dict:
     df, beh, _ = read_results(results)
     out = Path(out)
@@ -858,6 +961,13 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     table.to_csv(out / "travel_time.csv", index=False)
     (out / "cells.md").write_text("# Travel time per (scenario, log, learner)\n\n" + METRIC_NOTE + "\n\n"
                                   + cell_table(df, beh))
+    head_figs = []
+    if {"goda", "none", "synther"} <= set(df["augmentation"]):
+        head = headline(df)
+        head.to_csv(out / "headline.csv", index=False)
+        (out / "headline.md").write_text("# Headline: GODA against the log alone and SynthER\n\n"
+                                         + HEADLINE_NOTE + "\n\n" + headline_markdown(head))
+        head_figs = plot_headline(head, out)
     stats_md = statistics(df, beh)
     if stats_md:
         (out / "statistics.md").write_text("# GODA against the original data and SynthER\n\n" + stats_md)
@@ -866,7 +976,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         (out / "controllers.md").write_text("# Controllers on the evaluation seeds\n\n" + controllers_table(beh))
     if align_md:
         md += "\n" + align_md
-    figs = (plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
+    figs = (head_figs + plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
             + plot_delay_maps(df, out) + size_figs)
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
 
@@ -877,11 +987,15 @@ def mean_diff_ci(a, b, n_boot: int = 10_000, level: float = 0.95, seed: int = 0)
     return _diff([np.asarray(a, float)], [np.asarray(b, float)], n_boot, level, seed)[:3]
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.report", __doc__.splitlines()[0])
     p.add_argument("results", help="experiment folder (with results.csv) or a results.csv")
     p.add_argument("--out", required=True, help="report folder")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
     rep = make_report(args.results, args.out)
     print(rep["markdown"])
     tables = ", ".join(str(t) for t in (rep["table"], rep["csv"]) if t is not None)

@@ -27,7 +27,7 @@ from tsc_goda.algos.policy import policy_payload
 from tsc_goda.errors import UsageError, unknown
 
 
-def parse_args(argv=None):
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.train", __doc__.splitlines()[0])
     p.add_argument("--algo", required=True, help="bc, bcq, cql, datalight")
     p.add_argument("--dataset", action="append", default=None, help="dataset.npz (repeat for a union); default: "
@@ -61,7 +61,11 @@ def parse_args(argv=None):
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)
-    return p.parse_args(argv)
+    return p
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    return build_parser().parse_args(argv)
 
 
 # Per-learner defaults for what the learner's paper sets; everything else is shared (LearnerConfig). Why each:
@@ -242,6 +246,9 @@ def main(argv=None) -> int:
     print(f"wrote {Path(args.out) / 'policy.pt'}: {args.algo}, {cfg['steps']} steps on {cfg['transitions']} "
           f"transitions ({cfg['synthetic_transitions']} synthetic) in {cfg['train_seconds']} s")
     return 0
+
+
+cli.callable_stage(__name__)  # tsc_goda.train(...) is tsc_goda.api.train(...)
 
 
 if __name__ == "__main__":

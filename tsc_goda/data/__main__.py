@@ -13,6 +13,7 @@ DIR/NS/NAME-v0/. Import writes a tsc_goda log (dataset.npz + metadata.json) that
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 import numpy as np
@@ -23,7 +24,7 @@ from tsc_goda.errors import UsageError
 FORMATS = ("minari",)
 
 
-def parse_args(argv=None):
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.data", __doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True, parser_class=type(p))
     ex = sub.add_parser("export", help="a tsc_goda log -> a Minari dataset")
@@ -44,7 +45,11 @@ def parse_args(argv=None):
     sb.add_argument("--out", required=True, help="output folder for dataset.npz + metadata.json (+ views/)")
     sb.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     sb.add_argument("--quiet", action="store_true")
-    return p.parse_args(argv)
+    return p
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    return build_parser().parse_args(argv)
 
 
 def _subset(args) -> int:

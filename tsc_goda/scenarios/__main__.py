@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 from pathlib import Path
 
@@ -10,7 +11,7 @@ from tsc_goda.errors import unknown
 from tsc_goda.scenarios import REPO_SCENARIOS, scenario_folder, scenario_names
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.scenarios", "List or (re)generate the embedded SUMO scenarios.")
     sub = p.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="list the scenarios with their size and demand")
@@ -25,7 +26,11 @@ def main(argv=None) -> int:
     c.add_argument("--num-seconds", type=int, default=None, help="episode length; open-ended flows (endTime -1) "
                    "run up to it (default 3600 s, the datasets' and the literature's)")
     c.add_argument("--overwrite", action="store_true")
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
     if args.command == "import-cityflow":
         from tsc_goda.scenarios.cityflow import import_cityflow
 
