@@ -103,10 +103,10 @@ def test_evaluate_many_evaluates_again_a_policy_file_that_changed(tmp_path, sing
 
 
 def test_heldout_jobs_from_a_grids_results_name_each_policy_by_its_data(tmp_path):
-    """results/ablations/heldout/run.py --from-results: original data "none", SynthER "synther", the default variant
-    "goda", other variants by name (with the prefix) in the order asked, only those asked for, each seed once; a
-    second grid's file adds what the first lacks (goda_paper, a run without variants), rows outside --where left
-    out."""
+    """results/ablations/heldout/evaluate_heldout.py --from-results: original data "none", SynthER "synther", the
+    default variant "goda", other variants by name (with the prefix) in the order asked, only those asked for,
+    each seed once; a second grid's file adds what the first lacks (goda_paper, a run without variants), rows
+    outside --where left out."""
     import csv
     import subprocess
     import sys
@@ -123,7 +123,8 @@ def test_heldout_jobs_from_a_grids_results_name_each_policy_by_its_data(tmp_path
                                  ("goda", "cond=none"), ("goda", "rank=within")])
     write(tmp_path / "grid.csv", [("none", ""), ("goda_paper", "")])
     root = Path(__file__).resolve().parents[1]
-    res = subprocess.run([sys.executable, str(root / "results" / "ablations" / "heldout" / "run.py"), "--from-results",
+    script = root / "results" / "ablations" / "heldout" / "evaluate_heldout.py"
+    res = subprocess.run([sys.executable, str(script), "--from-results",
                           str(tmp_path / "abl.csv"), "--from-results", str(tmp_path / "grid.csv"), "--where",
                           "learner=cql", "--variants", "cond=none,lambda=1.0", "--prefix", "goda ", "--jobs",
                           str(tmp_path / "jobs.json"), "--jobs-only"], capture_output=True, text=True, cwd=root)
@@ -137,9 +138,10 @@ def test_heldout_jobs_from_a_grids_results_name_each_policy_by_its_data(tmp_path
 
 
 def test_heldout_table_joins_an_earlier_machines_rows_to_new_evaluations(tmp_path):
-    """run.py --jobs-from keeps an earlier jobs.json's jobs first and adds the new grid's variants; --skip-absent
-    evaluates none of the policies that are not on this machine; summarize.py --earlier takes those jobs' rows from
-    the heldout.csv the earlier machine wrote, the new ones from EVALS, and stops naming any job that has neither."""
+    """evaluate_heldout.py --jobs-from keeps an earlier jobs.json's jobs first and adds the new grid's variants;
+    --skip-absent evaluates none of the policies that are not on this machine; heldout_table.py --earlier takes
+    those jobs' rows from the heldout.csv the earlier machine wrote, the new ones from EVALS, and stops naming any job
+    that has neither."""
     import csv
     import subprocess
     import sys
@@ -152,7 +154,7 @@ def test_heldout_table_joins_an_earlier_machines_rows_to_new_evaluations(tmp_pat
     old = [["none", 0, "/gone/none0.pt"], ["none", 1, "/gone/none1.pt"], ["goda", 0, "/gone/goda0.pt"],
            ["goda", 1, "/gone/goda1.pt"]]
     (tmp_path / "old_jobs.json").write_text(json.dumps(old))
-    with open(out / "heldout.csv", "w", newline="") as f:  # as summarize.py wrote it on the earlier machine
+    with open(out / "heldout.csv", "w", newline="") as f:  # as heldout_table.py wrote it on the earlier machine
         w = csv.writer(f)
         w.writerow(["data", "seed", "policy", "eval_seeds", "average_travel_time", "delay_inclusive_travel_time",
                     "episode_return", "throughput"])
@@ -163,7 +165,8 @@ def test_heldout_table_joins_an_earlier_machines_rows_to_new_evaluations(tmp_pat
         w.writerow(["augmentation", "variant", "learner", "seed", "policy"])
         w.writerows([a, v, "datalight", k, f"/gone/new_{a}{v}{k}.pt"] for a, v in (("none", ""), ("goda", "lambda=1.0"))
                     for k in (0, 1))
-    res = subprocess.run([sys.executable, str(here / "run.py"), "--jobs-from", str(tmp_path / "old_jobs.json"),
+    res = subprocess.run([sys.executable, str(here / "evaluate_heldout.py"), "--jobs-from",
+                          str(tmp_path / "old_jobs.json"),
                           "--from-results", str(tmp_path / "new.csv"), "--variants", "lambda=1.0", "--jobs",
                           str(out / "jobs.json"), "--evals", str(tmp_path / "evals"), "--skip-absent"],
                          capture_output=True, text=True, cwd=root)
@@ -174,7 +177,7 @@ def test_heldout_table_joins_an_earlier_machines_rows_to_new_evaluations(tmp_pat
                                                                              "/gone/new_godalambda=1.01.pt"]]
     evals = tmp_path / "evals"
     assert not list(evals.glob("*.json"))
-    summarize = [sys.executable, str(here / "summarize.py"), str(evals), "--out", str(out), "--earlier",
+    summarize = [sys.executable, str(here / "heldout_table.py"), str(evals), "--out", str(out), "--earlier",
                  str(out / "heldout.csv")]
     (evals / "lambda1.0_seed0.json").write_text(json.dumps(
         {"episodes": [{"seed": 200}], "average_travel_time": 229.0, "delay_inclusive_travel_time": 0.0,
@@ -205,7 +208,8 @@ def _tsc_rows(tt):
 def test_retrained_policies_are_checked_against_the_committed_table(tmp_path):
     """results/tsc_cpu/heldout/retrained.py: policies trained again that equal the committed runs on every metric
     are written with an entry saying so; one value off refuses, writing nothing; --accept-differences writes them,
-    says by how much they differ, and run.py's held-out table then marks their log (‡), in the paper's order."""
+    says by how much they differ, and evaluate_heldout.py's held-out table then marks their log (‡), in the paper's
+    order."""
     import subprocess
     import sys
     from pathlib import Path
@@ -251,8 +255,8 @@ def test_retrained_policies_are_checked_against_the_committed_table(tmp_path):
     assert (written.average_travel_time - written.committed_average_travel_time).round(6).tolist() == [
         0.0] * 4 + [2.5] * 4
 
-    # run.py on a machine without any of the policy files: the kept rows, in the paper's order, the differing
-    # retrained log marked (here only fixed_time's rows differ, but the entry names both logs it retrained)
+    # evaluate_heldout.py on a machine without any of the policy files: the kept rows, in the paper's order, the
+    # differing retrained log marked (here only fixed_time's rows differ, but the entry names both logs it retrained)
     entries[0]["logs"] = ["jinan_1 fixed_time"]
     prov = json.loads((out / "provenance.json").read_text())
     (out / "provenance.json").write_text(json.dumps(dict(prov, retrained=entries)))
@@ -260,7 +264,8 @@ def test_retrained_policies_are_checked_against_the_committed_table(tmp_path):
                    "eval_seeds": "200;201;202", "average_travel_time": 220.0 + k + (a == "goda"),
                    "table_average_travel_time": 220.0 + k} for c in ("advanced_max_pressure", "fixed_time")
                   for a in ("goda", "goda_paper") for k in (0, 1)]).to_csv(out / "heldout.csv", index=False)
-    res = subprocess.run([sys.executable, str(here / "run.py"), "--results", str(grid / "results.csv"), "--keep",
+    res = subprocess.run([sys.executable, str(here / "evaluate_heldout.py"), "--results", str(grid / "results.csv"),
+                          "--keep",
                           "--out", str(out), "--evals", str(tmp_path / "evals")], capture_output=True, text=True,
                          cwd=root)
     assert res.returncode == 0, res.stderr

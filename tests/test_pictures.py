@@ -106,7 +106,7 @@ def test_travel_time_curve_of_a_training_run(single_log, tmp_path):
 
 
 def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tmp_path):
-    """results/ablations/summarize.py: a figure per ablation family (with the default GODA beside it), the table's
+    """results/ablations/ablation_tables.py: a figure per ablation family (with the default GODA beside it), the table's
     GODA - Original and GODA - SynthER columns, r_hat / min-L2 from each run's quality.json."""
     grid = tmp_path / "grid"
     grid.mkdir()
@@ -126,7 +126,7 @@ def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tm
                                                 "provenance": {"commit": "abc", "command": ["python", "-m", "x"],
                                                                "versions": {"torch": "9"}, "machine": "m"}}))
     out = tmp_path / "out"
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out,
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "ablation_tables.py"), grid, out,
                           "--grid-file", "experiments/a.toml"], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     assert sorted(p.name for p in out.glob("*.png")) == ["ablations.png", "gates.png", "goal_scale.png", "share.png"]
@@ -161,7 +161,7 @@ def test_ablation_summary_of_a_view_without_r_hat_uses_the_model_reward_and_its_
                   "augmented_dataset": "" if aug == "none" else q} for k in range(3)]
     write_csv(grid / "results.csv", rows)
     out = tmp_path / "out"
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out],
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "ablation_tables.py"), grid, out],
                          capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     summary = {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
@@ -193,7 +193,7 @@ def test_ablation_summary_marks_welch_and_regenerates_in_place_without_the_cache
     (grid / "grid.json").write_text(json.dumps({"grid": {"evaluate": {"seed": 100, "episodes": 3}},
                                                 "wall_seconds": 9.0}))
     out = tmp_path / "out"
-    script = str(ROOT / "results" / "ablations" / "summarize.py")
+    script = str(ROOT / "results" / "ablations" / "ablation_tables.py")
     res = subprocess.run([sys.executable, script, grid, out], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     table = (out / "table.md").read_text()
@@ -216,9 +216,9 @@ def test_ablation_summary_marks_welch_and_regenerates_in_place_without_the_cache
 
 
 def summarize_with_also(grid, out, also, where, *more) -> dict:
-    """results/ablations/summarize.py GRID OUT --also ALSO --also-where WHERE [MORE]; its summary.json by data."""
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "summarize.py"), grid, out, "--also",
-                          also, "--also-where", where, *more], capture_output=True, text=True, cwd=ROOT)
+    """results/ablations/ablation_tables.py GRID OUT --also ALSO --also-where WHERE [MORE]; its summary.json by data."""
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "ablations" / "ablation_tables.py"), grid, out,
+                          "--also", also, "--also-where", where, *more], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     return {r["data"]: r for r in json.loads((out / "summary.json").read_text())}
 
@@ -290,7 +290,7 @@ def test_ablation_summary_joins_a_committed_summary_with_its_sources_and_sample_
 
 
 def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
-    """results/tsc_cpu/finish.py: a slice in its own --out folder (another scenario) adds its runs and its
+    """results/tsc_cpu/merge_grid.py: a slice in its own --out folder (another scenario) adds its runs and its
     controllers; a run already in the main grid appears once; the parts' grid.json go to provenance."""
     def grid(folder, scenario, att, behaviour):
         folder.mkdir()
@@ -311,7 +311,7 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     for name in ("10_c", "0_a", "2_b"):
         (parts / f"{name}.json").write_text((main / "grid.json").read_text())
     out = tmp_path / "out"
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "finish.py"), main, "--also", other,
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "merge_grid.py"), main, "--also", other,
                           "--parts", parts, "--out", out], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     with open(out / "results.csv") as f:
@@ -329,7 +329,7 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
     new = grid(tmp_path / "new", ["jinan_1", "jinan_3"], 100.0, [111.0, 333.0])  # jinan_1 repeats committed runs
     (parts / "0_a.json").unlink()
     (parts / "16_new.json").write_text((new / "grid.json").read_text())
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "finish.py"), new, "--onto", out,
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "tsc_cpu" / "merge_grid.py"), new, "--onto", out,
                           "--parts", parts, "--out", out], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     with open(out / "results.csv") as f:
@@ -347,7 +347,7 @@ def test_finish_merges_slices_run_into_their_own_folders(tmp_path):
 
 
 def test_throughput_cell_sums_each_kind_of_task(tmp_path):
-    """results/throughput/cell.py: a bench_grid cell's tasks summed per kind (a policy's evaluation named by the
+    """results/throughput/cell_cost.py: a bench_grid cell's tasks summed per kind (a policy's evaluation named by the
     learner that trained it, GODA-paper told from GODA by its settings, BCQ's tau variant by its params)."""
     cell = tmp_path / "cell"
 
@@ -372,7 +372,7 @@ def test_throughput_cell_sums_each_kind_of_task(tmp_path):
         "only": "scenarios=jinan_1;controllers=fixed_time", "workers": 2, "cores": 2, "wall_seconds": 700.0,
         "cpu_utilisation": 0.8, "machine_utilisation": 0.81, "computed": 9, "cached": 0,
         "stage_seconds": {"collect": 90.0}, "provenance": {"commit": "abc", "cpu": "AMD EPYC (avx2)"}}))
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "throughput" / "cell.py"), cell, "--out",
+    res = subprocess.run([sys.executable, str(ROOT / "results" / "throughput" / "cell_cost.py"), cell, "--out",
                           tmp_path / "out"], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     md = (tmp_path / "out" / "cell.md").read_text()
@@ -510,7 +510,7 @@ def test_share_dose_fits_the_excess_over_the_same_seed_against_the_synthetic_sha
 
 
 def test_emb_dim_summary_compares_the_two_embeddings_over_augmentation_seeds(tmp_path):
-    """results/throughput/emb_dim/summarize.py: per embedding the mean ± std of each quality measure over the
+    """results/throughput/emb_dim/emb_dim_table.py: per embedding the mean ± std of each quality measure over the
     augmentation seeds and 32 − 128 with Welch's interval; a CQL figure first averaged over its augmentation's CQL
     seeds; the log-alone policies beside."""
     aug, down = tmp_path / "aug", tmp_path / "down"
@@ -529,8 +529,9 @@ def test_emb_dim_summary_compares_the_two_embeddings_over_augmentation_seeds(tmp
                     {"average_travel_time": 260.0 + (10 if v == "e32" else 0) + c + s}))
     (down / "none_anone_c0").mkdir()
     (down / "none_anone_c0" / "m.json").write_text(json.dumps({"average_travel_time": 271.0}))
-    res = subprocess.run([sys.executable, str(ROOT / "results" / "throughput" / "emb_dim" / "summarize.py"), aug, down,
-                          "--out", tmp_path / "out"], capture_output=True, text=True, cwd=ROOT)
+    script = ROOT / "results" / "throughput" / "emb_dim" / "emb_dim_table.py"
+    res = subprocess.run([sys.executable, str(script), aug, down, "--out", tmp_path / "out"], capture_output=True,
+                         text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     md = (tmp_path / "out" / "emb_dim.md").read_text()
     assert "| -6.9 ± 0.1 | -7.9 ± 0.1 | -1 [" in md, md  # r-hat: seeds 0-2 at -7.0, -6.9, -6.8

@@ -491,8 +491,9 @@ def test_row_filters_parse_pairs_and_name_a_bad_item(tmp_path):
     root = Path(__file__).resolve().parents[1]
     (tmp_path / "grid").mkdir()
     (tmp_path / "grid" / "results.csv").write_text("scenario,controller,augmentation,variant,learner,seed\n")
-    res = subprocess.run([sys.executable, str(root / "results" / "ablations" / "summarize.py"), str(tmp_path / "grid"),
-                          str(tmp_path / "out"), "--also", str(tmp_path / "grid" / "results.csv"), "--also-where",
-                          "controller"], capture_output=True, text=True, cwd=root)
+    res = subprocess.run([sys.executable, str(root / "results" / "ablations" / "ablation_tables.py"),
+                          str(tmp_path / "grid"), str(tmp_path / "out"), "--also",
+                          str(tmp_path / "grid" / "results.csv"), "--also-where", "controller"],
+                         capture_output=True, text=True, cwd=root)
     assert res.returncode != 0 and "--also-where 'controller': expected COLUMN=VALUE" in res.stderr
     assert "Traceback" not in res.stderr

@@ -1,5 +1,5 @@
 """Markdown table of the behaviour controllers' travel times (mean ± std over the evaluation episodes) from the JSON
-files `run.sh` wrote."""
+files `evaluate_controllers.sh` wrote."""
 
 import json
 import sys

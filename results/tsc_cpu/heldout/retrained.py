@@ -1,5 +1,5 @@
-"""Check that policies trained again on this machine are the committed evidence grid's own, before run.py evaluates
-them on held-out seeds.
+"""Check that policies trained again on this machine are the committed evidence grid's own, before
+evaluate_heldout.py evaluates them on held-out seeds.
 
 The held-out check needs each log's policy files; a machine that did not run a part has none, so the part's CQL GODA
 and GODA-paper policies are trained again with the grid's `--only` into a fresh folder (same cache keys, so the same
@@ -11,7 +11,7 @@ whose policy paths run.py then reads, beside the committed travel time) and adds
 of policies that are not the table's is not a check of the table's policies. With --accept-differences it writes
 them anyway and records the differences (how many runs, the largest travel-time change): the retrained policies are
 then the same configuration trained again on another machine (float results of the diffusion and learner stages
-depend on the CPU's kernels), and run.py's held-out table marks their logs.
+depend on the CPU's kernels), and evaluate_heldout.py's held-out table marks their logs.
 
 Usage: python results/tsc_cpu/heldout/retrained.py GRID [--committed results/tsc_cpu] [--out DIR] [--rtol 1e-9]
        [--accept-differences] [--note TEXT]
@@ -28,7 +28,7 @@ import pandas as pd
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 sys.path.insert(0, str(HERE.parent))
-from finish import join_committed, paper_order  # noqa: E402
+from merge_grid import join_committed, paper_order  # noqa: E402
 
 RUN_KEY = ["scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed"]
 METRICS = ["average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled", "inserted",

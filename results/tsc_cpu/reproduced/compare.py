@@ -15,7 +15,7 @@ import pandas as pd
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 sys.path.insert(0, str(HERE.parent))
-from finish import join_committed  # noqa: E402
+from merge_grid import join_committed  # noqa: E402
 
 KEY = ["scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed"]
 METRICS = ["average_travel_time", "delay_inclusive_travel_time", "throughput", "episode_return", "mean_queue"]

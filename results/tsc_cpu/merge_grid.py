@@ -1,6 +1,6 @@
 """Commit-ready copy of the evidence grid's results: results.csv, behavior.csv, the report and provenance.json.
 
-Usage: python results/tsc_cpu/finish.py GRID_DIR [--also RESULTS_CSV_OR_GRID_DIR ...] [--parts PARTS_DIR]
+Usage: python results/tsc_cpu/merge_grid.py GRID_DIR [--also RESULTS_CSV_OR_GRID_DIR ...] [--parts PARTS_DIR]
        [--out results/tsc_cpu]
 
 GRID_DIR is the experiment's --out after a run covering every finished slice (a rerun of the union of the slices
@@ -117,7 +117,7 @@ def main() -> None:
         "commit": here["commit"],
         "command": "python -m tsc_goda.experiment experiments/paper_tsc_cpu.toml --only 'scenarios=...;"
                    "controllers=...' --executor local --workers 2 --out GRID (one slice per part below; the log-size "
-                   "study: experiments/log_size.toml into the same GRID), then python results/tsc_cpu/finish.py "
+                   "study: experiments/log_size.toml into the same GRID), then python results/tsc_cpu/merge_grid.py "
                    "GRID [--also LOG_SIZE_RESULTS_CSV] [--also OTHER_SLICE_GRID_DIR ...] --parts PARTS",
         "grid": run["grid"],
         "parts": [{k: v for k, v in x.items() if k != "grid"} | {"only": x.get("only")} for x in parts],

@@ -3,7 +3,7 @@ differences against SynthER and the original data with bootstrap 95 % intervals,
 
 Each policy is evaluated on SUMO seeds 100-102 (disjoint from the collection seeds 0-8) where all three exist.
 
-Usage: python results/goals/summarize.py RUNS_DIR ORIGINAL_RUNS_DIR AUG_DIR > results/goals/table.md
+Usage: python results/goals/goal_ranking_table.py RUNS_DIR ORIGINAL_RUNS_DIR AUG_DIR > results/goals/table.md
 (RUNS_DIR/<aug>__cql__seed<k>/metrics.json, ORIGINAL_RUNS_DIR/before__cql__seed<k>/metrics.json,
 AUG_DIR/<aug>/quality.json)."""
 

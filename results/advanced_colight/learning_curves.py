@@ -1,6 +1,6 @@
 """One figure with every scenario's Advanced-CoLight learning curve (validation travel time, greedy, seed 500, and
 the epsilon-greedy training episodes), from results/advanced_colight/<scenario>/learning_curve.csv.
-Usage: python results/advanced_colight/curves.py  -> results/advanced_colight/learning_curves.png"""
+Usage: python results/advanced_colight/learning_curves.py  -> results/advanced_colight/learning_curves.png"""
 
 import csv
 from pathlib import Path

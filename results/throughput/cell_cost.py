@@ -1,4 +1,4 @@
-"""Where one (scenario, log) cell of the evidence grid spends its time: `python results/throughput/cell.py CELL`.
+"""Where one (scenario, log) cell of the evidence grid spends its time: `python results/throughput/cell_cost.py CELL`.
 
 CELL is a folder `benchmarks/bench_grid.py --out CELL` wrote (grid.json and cache/<stage>/<key>/task.json). Writes
 OUT/cell.md and OUT/cell.json (default OUT: results/throughput/<scenario>_<controller>/): the cell's wall seconds,

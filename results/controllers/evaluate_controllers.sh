@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Behaviour controllers on the five embedded scenarios, 3 evaluation episodes each (seeds 100, 101, 102: disjoint
 # from the collection seeds 0.. and from Advanced-CoLight's training seeds 0-39 and validation seed 500), 2 runs in
-# parallel (JOBS=N for another count). Usage: bash results/controllers/run.sh OUTDIR [CONTROLLER ...]   (then python results/controllers/table.py OUTDIR)
+# parallel (JOBS=N for another count). Usage: bash results/controllers/evaluate_controllers.sh OUTDIR [CONTROLLER ...]   (then python results/controllers/table.py OUTDIR)
 set -euo pipefail
 out=${1:-results/controllers/raw}
 shift || true

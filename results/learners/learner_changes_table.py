@@ -1,7 +1,7 @@
 """Before -> after table for the learner changes of issue "GODA samples ... DataLight as published": DataLight
 (self-attention + positional encoding, gamma 0.8, rewards x 0.25) and CQL (reward scale 1 / std(r) vs raw).
 Per policy the mean travel time over SUMO seeds 100-102; mean ± std over training seeds 0-2; bootstrap 95 % CI.
-Usage: python results/learners/summarize.py RUNS_DIR"""
+Usage: python results/learners/learner_changes_table.py RUNS_DIR"""
 
 import json
 import sys

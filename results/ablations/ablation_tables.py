@@ -11,7 +11,7 @@ SynthER as lines; and `ablations.png` with every variant.
 Also provenance.json: the grid file, the commands, the grid run's wall time, CPU utilisation and stage seconds
 (GRID_DIR/grid.json), the commit and package versions.
 
-Usage: python results/ablations/summarize.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
+Usage: python results/ablations/ablation_tables.py GRID_DIR OUT_DIR [--name ablations] [--default lambda=1.2]
        [--grid-file experiments/X.toml] [--note TEXT] [--also RESULTS_CSV --also-where k=v,...]
 
 With --also, the rows are ordered Original, SynthER, then GODA's variants as --grid-file lists them.

@@ -1,5 +1,5 @@
 """Budget checks of the evidence grid -> results/tsc_cpu/budgets/{curves.csv, bcq_tau.csv, diffusion.csv, table.md,
-learning_curves.png}. Usage: python results/tsc_cpu/budgets/summarize.py BUDGET_RUNS GRID_DIR
+learning_curves.png}. Usage: python results/tsc_cpu/budgets/budget_tables.py BUDGET_RUNS GRID_DIR
 
 BUDGET_RUNS: the OUT_DIR of run.sh / diffusion.sh; GRID_DIR: the evidence grid (for the 10 000-step GODA run).
 """

@@ -1,5 +1,5 @@
 """GODA's denoiser with a 32-wide noise and goal embedding against the default 128 (issue "Throughput", lever 5):
-`python results/throughput/emb_dim/summarize.py AUG DOWN [--out DIR]`.
+`python results/throughput/emb_dim/emb_dim_table.py AUG DOWN [--out DIR]`.
 
 AUG holds one folder per augmentation, `e128_s<S>` and `e32_s<S>` (`python -m tsc_goda.augment --dataset LOG --method
 goda --profile cpu --samples 20000 --seed S --goal-scale 1.2 --top-n 0.1 --goal-selection return --threads 1 --out

@@ -4,7 +4,7 @@ being best on 100-102 is judged on episodes it was not picked on. jobs.json list
 run.sh evaluated them; this writes heldout.csv (one row per policy) and heldout.md (mean ± std over training seeds,
 differences with 95 % bootstrap intervals).
 
-Usage: python results/ablations/heldout/summarize.py EVAL_DIR [--out results/ablations/heldout] [--earlier CSV]
+Usage: python results/ablations/heldout/heldout_table.py EVAL_DIR [--out results/ablations/heldout] [--earlier CSV]
 """
 
 import argparse

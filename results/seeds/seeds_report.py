@@ -1,6 +1,6 @@
 """Commit-ready copy of a more-seeds grid (experiments/seeds_fixed_time.toml) with its report and a reproduction check.
 
-Usage: python results/seeds/summarize.py GRID OUT [--committed results/tsc_cpu/results.csv] [--parts GRID_JSON ...]
+Usage: python results/seeds/seeds_report.py GRID OUT [--committed results/tsc_cpu/results.csv] [--parts GRID_JSON ...]
        [--note TEXT]
 
 Copies GRID's results.csv and behavior.csv into OUT, writes OUT/report/ (python -m tsc_goda.report: with 8 seeds a
@@ -56,7 +56,7 @@ def main() -> None:
         shutil.copyfile(grid / name, out / name)
     run = json.loads((grid / "grid.json").read_text())
     prov = {**run.pop("provenance", {}), "grid": run.pop("grid", None), "run": run,
-            "summarised_with": ["python", "results/seeds/summarize.py", *sys.argv[1:]]}
+            "summarised_with": ["python", "results/seeds/seeds_report.py", *sys.argv[1:]]}
     if args.parts:
         prov["parts"] = [{k: v for k, v in json.loads(Path(f).read_text()).items() if k not in ("grid", "provenance")}
                          for f in args.parts]

@@ -1,7 +1,7 @@
 """Copy trained Advanced-CoLight runs into the repository: the best weights into behavior_policies/weights/ (with
 index.json), the learning curves, summaries and configs into results/advanced_colight/<scenario>/.
 
-Usage: python results/advanced_colight/ship.py RUNS_DIR [SCENARIO ...]   (RUNS_DIR/<scenario>/ from
+Usage: python results/advanced_colight/ship_weights.py RUNS_DIR [SCENARIO ...]   (RUNS_DIR/<scenario>/ from
 `python -m tsc_goda.online --scenario S --episodes 40 --workers 2 --out RUNS_DIR/S`)
 """
 

@@ -1,5 +1,5 @@
 """Held-out evaluation (SUMO seeds 200-202; the tables used 100-102) of an ablation's policies, 2 at a time, so that a
-variant picked for being best on 100-102 is judged on episodes it was not picked on; summarize.py then writes the
+variant picked for being best on 100-102 is judged on episodes it was not picked on; heldout_table.py then writes the
 table. jobs.json lists [name, training seed, policy]; the policies are paths into the grid's cache on the machine
 that ran it. `--from-results` writes jobs.json from a grid's results.csv first: the original data is "none",
 SynthER "synther", the default variant "goda", any other variant its name (after `--prefix`, in --variants' order),
@@ -8,12 +8,13 @@ results/tsc_cpu/results.csv and results/ablations/jinan_1_fixed_time_cql/results
 `--where scenario=jinan_1,controller=fixed_time,learner=cql,log_fraction=1.0 --variants
 lambda=1.1,lambda=1.0,share=0.25,cond=none --prefix "goda "`.
 
-Usage: python results/ablations/heldout/run.py --jobs DIR/jobs.json --evals EVALS [--scenario jinan_1]
-       python results/ablations/heldout/run.py --from-results GRID/results.csv [--from-results GRID2/results.csv]
+Usage: python results/ablations/heldout/evaluate_heldout.py --jobs DIR/jobs.json --evals EVALS [--scenario jinan_1]
+       python results/ablations/heldout/evaluate_heldout.py --from-results GRID/results.csv
+           [--from-results GRID2/results.csv]
            [--where learner=cql,controller=fixed_time] --default-variant lambda=1.2 [--variants NAME,NAME]
            [--prefix "goda "] [--jobs-from DIR/jobs.json] [--jobs-only] [--skip-absent] --jobs DIR/jobs.json
            --evals EVALS
-then:  python results/ablations/heldout/summarize.py EVALS --out DIR [--earlier DIR/heldout.csv]
+then:  python results/ablations/heldout/heldout_table.py EVALS --out DIR [--earlier DIR/heldout.csv]
 """
 
 import argparse
@@ -25,7 +26,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[2]))
 sys.path.insert(0, str(HERE))
-from summarize import stem  # noqa: E402
+from heldout_table import stem  # noqa: E402
 
 from tsc_goda.cli import run_main  # noqa: E402
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
@@ -81,7 +82,7 @@ def main() -> None:
     p.add_argument("--jobs-only", action="store_true", help="write --jobs from --from-results and stop")
     p.add_argument("--skip-absent", action="store_true",
                    help="evaluate only the jobs whose policy file is on this machine (another machine's policies: "
-                        "summarize.py --earlier takes their rows from the heldout.csv that machine wrote)")
+                        "heldout_table.py --earlier takes their rows from the heldout.csv that machine wrote)")
     args = p.parse_args()
     if args.from_results:
         where = column_values(args.where, "--where")

@@ -7,8 +7,8 @@ GODA - GODA-paper with a 95 % bootstrap interval over seeds, beside the table's 
 With --keep, the rows already in heldout.csv for logs not evaluated now (their policy files are on another machine)
 stay, and the earlier runs' provenance is kept under "earlier" in provenance.json.
 
-Usage: python results/tsc_cpu/heldout/run.py [--results results/tsc_cpu/results.csv] [--evals DIR] [--workers 2]
-       [--keep]
+Usage: python results/tsc_cpu/heldout/evaluate_heldout.py [--results results/tsc_cpu/results.csv] [--evals DIR]
+       [--workers 2] [--keep]
 """
 
 import argparse
@@ -24,7 +24,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "results" / "tsc_cpu"))
-from finish import paper_order  # noqa: E402
+from merge_grid import paper_order  # noqa: E402
 
 from tsc_goda.evaluate import evaluate_many  # noqa: E402
 from tsc_goda.experiment import provenance  # noqa: E402
@@ -79,7 +79,7 @@ def main() -> None:
         old = old[[(s, c) not in now for s, c in zip(old.scenario, old.controller, strict=True)]]
         res = pd.concat([old, res], ignore_index=True)
         if prev:
-            earlier = [*prev.pop("earlier", []), *([prev] if "command" in prev else [])]  # run.py's own runs
+            earlier = [*prev.pop("earlier", []), *([prev] if "command" in prev else [])]  # this script's own runs
     if res.empty:
         raise SystemExit(f"no {args.learner} GODA / GODA-paper policy file of {args.results} is on this machine")
     # rows in the paper's order (the grid's scenarios, then its logs), whichever machine evaluated them
