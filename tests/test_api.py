@@ -47,3 +47,10 @@ def test_collect_and_load_dataset_round_trip(tmp_path):
                                             "params": {"steps": [1, 1, 1, 1]}}
         assert d.metadata["episode_seeds"][0] == 3
         assert np.array_equal(d["actions"], d.arrays["actions"])
+
+
+def test_api_refuses_an_option_that_is_the_functions_own_argument(tmp_path):
+    with pytest.raises(UsageError, match="'dataset' is an argument of the function"):
+        tsc_goda.train(tmp_path / "a.npz", dataset=str(tmp_path / "b.npz"))
+    with pytest.raises(UsageError, match="'controller' is an argument of the function"):
+        tsc_goda.evaluate("max_pressure", scenario="single_intersection", controller="random")

@@ -2,6 +2,7 @@
 
 import argparse
 import html
+import json
 import os
 import re
 import subprocess
@@ -27,11 +28,26 @@ def test_readme_is_a_front_page():
     assert len(lines) <= 150, f"README.md has {len(lines)} lines; details go to docs/, studies to results/"
     long = [i + 1 for i, line in enumerate(lines) if len(line) > 200]
     assert not long, f"README.md lines over 200 characters: {long}"
-    for pattern in (r"\bpart \d+", r"beside a CI run", r"\bsession\b", r"AMD EPYC", r"Xeon", r"not run yet"):
-        assert not re.search(pattern, text, re.IGNORECASE), f"README.md narrates runs: '{pattern}'"
+    assert not narration(text), f"README.md narrates runs: {narration(text)}"
     for needed in ("python -m tsc_goda.pipeline", "python -m pytest -q tests", "## Use your own network",
                    "```python", "## Citation", "## License"):
         assert needed in text, f"README.md lacks {needed!r}"
+
+
+NARRATION = (r"\bpart \d+", r"beside a CI run", r"\bsession\b", r"AMD EPYC", r"Xeon", r"not run yet",
+             r"\bin a run\b", r"since commits?")
+
+
+def narration(text: str) -> list[str]:
+    """The run-narrative phrases in `text` (which part ran where, beside what): provenance.json's job, not prose's."""
+    return [p for p in NARRATION if re.search(p, text, re.IGNORECASE)]
+
+
+def test_docs_and_study_readmes_do_not_narrate_runs():
+    pages = [*sorted((ROOT / "docs").glob("*.md")), ROOT / "results" / "README.md",
+             *sorted((ROOT / "results").glob("*/README.md"))]
+    found = {str(p.relative_to(ROOT)): narration(p.read_text()) for p in pages}
+    assert not {k: v for k, v in found.items() if v}
 
 
 def test_readme_test_command_is_what_ci_runs():
@@ -79,9 +95,11 @@ def test_committed_headline_regenerates_from_the_committed_results():
 
 
 def python_examples() -> list[tuple[str, str]]:
-    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
-    return [(f"{p.relative_to(ROOT)}#{i}", code) for p in pages
-            for i, code in enumerate(re.findall(r"```python\n(.*?)```", p.read_text(), re.S))]
+    """Every Python block of the README, the docs pages and the API module's docstring (shown on the API page)."""
+    pages = [(p.relative_to(ROOT), p.read_text()) for p in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]]
+    pages.append(("tsc_goda/api.py", (ROOT / "tsc_goda" / "api.py").read_text().split('"""')[1]))
+    return [(f"{name}#{i}", code) for name, text in pages
+            for i, code in enumerate(re.findall(r"```python\n(.*?)```", text, re.S))]
 
 
 def test_there_are_python_examples_in_readme_and_docs():
@@ -164,7 +182,9 @@ def test_every_study_has_a_readme_with_the_six_headings_and_provenance():
         found = [h for h in STUDY_HEADINGS if re.search(rf"^{h}\s*$", text, re.MULTILINE)]
         assert found == STUDY_HEADINGS, f"{study.name}/README.md has the headings {found}"
         assert [text.index(h) for h in found] == sorted(text.index(h) for h in found), study.name
-        assert (study / "provenance.json").is_file(), f"{study.name} has no provenance.json"
+        assert isinstance(json.loads((study / "provenance.json").read_text()), dict), study.name
+        reading = text[text.index("## Reading"):text.index("## Regenerate")].strip().splitlines()[1:]
+        assert len([ln for ln in reading if ln.strip()]) <= 10, f"{study.name}: Reading has over 10 lines"
         assert f"({study.name}/README.md)" in index, f"results/README.md does not link {study.name}"
 
 

@@ -497,3 +497,30 @@ def test_row_filters_parse_pairs_and_name_a_bad_item(tmp_path):
                          capture_output=True, text=True, cwd=root)
     assert res.returncode != 0 and "--also-where 'controller': expected COLUMN=VALUE" in res.stderr
     assert "Traceback" not in res.stderr
+
+
+def test_headline_is_the_mean_over_cells_of_relative_differences_with_a_hierarchical_interval(tmp_path):
+    """ROWS by hand: GODA − Original per cell 100 (285 - 305) / 305, (260 - 250) / 250, (300 - 320) / 320; the
+    headline is their mean, per log (all fixed time here) and over all logs; the interval resamples cells, then
+    seeds, so it holds the mean; a cell counts only where both training sets ran."""
+    import pandas as pd
+
+    from tsc_goda.report import headline, headline_markdown
+
+    rows = ROWS + [("jinan_3", "fixed_time", "goda", "cql", 0, 100.0)]  # no Original or SynthER beside it
+    rep = report_of(tmp_path, rows)
+    table = pd.read_csv(rep / "headline.csv")
+    assert (rep / "headline.md").is_file() and (rep / "headline.png").is_file()
+    orig = table[(table["comparison"] == "GODA − Original") & (table["log"] == "all")].iloc[0]
+    want = np.mean([100 * (285 - 305) / 305, 100 * (260 - 250) / 250, 100 * (300 - 320) / 320])
+    assert orig["cells"] == 3 and orig["difference_pct"] == pytest.approx(want, abs=0.005)
+    assert orig["low_pct"] < want < orig["high_pct"]
+    assert orig["low_pct"] >= 100 * (300 - 320) / 320 - 2 and orig["high_pct"] <= 100 * (260 - 250) / 250 + 0.01
+    per_log = table[(table["comparison"] == "GODA − Original") & (table["log"] == "fixed_time")].iloc[0]
+    assert per_log["difference_pct"] == orig["difference_pct"]
+    md = headline_markdown(table)
+    assert f"| CQL | 3 | {orig['difference_pct']:+.1f} [{orig['low_pct']:+.1f}, {orig['high_pct']:+.1f}] |" in md
+    one = pd.DataFrame([("jinan_1", "fixed_time", a, "cql", 0, t) for a, t in (("none", 300.0), ("goda", 280.0),
+                                                                              ("synther", 290.0))], columns=HEADER)
+    single = headline(one)
+    assert single["low_pct"].isna().all() and "(no interval)" in headline_markdown(single)

@@ -70,27 +70,31 @@ def load_dataset(path: str | Path) -> Dataset:
     return Dataset(arrays, metadata, file)
 
 
-def collect(scenario: str | None = "jinan_1", controller: str = "fixed_time", **options) -> Path:
-    """Run a behaviour `controller` in SUMO on `scenario` and write an offline log; returns its `dataset.npz`.
+def collect(scenario: str | None = "jinan_1", controller: str = "fixed_time", **options) -> Path | None:
+    """Run a behaviour `controller` in SUMO on `scenario` and write an offline log; returns its `dataset.npz`
+    (None with `dry_run=True`, which prints the resolved configuration only).
 
     Options: those of `python -m tsc_goda.collect` (`samples`, `epsilon`, `seed`, `controller_params` as a dict,
     `workers`, `observation`, `net`/`routes` or `scenario_dir` instead of `scenario`, `out`, `quiet`, ...)."""
     from tsc_goda import collect as stage
 
     args = _stage_args(stage, dict(_scenario_option(scenario, options), controller=controller, **options))
-    return _require(stage.run(args), "collect") / "dataset.npz"
+    out = stage.run(args)
+    return None if out is None else out / "dataset.npz"
 
 
-def augment(dataset: str | Path | Dataset, method: str = "goda", **options) -> Path:
+def augment(dataset: str | Path | Dataset, method: str = "goda", **options) -> Path | None:
     """Train a diffusion model on `dataset` and write `samples` synthetic transitions: `method` "goda"
-    (conditioned on high return-to-go goals) or "synther" (unconditioned); returns the synthetic `dataset.npz`.
+    (conditioned on high return-to-go goals) or "synther" (unconditioned); returns the synthetic `dataset.npz`
+    (None with `dry_run=True`).
 
     Options: those of `python -m tsc_goda.augment` (`profile` "test", "cpu" or "paper", `samples`, `goal_scale`,
     `top_n`, `steps`, `seed`, `out`, `quiet`, ...)."""
     from tsc_goda import augment as stage
 
     args = _stage_args(stage, dict(options, dataset=_dataset_file(dataset), method=method))
-    return _require(stage.run(args), "augment") / "dataset.npz"
+    out = stage.run(args)
+    return None if out is None else out / "dataset.npz"
 
 
 def train(datasets: str | Path | Dataset | list, algo: str = "cql", **options) -> Path:
@@ -102,9 +106,9 @@ def train(datasets: str | Path | Dataset | list, algo: str = "cql", **options) -
     from tsc_goda import train as stage
 
     many = datasets if isinstance(datasets, list | tuple) else [datasets]
+    _own(options, "dataset")  # `datasets` is the argument
     args = _stage_args(stage, dict(options, dataset=[_dataset_file(d) for d in many], algo=algo))
-    stage.train(args)
-    return Path(args.out) / "policy.pt"
+    return stage.run(args)
 
 
 def evaluate(policy_or_controller: str | Path, scenario: str | None = "jinan_1", episodes: int = 1,
@@ -122,6 +126,7 @@ def evaluate(policy_or_controller: str | Path, scenario: str | None = "jinan_1",
     source = {"controller": which} if which in CONTROLLERS else {"policy": which}
     if "policy" in source and not Path(which).is_file():
         raise UsageError(f"'{which}' is neither a controller ({', '.join(sorted(CONTROLLERS))}) nor a policy file")
+    _own(options, "controller", "policy")  # `policy_or_controller` is the argument
     args = _stage_args(stage, dict(_scenario_option(scenario, options), episodes=episodes, **source, **options))
     return stage.run(args)
 
@@ -137,10 +142,11 @@ def _dataset_file(dataset: str | Path | Dataset) -> str:
     return str(path / "dataset.npz" if path.is_dir() else path)
 
 
-def _require(out: Path | None, stage: str) -> Path:
-    if out is None:
-        raise UsageError(f"{stage}: dry_run=True writes nothing; call it without dry_run to get a dataset")
-    return Path(out)
+def _own(options: dict, *names: str) -> None:
+    """Refuse options the function takes as its own arguments (given twice, one would be lost)."""
+    for name in names:
+        if name in options:
+            raise UsageError(f"'{name}' is an argument of the function, not an option: pass it once")
 
 
 def _stage_args(stage: ModuleType, options: dict) -> argparse.Namespace:

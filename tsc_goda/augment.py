@@ -43,7 +43,7 @@ PROFILES = {
     # seconds, for the tests
     "test": dict(width=64, n_blocks=2, emb_dim=32, steps=300, batch_size=128, heun_steps=16, ema_decay=0.99,
                  checkpoint_every=100, samples=512),
-    # ~10 minutes on 2 CPU cores (measured: see README), still shows the goal effect
+    # ~10 minutes on 2 CPU cores (measured: results/tsc_cpu/budgets/), still shows the goal effect
     "cpu": dict(width=256, n_blocks=4, emb_dim=128, steps=10_000, batch_size=256, heun_steps=32, ema_decay=0.999,
                 checkpoint_every=1000, samples=20_000),
     # the paper's settings (GPU recommended)
@@ -103,7 +103,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "(vehicles)")
     p.add_argument("--count-transform", default=None, choices=COUNT_TRANSFORMS,
                    help="transform of count-like features before standardising (inverted after sampling); default "
-                        "log1p (measured: see README)")
+                        "log1p (measured: results/goda_samples/)")
     p.add_argument("--conditioning", default=None, choices=CONDITIONINGS, help="GODA's denoiser conditioning "
                    "(default agc); the four ablation flags below apply to agc only")
     p.add_argument("--no-gated-skip", action="store_true", help="ablation: remove the long skip connections")

@@ -129,7 +129,7 @@ class _StageModule(types.ModuleType):
 
 def callable_stage(module_name: str) -> None:
     """Make the stage module `module_name` callable as its `tsc_goda.api` function (not when run as __main__)."""
-    if module_name != "__main__":
+    if module_name.startswith("tsc_goda."):  # not as __main__ (python -m) or __mp_main__ (a spawned worker)
         sys.modules[module_name].__class__ = _StageModule
 
 

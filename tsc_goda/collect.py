@@ -188,7 +188,7 @@ def check_options(args) -> tuple[dict, dict, tuple[str, ...]]:
     return env_kwargs, controller, tuple(v for v in views if v != args.observation)
 
 
-def run(args: argparse.Namespace) -> Path:
+def run(args: argparse.Namespace) -> Path | None:
     """Collect the log `args` describe (the parsed command line); returns its folder (`dataset.npz`,
     `metadata.json`), or None for `--dry-run`."""
     env_kwargs, controller, views = check_options(args)

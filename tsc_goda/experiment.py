@@ -450,7 +450,7 @@ def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
 
 
 COST_GUESS = {"collect": 150.0, "subset": 5.0, "augment": 300.0, "train": 45.0, "evaluate": 30.0}
-"""seconds per stage on 2 cores (jinan_1, the cpu budgets; README "Results"): only their order matters"""
+"""seconds per stage on 2 cores (jinan_1, the cpu budgets; results/throughput/): only their order matters"""
 
 
 def priorities(tasks: list[Task]) -> dict[str, float]:

@@ -33,9 +33,10 @@ DELAY_NOTE = ("Where the **delay-inclusive travel time** (each vehicle's clock s
 DELAY_TOLERANCE = 0.01
 HEADLINE_NOTE = ("Difference in average travel time, in % of the second training set's, of the policies trained on "
                  "the log + GODA's samples: the mean over (scenario, log) cells of each cell's difference of seed "
-                 "means, with a 95 % hierarchical bootstrap interval (cells resampled, then the training seeds "
-                 "within each cell). Negative: GODA's policies are faster. `cells`: how many cells each "
-                 "comparison covers.")
+                 "means, with a nominal 95 % hierarchical percentile-bootstrap interval (cells resampled, then "
+                 "the training seeds within each cell; none where one cell of one seed leaves nothing to "
+                 "resample). Negative: GODA's policies are faster. `cells`: how many cells each comparison "
+                 "covers.")
 REFERENCES = {"max_pressure": "Max pressure", "advanced_max_pressure": "Advanced-MP",
               "advanced_colight": "Advanced-CoLight"}
 """controllers shown beside the behaviour log's own in every row, where behavior.csv has them"""
@@ -859,8 +860,10 @@ def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int 
                 if not pairs:
                     continue
                 rel = np.array([100 * (x.mean() - y.mean()) / y.mean() for x, y in pairs])
-                draws = hierarchical_draws(pairs, rng, n_boot)
-                lo, hi = np.quantile(draws, [(1 - level) / 2, 1 - (1 - level) / 2])
+                lo = hi = float("nan")  # one cell of one seed a side: nothing to resample, no interval
+                if len(pairs) > 1 or any(len(x) > 1 or len(y) > 1 for x, y in pairs):
+                    draws = hierarchical_draws(pairs, rng, n_boot)
+                    lo, hi = np.quantile(draws, [(1 - level) / 2, 1 - (1 - level) / 2])
                 rows.append({"learner": ln, "log": log, "comparison": f"{AUG_LABELS[a]} − {AUG_LABELS[b]}",
                              "cells": len(pairs), "difference_pct": round(float(rel.mean()), 2),
                              "low_pct": round(float(lo), 2), "high_pct": round(float(hi), 2)})
@@ -885,16 +888,24 @@ def hierarchical_draws(pairs: list[tuple[np.ndarray, np.ndarray]], rng, n_boot: 
 def headline_markdown(table: pd.DataFrame) -> str:
     """The README's headline table: one row per learner over every log, one column per comparison, each
     "d % [lo, hi]" (negative: GODA's policies have the shorter travel times)."""
+    if table.empty:
+        return "No cell has GODA beside the original data or SynthER.\n"
     comps = list(dict.fromkeys(table["comparison"]))
     allrows = table[table["log"] == "all"]
     lines = ["| learner | cells | " + " | ".join(f"{c} (%)" for c in comps) + " |", "|---|---|" + "---|" * len(comps)]
     for ln in dict.fromkeys(allrows["learner"]):
         r = allrows[allrows["learner"] == ln].set_index("comparison")
         cells = "/".join(dict.fromkeys(str(int(r.loc[c, "cells"])) for c in comps if c in r.index))
-        vals = [f"{r.loc[c, 'difference_pct']:+.1f} [{r.loc[c, 'low_pct']:+.1f}, {r.loc[c, 'high_pct']:+.1f}]"
-                if c in r.index else "" for c in comps]
+        vals = [_pct_ci(r.loc[c]) if c in r.index else "" for c in comps]
         lines.append(f"| {learner_label(ln)} | {cells} | " + " | ".join(vals) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _pct_ci(row) -> str:
+    """"d [lo, hi]" in %, or "d (no interval)" where there was nothing to resample."""
+    if np.isnan(row["low_pct"]):
+        return f"{row['difference_pct']:+.1f} (no interval)"
+    return f"{row['difference_pct']:+.1f} [{row['low_pct']:+.1f}, {row['high_pct']:+.1f}]"
 
 
 def plot_headline(table: pd.DataFrame, out: Path) -> list[Path]:
@@ -962,8 +973,8 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     (out / "cells.md").write_text("# Travel time per (scenario, log, learner)\n\n" + METRIC_NOTE + "\n\n"
                                   + cell_table(df, beh))
     head_figs = []
-    if {"goda", "none", "synther"} <= set(df["augmentation"]):
-        head = headline(df)
+    head = headline(df) if "goda" in set(df["augmentation"]) else pd.DataFrame()  # empty: no pair to compare
+    if not head.empty:
         head.to_csv(out / "headline.csv", index=False)
         (out / "headline.md").write_text("# Headline: GODA against the log alone and SynthER\n\n"
                                          + HEADLINE_NOTE + "\n\n" + headline_markdown(head))

@@ -72,7 +72,7 @@ def parse_args(argv=None) -> argparse.Namespace:
 # - datalight: gamma 0.8 and reward scale 0.25 (the pressure weight -0.25), the XLight family's configuration that
 #   DataLight's published code builds on (recalled from the published configuration; the GPL code was not
 #   consulted).
-# - cql / bcq / bc: gamma 0.95, raw rewards, alpha 1 (see README: CQL's alpha vs the reward scale, measured).
+# - cql / bcq / bc: gamma 0.95, raw rewards, alpha 1 (CQL's alpha vs the reward scale, measured: results/learners/).
 ALGO_DEFAULTS = {
     "datalight": {"gamma": 0.8, "reward_scale": 0.25, "alpha": 1.0},
     "cql": {"gamma": 0.95, "reward_scale": 1.0, "alpha": 1.0},
@@ -240,11 +240,16 @@ def _write_metrics(path: Path, rows: list[dict]) -> None:
     data.atomic_write_bytes(path, lambda f: f.write(buf.getvalue().encode()))
 
 
-def main(argv=None) -> int:
-    args = parse_args(argv)
+def run(args: argparse.Namespace) -> Path:
+    """Train the learner `args` describe (the parsed command line); returns its `policy.pt`."""
     cfg, _ = train(args)
     print(f"wrote {Path(args.out) / 'policy.pt'}: {args.algo}, {cfg['steps']} steps on {cfg['transitions']} "
           f"transitions ({cfg['synthetic_transitions']} synthetic) in {cfg['train_seconds']} s")
+    return Path(args.out) / "policy.pt"
+
+
+def main(argv=None) -> int:
+    run(parse_args(argv))
     return 0
 
 
