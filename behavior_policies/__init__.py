@@ -46,7 +46,8 @@ def check_controller(name: str, params: dict, n_phases: int) -> None:
                              f"{', '.join(valid) if valid else 'none'}")
     try:
         ctrl = cls(**params)
-        ctrl.reset([], n_phases)
+        if isinstance(n_phases, int):  # a program's phase count is known once the network is read
+            ctrl.reset([], n_phases)
     except (TypeError, ValueError) as exc:
         raise UsageError(f"--controller-params for {name}: {exc}") from exc
     except RuntimeError:  # needs bind(env): parameters are valid, the plan is made when the env exists

@@ -6,6 +6,11 @@ yellow for the previous phase's links and then 25 s of green; a 120-s cycle). Th
 phase, a 60-s cycle in which a third of the time is yellow) is `--controller-params '{"steps": [1, 1, 1, 1]}'`.
 
 At a partial TLS (`--partial-tls subset`) the phases that do not exist there are skipped in its cycle.
+
+On program phases (a user's network, `--phases program`) fixed time without a plan of its own is the network's own
+program, with the timings of the net file: the plan the city deploys, the baseline every comparison starts from. The
+env then runs each TLS's program itself (`RUN_PROGRAM`); `order` / `steps` / `offset` given explicitly set a cyclic
+plan over the program's green phases instead.
 """
 
 from __future__ import annotations
@@ -31,8 +36,17 @@ class FixedTime:
         if min(self.order) < 0:
             raise ValueError(f"fixed_time: phase {min(self.order)} in `order` is negative")
         self.offset = _as_int(offset, "offset")
+        self.explicit = order != (0, 1, 2, 3) or steps is not None or offset != 0
+        self.run_program = False
+
+    def bind(self, env) -> None:
+        from tsc_goda.env.network import PROGRAM
+
+        self.run_program = env.phase_source == PROGRAM and not self.explicit
 
     def reset(self, agents, n_phases, seed=None):
+        if self.run_program:
+            return
         if max(self.order) >= n_phases:
             raise ValueError(f"fixed_time plan uses phase {max(self.order)} but the env has {n_phases} phases "
                              f"(0..{n_phases - 1})")
@@ -49,6 +63,10 @@ class FixedTime:
         return self._plans[agent]
 
     def act(self, observations, infos):
+        if self.run_program:
+            from tsc_goda.env.tsc_env import RUN_PROGRAM
+
+            return {a: RUN_PROGRAM for a in observations}
         # the first decision (at t = 0) takes the plan's first entry
         self.k += 1
         out = {}
@@ -58,6 +76,8 @@ class FixedTime:
         return out
 
     def params(self):
+        if self.run_program:
+            return {"plan": "each TLS's own program, with the net file's timings"}
         return {"order": list(self.order), "steps": list(self.steps), "offset": self.offset}
 
 

@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from behavior_policies.fixed_time import FixedTime
-from tsc_goda.env.network import MOVEMENTS
+from tsc_goda.env.network import MOVEMENTS, PROGRAM
 
 
 def webster_plan(flows: np.ndarray, lanes: np.ndarray, phase_movements: list[list[int]], saturation_flow: float,
@@ -75,11 +75,15 @@ class Webster(FixedTime):
     def bind(self, env) -> None:
         from tsc_goda.env.demand import read_demand
 
-        demand = read_demand(env.scenario.route_file, env.maps, env.num_seconds, self.peak_minutes)
+        demand = read_demand(env.scenario.route_files, env.maps, env.num_seconds, self.peak_minutes, env.begin,
+                             env.scenario.net_file if env.scenario.own_network else None)
         sat = self.saturation_flow or 3600.0 / demand.headway
         self.plans = {}
+        program = env.phase_source == PROGRAM
         for m in env.maps:
-            phases = [p for p in self.order if m.available[p]]
+            # program phases: every green phase of the TLS's own program, in its order, unless an order is given
+            order = range(len(m.available)) if program and self.order == (0, 1, 2, 3) else self.order
+            phases = [p for p in order if p < len(m.available) and m.available[p]]
             lanes = np.zeros(len(MOVEMENTS))
             served = {}
             for mv in MOVEMENTS:
@@ -87,17 +91,19 @@ class Webster(FixedTime):
                     served[ln] = served.get(ln, 0) + 1
             for i, mv in enumerate(MOVEMENTS):
                 lanes[i] = sum(1.0 / served[ln] for ln in m.movement_lanes[mv])
-            movs = [[MOVEMENTS.index(x) for x in m.phases[p].split("+")] for p in phases]
-            plan = webster_plan(demand.flows[m.tls_id], lanes, movs, sat, env.yellow_time, env.delta_time,
-                                self.min_cycle, self.max_cycle)
+            movs = [m.phase_movements[p] for p in phases]
+            plan = webster_plan(demand.flows[m.tls_id], lanes, movs, sat, env.yellow_time + m.red_time,
+                                env.delta_time, self.min_cycle, self.max_cycle)
             plan["phases"] = phases
             self.plans[m.tls_id] = plan
         self.saturation_used = round(sat, 1)
 
     def reset(self, agents, n_phases, seed=None):
-        super().reset(agents, n_phases, seed)
         if not self.plans:
+            super().reset(agents, n_phases, seed)  # checks the order against the phase count
             raise RuntimeError("webster: bind(env) must be called before the first episode")
+        self.k = self.offset - 1  # the plans hold phases that exist (a program's own, or the order's)
+        self._plans = {}
 
     def _plan(self, agent, infos):
         if agent not in self._plans:

@@ -193,11 +193,12 @@ def _three_leg(tmp_path):
 
 def test_three_leg_junction_rejected_or_controlled_with_its_phases(tmp_path):
     net, routes = _three_leg(tmp_path)
-    res = run_cli("tsc_goda.evaluate", "--net", net, "--routes", routes, "--controller", "max_pressure")
+    res = run_cli("tsc_goda.evaluate", "--net", net, "--routes", routes, "--controller", "max_pressure",
+                  "--phases", "8")
     assert res.returncode == 2 and "TLS 'c'" in res.stderr and "--partial-tls subset" in res.stderr
     from tsc_goda.env import parallel_env
 
-    env = parallel_env(None, net_file=str(net), route_file=str(routes), partial_tls="subset", num_seconds=300)
+    env = parallel_env(None, phases=8, net_file=str(net), route_file=str(routes), partial_tls="subset", num_seconds=300)
     mask = env.maps[0].available
     # W/E/S approaches: WT+ET, WL+EL (EL exists), NL+SL (SL), WL+WT, EL+ET, SL+ST (SL) exist; NT+ST, NL+NT do not
     assert mask == [True, False, True, True, True, True, True, False]
@@ -206,7 +207,8 @@ def test_three_leg_junction_rejected_or_controlled_with_its_phases(tmp_path):
     obs, *_, infos = env.step({"c": 1})  # unavailable: the current phase is held
     assert infos["c"]["phase"] == 0
     res = run_cli("tsc_goda.evaluate", "--net", net, "--routes", routes, "--controller", "max_pressure",
-                  "--partial-tls", "subset", "--num-seconds", "300", "--json", tmp_path / "m.json", check=True)
+                  "--phases", "8", "--partial-tls", "subset", "--num-seconds", "300", "--json", tmp_path / "m.json",
+                  check=True)
     m = json.loads((tmp_path / "m.json").read_text())
     assert m["inserted"] == 60 and m["collisions"] == 0
 
@@ -226,7 +228,8 @@ def test_partial_tls_log_records_the_executed_phase(tmp_path, monkeypatch):
 
     net, routes = _three_leg(tmp_path)
     monkeypatch.setattr(rollout, "build_controller", lambda spec, env, seed: AlwaysNorthSouth())
-    kw = dict(scenario=None, net_file=str(net), route_file=str(routes), partial_tls="subset", num_seconds=150)
+    kw = dict(scenario=None, net_file=str(net), route_file=str(routes), partial_tls="subset", num_seconds=150,
+              phases=8)
     res = rollout.run_episode(kw, {"controller": "always_1"}, seed=0)
     assert res["transitions"]["actions"].tolist() == [0] * 10
     # and the shipped random controller only ever picks phases that exist

@@ -91,7 +91,7 @@ def test_webster_reads_flows_and_flow_elements_from_the_route_file(tmp_path):
     from tsc_goda.env.demand import read_demand
 
     folder = ROOT / "scenarios" / "single_intersection"
-    env = parallel_env(None, net_file=str(folder / "single_intersection.net.xml"),
+    env = parallel_env(None, phases=8, net_file=str(folder / "single_intersection.net.xml"),
                        route_file=str(folder / "single_intersection.rou.xml"))
     imap = env.maps[0]
     win = {ln.rsplit("_", 1)[0] for ln in imap.movement_lanes["WT"]}.pop()
@@ -114,7 +114,7 @@ def test_webster_reads_flows_and_flow_elements_from_the_route_file(tmp_path):
     assert peak[MOVEMENTS.index("WT")] == pytest.approx((150 + 1) * 4)
     assert peak[MOVEMENTS.index("NT")] == pytest.approx(120.0)
     assert d.headway == pytest.approx(2 + 7.5 / 11.111, rel=1e-3)
-    env2 = parallel_env(None, net_file=str(folder / "single_intersection.net.xml"), route_file=str(routes))
+    env2 = parallel_env(None, phases=8, net_file=str(folder / "single_intersection.net.xml"), route_file=str(routes))
     w = make_controller("webster", env=env2)
     plan = w.plans[imap.tls_id]
     assert plan["steps"][0] > plan["steps"][1] >= 1  # the busier phase gets the longer green

@@ -192,3 +192,22 @@ def test_experiments_page_indexes_every_grid_file():
     page = (ROOT / "docs" / "experiments.md").read_text()
     missing = [p.name for p in sorted((ROOT / "experiments").glob("*.toml")) if f"| `{p.name}` |" not in page]
     assert not missing, f"docs/experiments.md does not index {missing}"
+
+
+def test_readme_real_network_table_is_the_committed_one():
+    """Each time loss in the README's own-network table is the cell of results/real_networks/table.md."""
+    labels = {"own program": "own program (fixed time)", "Webster": "Webster", "max pressure": "max pressure",
+              "Advanced-MP": "Advanced-MP"}
+    committed = {}
+    for line in (ROOT / "results" / "real_networks" / "table.md").read_text().splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if len(cells) == 8 and cells[0] in ("corridor", "cluster", "star"):
+            committed[(cells[0], cells[1])] = cells[2]  # time loss
+    text = readme()
+    block = text[text.index("<!-- real-networks:start -->"):text.index("<!-- real-networks:end -->")]
+    rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in block.splitlines()[1:] if ln.startswith("|")]
+    head, body = rows[0], [r for r in rows[2:]]
+    assert len(body) == 3
+    for row in body:
+        for col, value in zip(head[1:], row[1:], strict=True):
+            assert committed[(row[0], labels[col])] == value, (row[0], col)

@@ -119,14 +119,14 @@ def _three_leg_net(tmp_path):
 def test_uncontrollable_network_is_rejected_with_the_tls_named(tmp_path):
     net, routes = _three_leg_net(tmp_path)
     with pytest.raises(UsageError, match=r"TLS 'c'.*cannot be controlled.*N[LT]"):
-        parallel_env(None, net_file=str(net), route_file=str(routes))
+        parallel_env(None, phases=8, net_file=str(net), route_file=str(routes))
 
 
 def test_user_network_by_files_runs():
     from tests.conftest import ROOT
 
     folder = ROOT / "scenarios" / "single_intersection"
-    env = parallel_env(None, net_file=str(folder / "single_intersection.net.xml"),
+    env = parallel_env(None, phases=8, net_file=str(folder / "single_intersection.net.xml"),
                        route_file=str(folder / "single_intersection.rou.xml"), num_seconds=60)
     env.reset(seed=0)
     while env.agents:
@@ -140,7 +140,7 @@ def _placed_traffic_env(tmp_path):
 
     folder = ROOT / "scenarios" / "single_intersection"
     net = folder / "single_intersection.net.xml"
-    probe = parallel_env(None, net_file=str(net), route_file=str(folder / "single_intersection.rou.xml"))
+    probe = parallel_env(None, phases=8, net_file=str(net), route_file=str(folder / "single_intersection.rou.xml"))
     imap = probe.maps[0]
 
     def edge(lane):
@@ -151,7 +151,7 @@ def _placed_traffic_env(tmp_path):
     r.write_text("<routes>\n<vType id='car' length='5' minGap='2.5' tau='2' maxSpeed='11.111' sigma='0'/>\n"
                  + "".join(f"<route id='{m}' edges='{a} {b}'/>\n" for m, (a, b) in routes.items())
                  + f"<route id='down' edges='{routes['WT'][1]}'/>\n</routes>\n")
-    return parallel_env(None, net_file=str(net), route_file=str(r), depart_offset=0), imap
+    return parallel_env(None, phases=8, net_file=str(net), route_file=str(r), depart_offset=0), imap
 
 
 def test_observations_match_traffic_placed_by_hand(tmp_path):
@@ -194,7 +194,7 @@ def test_observations_match_traffic_placed_by_hand(tmp_path):
     amp = dict(zip([f["name"] for f in env.obs_fn.feature_spec(imap, 15)], env.obs_fn.compute(st, imap),
                    strict=True))
     assert amp["efficient_pressure_WT"] == pytest.approx(3 - 2 / len(down)) and amp["running_NT"] == 1
-    dl = parallel_env(None, net_file=str(env.scenario.net_file), route_file=str(env.scenario.route_file),
+    dl = parallel_env(None, phases=8, net_file=str(env.scenario.net_file), route_file=str(env.scenario.route_file),
                       observation="datalight").obs_fn
     dlv = dict(zip([f["name"] for f in dl.feature_spec(imap, 15)], dl.compute(st, imap), strict=True))
     assert dlv["count_WT_seg0"] == 3 and dlv["saturation_WT_seg0"] == pytest.approx(3.0)
@@ -237,7 +237,7 @@ def test_backlog_counts_from_sumo_with_the_depart_offset_and_flows(tmp_path):
     routes = tmp_path / "flow.rou.xml"
     routes.write_text(f'<routes><route id="r" edges="{a} {b}"/>'
                       f'<flow id="f" route="r" begin="0" end="100" number="20"/></routes>')
-    env = parallel_env(None, net_file=str(folder / "single_intersection.net.xml"), route_file=str(routes),
+    env = parallel_env(None, phases=8, net_file=str(folder / "single_intersection.net.xml"), route_file=str(routes),
                        num_seconds=300)
     env.reset(seed=0)
     while env.agents:

@@ -36,7 +36,7 @@ def test_corrupt_route_file(tmp_path):
     routes = tmp_path / "r.rou.xml"
     routes.write_text('<routes><vehicle id="v" depart="0"><route edges="nowhere"/></vehicle></routes>')
     res = run_cli("tsc_goda.collect", "--net", net, "--routes", routes, "--out", tmp_path / "o")
-    assert res.returncode == 2 and "could not load" in res.stderr and "Traceback" not in res.stderr
+    assert res.returncode == 2 and "vehicle 'v' uses edge 'nowhere'" in res.stderr and "Traceback" not in res.stderr
     assert not (tmp_path / "o").exists()
 
 

@@ -386,7 +386,7 @@ def run(args: argparse.Namespace) -> Path | None:
                 "training_history": history,
                 **{k: meta[k] for k in ("scenario", "observation", "observation_features", "observation_spec",
                                         "action_phases", "reward", "intersections", "delta_time", "yellow_time",
-                                        "phases", "num_seconds")
+                                        "phases", "n_phases", "tls_phases", "num_seconds")
                    if k in meta}}
     data.save(out, syn, syn_meta)
     if not args.no_quality:

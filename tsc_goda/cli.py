@@ -134,12 +134,17 @@ def callable_stage(module_name: str) -> None:
 
 
 def add_scenario_args(p: argparse.ArgumentParser, env: bool = True) -> None:
-    g = p.add_argument_group("scenario (one of --scenario, --scenario-dir, --net/--routes)")
+    g = p.add_argument_group("scenario (one of --scenario, --scenario-dir, --sumocfg, --net/--routes)")
     g.add_argument("--scenario", default=None, help="embedded scenario name (default jinan_1); see "
                    "`python -m tsc_goda.scenarios list`")
     g.add_argument("--scenario-dir", default=None, help="a folder with one .net.xml and one .rou.xml")
+    g.add_argument("--sumocfg", default=None, help="your own SUMO configuration (.sumocfg): its net, route and "
+                   "additional files and its <begin>/<end>")
     g.add_argument("--net", default=None, help="your own SUMO network (.net.xml), with --routes")
-    g.add_argument("--routes", default=None, help="your own SUMO route file (.rou.xml), with --net")
+    g.add_argument("--routes", default=None, help="your own SUMO route file(s) (.rou.xml, comma-separated), with --net")
+    g.add_argument("--begin", type=int, default=None, help="simulation second the episodes start at (default: the "
+                   ".sumocfg's <begin>, else for your own network the first departure rounded down to the minute, "
+                   "else 0); --num-seconds counts from it")
     if not env:
         return
     e = p.add_argument_group("environment")
@@ -148,7 +153,9 @@ def add_scenario_args(p: argparse.ArgumentParser, env: bool = True) -> None:
     e.add_argument("--delta-time", type=int, default=15, help="seconds per decision step")
     e.add_argument("--yellow-time", type=int, default=5, help="yellow seconds inserted on a phase change")
     e.add_argument("--num-seconds", type=int, default=None, help="episode length (default: the scenario's)")
-    e.add_argument("--phases", type=int, default=8, choices=(4, 8), help="phase set size")
+    e.add_argument("--phases", type=_phase_source, default=None, choices=(4, 8, "program"),
+                   help="the actions: a movement phase set of 4 or 8 phases, or each TLS's own program's green "
+                        "phases (default: program on your own network, 8 on the embedded ones)")
     e.add_argument("--tls", default=None, help="comma-separated TLS ids to control (default: all)")
     e.add_argument("--depart-offset", type=float, default=10.0,
                    help="seeded random departure delay in [0, X] s per vehicle (0 = replay the route file exactly)")
@@ -159,8 +166,15 @@ def add_scenario_args(p: argparse.ArgumentParser, env: bool = True) -> None:
     e.add_argument("--gui", action="store_true", help="watch in sumo-gui (uses the TraCI backend)")
 
 
+def _phase_source(text: str) -> int | str:
+    return int(text) if text.isdigit() else text
+
+
 def env_kwargs(args: argparse.Namespace) -> dict:
-    """Plain (JSON-able) keyword arguments for `tsc_goda.env.parallel_env`, validated early."""
+    """Plain (JSON-able) keyword arguments for `tsc_goda.env.parallel_env`, validated early: the scenario is resolved
+    here, once (its files, the second its episodes start at, that vehicles depart in the window and drive on edges
+    the network has), so that a bad input is one line before any simulation or worker starts."""
+    from tsc_goda import scenarios
     from tsc_goda.env.observations import OBSERVATIONS, REWARDS
     from tsc_goda.scenarios import scenario_names
 
@@ -170,12 +184,22 @@ def env_kwargs(args: argparse.Namespace) -> dict:
         raise unknown("reward", args.reward, REWARDS)
     if args.scenario and args.scenario not in scenario_names():
         raise unknown("scenario", args.scenario, scenario_names())
+    sumocfg, begin = getattr(args, "sumocfg", None), getattr(args, "begin", None)
+    sc = scenarios.resolve(args.scenario, args.net, args.routes, args.scenario_dir, sumocfg, begin)
+    if sc.own_network:
+        scenarios.check_route_edges(sc.net_file, sc.route_files)
+        end = sc.end if sc.end is not None and sc.end > sc.begin else None
+        sc.check_horizon(args.num_seconds or (end - sc.begin if end else 3600))
+        if begin is None and sc.departures is not None:
+            print(f"starting at {sc.begin} s ({scenarios.clock(sc.begin)}), the route files' first departure "
+                  "rounded down to the minute (--begin to change it)", flush=True)
     kw = dict(scenario=args.scenario, net_file=args.net, route_file=args.routes, scenario_dir=args.scenario_dir,
+              sumocfg=str(Path(sumocfg).resolve()) if sumocfg else None, begin=sc.begin if sc.own_network else begin,
               observation=args.observation, reward=args.reward, delta_time=args.delta_time,
               yellow_time=args.yellow_time, num_seconds=args.num_seconds, phases=args.phases,
               backend=args.backend, gui=args.gui, depart_offset=args.depart_offset, partial_tls=args.partial_tls,
               tls_ids=args.tls.split(",") if args.tls else None)
-    if not (kw["scenario"] or kw["net_file"] or kw["route_file"] or kw["scenario_dir"]):
+    if not (kw["scenario"] or kw["net_file"] or kw["route_file"] or kw["scenario_dir"] or kw["sumocfg"]):
         kw["scenario"] = "jinan_1"
     return kw
 
@@ -322,6 +346,8 @@ def latest_run_file(stage: str, filename: str, what: str, hint: str | None) -> P
 
 
 def scenario_label(args: argparse.Namespace) -> str:
+    if getattr(args, "sumocfg", None):
+        return Path(args.sumocfg).name.split(".")[0]
     if getattr(args, "scenario_dir", None):
         return Path(args.scenario_dir).name
     if getattr(args, "net", None):

@@ -63,7 +63,8 @@ def controller_spec(args) -> dict:
         params = json.loads(args.controller_params)
     except json.JSONDecodeError as exc:
         raise UsageError(f"--controller-params is not valid JSON: {exc}") from exc
-    check_controller(args.controller, params, args.phases)
+    own = getattr(args, "sumocfg", None) or args.net  # a user's network: its program's phase count comes later
+    check_controller(args.controller, params, args.phases if args.phases is not None else None if own else 8)
     files = check_controller_scenario(args.controller, params, cli.scenario_label(args))
     if not 0.0 <= args.epsilon <= 1.0:
         raise UsageError(f"--epsilon must be in [0, 1]; got {args.epsilon}")
@@ -135,7 +136,8 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         "delta_time": probe.delta_time,
         "yellow_time": probe.yellow_time,
         "num_seconds": probe.num_seconds,
-        "phases": probe.n_phases,
+        "phases": probe.phase_source,
+        "n_phases": probe.n_phases,
         "depart_offset": probe.depart_offset,
         "env_kwargs": env_kwargs,
         "intersections": list(probe.possible_agents),
@@ -143,6 +145,7 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
         "observation_features": [f["name"] for f in spec],
         "observation_spec": spec,
         "action_phases": probe.phase_names,
+        "tls_phases": probe.tls_phases(),
         "reward": probe.reward_name,
         "reward_doc": (probe.reward_fn.__doc__ or "").strip(),
         "reward_spec": reward_spec(probe.observation_name, probe.reward_name, [f["name"] for f in spec]),

@@ -48,7 +48,7 @@ def parse_args(argv=None) -> argparse.Namespace:
 
 
 POLICY_SETTINGS = {"observation": ("--observation", "amp"), "delta_time": ("--delta-time", 15),
-                   "yellow_time": ("--yellow-time", 5), "phases": ("--phases", 8)}
+                   "yellow_time": ("--yellow-time", 5), "phases": ("--phases", None)}
 
 
 def apply_policy_settings(args, payload: dict, path: str) -> None:
@@ -95,7 +95,7 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
     anything runs. Returns each job's metrics, in the order given."""
     import json
 
-    from tsc_goda.experiment import run_task, stage_threads
+    from tsc_goda.experiment import run_task, scenario_args, stage_threads
 
     if workers < 1:
         raise UsageError(f"workers must be positive; got {workers}")
@@ -115,7 +115,11 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
         # the same path may hold another policy by now (a cache entry retrained, a run folder overwritten): only
         # the same bytes on the same scenario count as evaluated (a file without the hash is evaluated again)
         same = not j.get("policy") or m.get("policy_sha256") == sha256(j["policy"])
-        return same and m.get("env", {}).get("scenario") == j["scenario"] and \
+        env = m.get("env", {})
+        here = env.get("scenario") or env.get("sumocfg")
+        scenario_same = here == j["scenario"] or (str(j["scenario"]).endswith(".sumocfg") and here is not None
+                                                  and Path(here) == Path(j["scenario"]).resolve())
+        return same and scenario_same and \
             [e["seed"] for e in m["episodes"]] == want
 
     todo = [j for j in jobs if not done(j)]
@@ -124,7 +128,7 @@ def evaluate_many(jobs: list[dict], seed: int, episodes: int = 3, workers: int =
     def run(j) -> None:
         f = Path(j["json"])
         src = ["--policy", str(j["policy"])] if j.get("policy") else ["--controller", j["controller"]]
-        args = ["tsc_goda.evaluate", *src, "--scenario", j["scenario"], "--episodes", str(episodes), "--seed",
+        args = ["tsc_goda.evaluate", *src, *scenario_args(j["scenario"]), "--episodes", str(episodes), "--seed",
                 str(seed), "--quiet", "--json", str(f)]
         run_task(args, str(f.parent / "logs" / f.stem), 1, {"job": {k: str(v) for k, v in j.items()}, "seed": seed})
         bar.update(1)

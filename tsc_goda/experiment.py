@@ -55,7 +55,7 @@ VARIANT_KEYS = ("goal_scale", "top_n", "goal_selection", "goal_ranking", "condit
 """what a `[[variants]]` entry of a grid may override (GODA ablations); synthetic_weight goes to train"""
 RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "scheduled",
                   "inserted", "insertion_backlog", "throughput", "teleports", "collisions", "episode_return",
-                  "mean_queue")
+                  "mean_queue", "time_loss", "mean_waiting_time")
 BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
 RESULT_COLUMNS = ("scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed",
                   *RESULT_METRICS,
@@ -108,7 +108,15 @@ def load_grid(path: str | Path) -> dict:
         grid = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise UsageError(f"grid file '{path}' is not valid TOML: {exc}") from exc
+    if isinstance(grid.get("scenarios"), list):  # a user's .sumocfg, given relative to the grid file
+        grid["scenarios"] = [str((path.parent / s).resolve()) if str(s).endswith(".sumocfg") else s
+                             for s in grid["scenarios"]]
     return validate_grid(grid, str(path))
+
+
+def scenario_args(scenario: str) -> list[str]:
+    """The command-line options naming a grid's scenario: an embedded name, or a user's .sumocfg (by its path)."""
+    return ["--sumocfg", scenario] if str(scenario).endswith(".sumocfg") else ["--scenario", scenario]
 
 
 def validate_grid(grid: dict, name: str = "grid") -> dict:
@@ -123,7 +131,10 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         if not grid.get(key):
             raise UsageError(f"{name}: '{key}' must be a non-empty list")
     for s in grid["scenarios"]:
-        if s not in scenario_names():
+        if str(s).endswith(".sumocfg"):
+            if not Path(s).is_file():
+                raise UsageError(f"{name}: scenario '{s}' (a .sumocfg) does not exist")
+        elif s not in scenario_names():
             raise unknown("scenario", s, scenario_names())
     for c in grid["controllers"]:
         if c not in CONTROLLERS:
@@ -274,7 +285,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
         for controller in dict.fromkeys(grid["controllers"] + grid.get("reference_controllers", [])):
             beh = Task("evaluate", {"scenario": scenario, "controller": controller, "episodes": episodes,
                                     "seed": int(ev.get("seed", 100))}, [], origin="[evaluate]")
-            beh.args = ["tsc_goda.evaluate", "--scenario", scenario, "--controller", controller, "--episodes",
+            beh.args = ["tsc_goda.evaluate", *scenario_args(scenario), "--controller", controller, "--episodes",
                         str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
             behavior[controller] = add(0, beh).hash
         for controller in grid["controllers"]:
@@ -287,7 +298,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                   "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
                   "seed": int(col.get("seed", 0))}
             c = Task("collect", ck, [], origin="[collect]")
-            c.args = ["tsc_goda.collect", "--scenario", scenario, "--controller", controller, "--observation",
+            c.args = ["tsc_goda.collect", *scenario_args(scenario), "--controller", controller, "--observation",
                       views[0], "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed",
                       str(ck["seed"]), "--workers", str(int(col.get("workers", 1))), "--quiet", "--overwrite",
                       "--out", str(out(c) / "log")]
@@ -383,8 +394,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 ek = {"policy": t.hash, "scenario": scenario, "episodes": episodes,
                       "seed": int(ev.get("seed", 100))}
                 e = Task("evaluate", ek, [], [t.hash], uses_torch=True, origin="[evaluate]")
-                e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"), "--scenario",
-                          scenario, "--episodes", str(episodes), "--seed", str(ek["seed"]), "--quiet",
+                e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"),
+                          *scenario_args(scenario), "--episodes", str(episodes), "--seed", str(ek["seed"]), "--quiet",
                           "--json", str(out(e) / "m.json")]
                 e = add(3, e)
                 rows.append({"scenario": scenario, "controller": controller, "log_fraction": fraction,

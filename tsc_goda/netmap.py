@@ -85,7 +85,7 @@ def net_file_of(metrics: dict) -> Path:
 
     env = metrics.get("env") or {}
     return scenarios.resolve(env.get("scenario"), env.get("net_file"), env.get("route_file"),
-                             env.get("scenario_dir")).net_file
+                             env.get("scenario_dir"), env.get("sumocfg"), begin=env.get("begin") or 0).net_file
 
 
 def _label(m: dict, path: Path) -> str:

@@ -58,6 +58,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="runs/pipeline", help="output folder (re-use it to resume)")
     p.add_argument("--profile", default="quick", choices=tuple(PROFILES))
     p.add_argument("--scenario", default="jinan_1")
+    p.add_argument("--sumocfg", default=None, help="your own network's SUMO configuration instead of --scenario (its "
+                   "TLSs controlled with their own programs' phases; fixed_time is the program itself)")
     p.add_argument("--controller", default="fixed_time")
     p.add_argument("--epsilon", type=float, default=0.1, help="random-phase probability in the behaviour log")
     p.add_argument("--executor", default="local", choices=("local", "ray"))
@@ -68,7 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
-    grid = pipeline_grid(args.profile, args.scenario, args.controller, args.epsilon)
+    scenario = str(Path(args.sumocfg).resolve()) if args.sumocfg else args.scenario
+    grid = pipeline_grid(args.profile, scenario, args.controller, args.epsilon)
     out = Path(args.out)
     t0 = time.perf_counter()
     stats = run_grid(grid, out / "experiment", args.executor, args.workers, quiet=args.quiet,

@@ -63,7 +63,16 @@ def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, P
         raise UsageError(f"'{csv_path}' lacks column(s) {', '.join(sorted(missing))}")
     beh_path = csv_path.with_name("behavior.csv")
     beh = pd.read_csv(beh_path) if beh_path.exists() else None
+    for frame in (df, beh):  # a user's network, given by its .sumocfg's path, is shown by the file's name
+        if frame is not None:
+            frame["scenario"] = frame["scenario"].map(scenario_name)
     return df, beh, csv_path.parent
+
+
+def scenario_name(scenario: str) -> str:
+    """An embedded scenario's name as it is; a .sumocfg path as its file name without the suffix."""
+    text = str(scenario)
+    return Path(text).name.split(".")[0] if text.endswith(".sumocfg") else text
 
 
 def column_values(text: str, flag: str = "--where") -> dict[str, str]:

@@ -154,7 +154,8 @@ def train(args) -> dict:
     resolve_learner_defaults(args, np.concatenate([p["rewards"] for p in parts]))
     n_actions = len(meta.get("action_phases") or []) or int(max(p["actions"].max() for p in parts)) + 1
     obs_dim = parts[0]["observations"].shape[1]
-    structure = datalight_structure(meta.get("observation_features") or [], meta.get("action_phases") or []) \
+    structure = datalight_structure(meta.get("observation_features") or [], meta.get("action_phases") or [],
+                                    meta.get("tls_phases")) \
         if args.algo == "datalight" else None
     out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
     if not args.quiet:

@@ -25,8 +25,11 @@ from tsc_goda.env.network import MOVEMENTS
 from tsc_goda.errors import UsageError
 
 
-def datalight_structure(feature_names: list[str], phase_names: list[str]) -> dict:
-    """Indices of the phase one-hot, of each movement's segment features, and each phase's movements."""
+def datalight_structure(feature_names: list[str], phase_names: list[str], tls_phases: dict | None = None) -> dict:
+    """Indices of the phase one-hot, of each movement's segment features, and each phase's movements: those a
+    movement-set phase names, or for a network's own program phases (`tls_phases` of the log's metadata, which
+    differ between TLSs) the movements phase k serves at any of its TLSs — one shared model needs one map — each
+    list cycled to the longest one's length (the phase attention pools a fixed number of lane tokens)."""
     pos = {n: i for i, n in enumerate(feature_names)}
     try:
         phase_idx = [pos[f"phase_{p}"] for p in phase_names]
@@ -35,7 +38,14 @@ def datalight_structure(feature_names: list[str], phase_names: list[str]) -> dic
     except KeyError as exc:
         raise UsageError(f"the datalight learner needs the 'datalight' observation (missing feature {exc}); "
                          "collect with --observation datalight") from exc
-    phase_movements = [[MOVEMENTS.index(m) for m in p.split("+")] for p in phase_names]
+    if tls_phases and not all(set(p.split("+")) <= set(MOVEMENTS) for p in phase_names):
+        served = [sorted({MOVEMENTS.index(m) for t in tls_phases.values() if k < len(t["movements"])
+                          for m in t["movements"][k]}) for k in range(len(phase_names))]
+        served = [mv or list(range(len(MOVEMENTS))) for mv in served]  # a slot no TLS has: all lanes
+        width = max(map(len, served))  # the lane attention takes as many tokens per phase: cycle the shorter ones
+        phase_movements = [[mv[i % len(mv)] for i in range(width)] for mv in served]
+    else:
+        phase_movements = [[MOVEMENTS.index(m) for m in p.split("+")] for p in phase_names]
     return {"phase_idx": phase_idx, "seg_idx": seg_idx, "phase_movements": phase_movements}
 
 

@@ -117,7 +117,7 @@ def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None =
         low, high = np.full(obs.shape[1], -np.inf, np.float32), np.full(obs.shape[1], np.inf, np.float32)
     both = np.concatenate([obs, nxt])
     low, high = np.minimum(low, both.min(0)), np.maximum(high, both.max(0))
-    n_actions = int(meta.get("phases") or arrays["actions"].max() + 1)
+    n_actions = len(meta.get("action_phases") or []) or int(arrays["actions"].max() + 1)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     with _datasets_root(out):

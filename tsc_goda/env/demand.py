@@ -68,6 +68,26 @@ def _flow_count(el, lo_t: float, hi_t: float) -> float:
     return 0.0
 
 
+def _shortest_paths(net_file: str | Path | None):
+    """`(from, to) -> edge ids` of the network's fastest route at free speed (none without a network)."""
+    if net_file is None:
+        return lambda a, b: []
+    import functools
+
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=False)
+
+    @functools.cache
+    def between(a: str, b: str) -> list[str]:
+        if not (net.hasEdge(a) and net.hasEdge(b)):
+            return []
+        path, _ = net.getFastestPath(net.getEdge(a), net.getEdge(b))
+        return [e.getID() for e in path or []]
+
+    return between
+
+
 def _edge_pairs(imap: IntersectionMap) -> dict[tuple[str, str], int]:
     pairs = {}
     for i, m in enumerate(MOVEMENTS):
@@ -79,36 +99,42 @@ def _edge_pairs(imap: IntersectionMap) -> dict[tuple[str, str], int]:
     return pairs
 
 
-def read_demand(route_file: str | Path, maps: list[IntersectionMap], horizon: float,
-                peak_minutes: float | None = 15.0) -> Demand:
-    """Movement flows (veh/h) per TLS and the saturation headway of the file's main vType.
+def read_demand(route_file: str | Path | list, maps: list[IntersectionMap], horizon: float,
+                peak_minutes: float | None = 15.0, begin: float = 0.0, net_file: str | Path | None = None) -> Demand:
+    """Movement flows (veh/h) per TLS and the saturation headway of the files' main vType, over the `horizon`
+    seconds from `begin`.
 
     With `peak_minutes` (default 15, the HCM's analysis period) each TLS's flows are the rates of its busiest
     window of that length (windows by departure time, which for these networks is within a few minutes of the
-    arrival at the junction); None gives the mean rate over the whole horizon."""
+    arrival at the junction); None gives the mean rate over the whole horizon. With `net_file`, trips and flows that
+    give only `from` / `to` (routed by SUMO at insertion) are counted on the network's shortest path between them."""
+    files = [route_file] if isinstance(route_file, str | Path) else list(route_file)
     try:
-        root = ET.parse(route_file).getroot()
+        roots = [ET.parse(f).getroot() for f in files]
     except (ET.ParseError, OSError) as exc:
-        raise UsageError(f"cannot read route file '{route_file}': {exc}") from exc
-    routes = {r.get("id"): r.get("edges", "").split() for r in root.iter("route") if r.get("id")}
-    vtypes = {t.get("id"): t for t in root.iter("vType")}
+        raise UsageError(f"cannot read route file '{files}': {exc}") from exc
+    routes = {r.get("id"): r.get("edges", "").split() for root in roots for r in root.iter("route") if r.get("id")}
+    vtypes = {t.get("id"): t for root in roots for t in root.iter("vType")}
+    route_between = _shortest_paths(net_file)
     window = horizon if peak_minutes is None else min(float(peak_minutes) * 60.0, horizon)
     n_win = max(1, int(np.ceil(horizon / window - 1e-9)))
     bounds = [(k * window, min((k + 1) * window, horizon)) for k in range(n_win)]
     counts: list[tuple[list[str], np.ndarray, str | None]] = []  # (edges, vehicles per window, vType)
     unrouted = 0
-    for el in root:
+    for el in (el for root in roots for el in root):
         if el.tag not in ("vehicle", "flow", "trip"):
             continue
         child = el.find("route")
         edges = child.get("edges", "").split() if child is not None else routes.get(el.get("route"), [])
+        if not edges and el.get("from") and el.get("to"):
+            edges = route_between(el.get("from"), el.get("to"))
         n = np.zeros(n_win)
         if el.tag == "flow":
-            n[:] = [_flow_count(el, lo, hi) for lo, hi in bounds]
+            n[:] = [_flow_count(el, begin + lo, begin + hi) for lo, hi in bounds]
         else:
             depart = _float(el, "depart")
-            if depart is not None and 0 <= depart < horizon:
-                n[min(int(depart // window), n_win - 1)] = 1.0
+            if depart is not None and 0 <= depart - begin < horizon:
+                n[min(int((depart - begin) // window), n_win - 1)] = 1.0
         if n.sum() <= 0:
             continue
         if not edges:

@@ -11,6 +11,9 @@ vehicles, statistics).
   vehicle scheduled before the end but never inserted counts `end - scheduled`. Averaged over scheduled vehicles.
   Blocking entries scores worse on it, not better.
 - `full_trip_travel_time`: arrival (or end of simulation) minus departure, over all inserted vehicles.
+- `time_loss`: SUMO's `timeLoss` (the time lost against driving at the desired speed, the "delay" SUMO TSC
+  benchmarks report) and `mean_waiting_time`: SUMO's `waitingTime` (seconds at a speed below 0.1 m/s), each the mean
+  over inserted vehicles, those still driving at the end up to the end (tripinfo with `write-unfinished`).
 - `scheduled` / `inserted` / `insertion_backlog`: SUMO's own accounting (tripinfo with
   `--tripinfo-output.write-undeparted`): a vehicle is scheduled when its departure (after the random offset) is
   before the end; flows in route files are counted as SUMO expands them.
@@ -25,18 +28,21 @@ import numpy as np
 
 METRIC_NAMES = ("average_travel_time", "delay_inclusive_travel_time", "full_trip_travel_time", "inserted",
                 "scheduled", "arrived", "insertion_backlog", "teleports", "collisions", "mean_waiting_time",
-                "throughput")
+                "throughput", "time_loss")
 
 
 def _tripinfos(tripinfo: Path, end_time: float) -> tuple[dict[str, dict], list[float]]:
-    """Departed vehicles by id ({depart, delay, waiting}) and the scheduled times of undeparted ones (< end)."""
+    """Departed vehicles by id ({depart, delay, waiting, time_loss, duration}) and the scheduled times of undeparted
+    ones (< end)."""
     departed, undeparted = {}, []
     for _, el in ET.iterparse(tripinfo):
         if el.tag != "tripinfo":
             continue
         depart, delay = float(el.get("depart")), float(el.get("departDelay", 0.0))
         if depart >= 0:
-            departed[el.get("id")] = {"depart": depart, "delay": delay, "waiting": float(el.get("waitingTime"))}
+            departed[el.get("id")] = {"depart": depart, "delay": delay, "waiting": float(el.get("waitingTime")),
+                                      "time_loss": float(el.get("timeLoss", 0.0)),
+                                      "duration": float(el.get("duration", 0.0))}
         else:  # written by write-undeparted: departDelay = end - scheduled
             scheduled = end_time - delay
             if scheduled < end_time:
@@ -81,6 +87,7 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
     safety = stats.find("safety")
     inserted = len(per_vehicle_tt)
     waiting = [t["waiting"] for t in departed.values()]
+    time_loss = [t["time_loss"] for t in departed.values()]
     return {
         "average_travel_time": float(np.mean(per_vehicle_tt)) if per_vehicle_tt else 0.0,
         "delay_inclusive_travel_time": float(np.mean(delay_tt)) if delay_tt else 0.0,
@@ -93,6 +100,7 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
         "collisions": int(safety.get("collisions")) if safety is not None else 0,
         "mean_waiting_time": float(np.mean(waiting)) if waiting else 0.0,
         "throughput": int(arrived),
+        "time_loss": float(np.mean(time_loss)) if time_loss else 0.0,
     }
 
 
@@ -101,10 +109,20 @@ ROLLOUT_METRICS = ("episode_return", "mean_queue")
 and the mean queue (halting vehicles on an intersection's incoming lanes, over decision steps and intersections)"""
 
 
+def tripinfo_summary(tripinfo: Path, end_time: float) -> dict:
+    """What SUMO's own tripinfo says of a run, the same way for the env's and for `sumo -c`'s: inserted vehicles,
+    their mean duration, time loss and waiting time (unfinished ones up to the end), and the never inserted."""
+    departed, undeparted = _tripinfos(tripinfo, end_time)
+    trips = list(departed.values())
+    return {"inserted": len(trips), "not_inserted": len(undeparted),
+            **{k: float(np.mean([t[f] for t in trips])) if trips else 0.0
+               for k, f in (("duration", "duration"), ("time_loss", "time_loss"), ("waiting", "waiting"))}}
+
+
 def mean_metrics(episodes: list[dict]) -> dict:
     """Means over episodes of every metric (and, where the episodes have them, of the rollout's return, queue and
     per-intersection values); the episodes themselves under "episodes"."""
-    out = {k: float(np.mean([e[k] for e in episodes])) for k in METRIC_NAMES}
+    out = {k: float(np.mean([e[k] for e in episodes])) for k in METRIC_NAMES if all(k in e for e in episodes)}
     for k in ROLLOUT_METRICS:
         if all(k in e for e in episodes):
             out[k] = float(np.mean([e[k] for e in episodes]))

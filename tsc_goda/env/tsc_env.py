@@ -1,8 +1,13 @@
 """PettingZoo ParallelEnv over SUMO: one agent per signalised intersection (agent id = TLS id).
 
 Each decision step lasts `delta_time` simulated seconds. When an agent changes phase, the links that lose their
-green show yellow for the first `yellow_time` seconds of the step; right turns are always permitted (`g`).
-The episode ends by time: all agents are truncated at `num_seconds`, terminations are always False.
+green show yellow for the first `yellow_time` seconds of the step (then red for the TLS's all-red clearance, where
+its program has one). The episode starts at the scenario's `begin` and ends by time: all agents are truncated
+`num_seconds` later, terminations are always False.
+
+With program phases (`phases="program"`, the default on a user's network) the action `RUN_PROGRAM` (-1) lets the
+TLS run its own program for the step (it resumes where the program's clock stands, after a yellow), so a log of the
+city's own plan is the plan itself; the phase recorded for such a step is the green phase shown longest in it.
 
 At the end of an episode `last_episode_metrics` holds the travel-time metrics of `tsc_goda.env.metrics`, computed
 from the vehroute / tripinfo / statistics files SUMO writes. Those outputs cost SUMO 11-29 % of its run; with
@@ -27,7 +32,7 @@ from pettingzoo import ParallelEnv
 from tsc_goda import cli, scenarios
 from tsc_goda._sumo import load_backend, sumo_binary
 from tsc_goda.env.metrics import episode_metrics
-from tsc_goda.env.network import MOVEMENTS, build_maps
+from tsc_goda.env.network import MOVEMENTS, PROGRAM, build_maps, transition_state
 from tsc_goda.env.observations import (
     N_SEGMENTS,
     SEGMENT_LENGTH,
@@ -38,6 +43,8 @@ from tsc_goda.env.observations import (
 )
 from tsc_goda.errors import UsageError
 
+RUN_PROGRAM = -1
+"""the action that lets a TLS run its own program for the step (program phases only)"""
 SUMO_PREFIX = "tsc_goda_sumo"  # the temp-directory folders SUMO writes an episode's outputs into: SUMO_PREFIX-PID-TAG-*
 _ACTIVE: list[TrafficSignalEnv] = []  # libsumo runs one simulation per process
 
@@ -57,22 +64,31 @@ class TrafficSignalEnv(ParallelEnv):
 
     def __init__(self, scenario: str | None = "jinan_1", *, net_file: str | None = None, route_file: str | None = None,
                  scenario_dir: str | None = None, observation: str = "amp", reward: str = "pressure",
-                 delta_time: int = 15, yellow_time: int = 5, num_seconds: int | None = None, phases: int = 8,
+                 delta_time: int = 15, yellow_time: int = 5, num_seconds: int | None = None,
+                 phases: int | str | None = None, sumocfg: str | None = None, begin: int | None = None,
                  seed: int = 0, backend: str = "libsumo", gui: bool = False, tls_ids: list[str] | None = None,
                  depart_offset: float = 10.0, time_to_teleport: int = 300, partial_tls: str = "reject",
                  sumo_args: tuple[str, ...] = (), warnings_log: str | None = None,
                  render_mode: str | None = None, travel_time_outputs: bool = True):
         if not 0 <= yellow_time < delta_time:
             raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
-        self.scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir)
+        self.scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir, sumocfg, begin)
+        self.begin = self.scenario.begin
         self.obs_fn = get_observation(observation)
         self._amp = AMPObservation()
         self.reward_fn = get_reward(reward)
         self.observation_name, self.reward_name = observation, reward
-        self.delta_time, self.yellow_time, self.n_phases = int(delta_time), int(yellow_time), int(phases)
-        self.num_seconds = int(num_seconds or self.scenario.num_seconds or 3600)
+        self.delta_time, self.yellow_time = int(delta_time), int(yellow_time)
+        # a user's network is controlled with its TLSs' own program phases unless a movement set is asked for
+        self.phase_source = phases if phases is not None else PROGRAM if self.scenario.own_network else 8
+        end = self.scenario.end
+        self.num_seconds = int(num_seconds or self.scenario.num_seconds
+                               or (end - self.begin if end is not None and end > self.begin else 3600))
         if self.num_seconds % self.delta_time:
             raise UsageError(f"num_seconds ({self.num_seconds}) must be a multiple of delta_time ({self.delta_time})")
+        deps = self.scenario.departures  # read while resolving: a window without the files' traffic is refused
+        if deps is not None and deps["first"] is not None:  # (none at all: vehicles may come through TraCI)
+            self.scenario.check_horizon(self.num_seconds)
         self.seed_value = int(seed)
         # the module that will step the simulation, resolved now so that a log's metadata (written from an env
         # that never starts) names it: "traci" where libsumo was asked for but is not installed
@@ -83,7 +99,12 @@ class TrafficSignalEnv(ParallelEnv):
         self.warnings_log = warnings_log
         self.travel_time_outputs = bool(travel_time_outputs)
         self.render_mode = render_mode
-        self.maps = build_maps(self.scenario.net_file, self.n_phases, tls_ids, partial_tls)
+        self.maps = build_maps(self.scenario.net_file, self.phase_source, tls_ids, partial_tls)
+        self.n_phases = len(self.maps[0].phases)
+        for m in self.maps:
+            if self.yellow_time + m.red_time >= self.delta_time:
+                raise UsageError(f"TLS '{m.tls_id}': yellow ({self.yellow_time} s) + its all-red clearance "
+                                 f"({m.red_time} s) leave no green in a {self.delta_time}-s step; raise --delta-time")
         self.map_of = {m.tls_id: m for m in self.maps}
         self.possible_agents = [m.tls_id for m in self.maps]
         self.agents: list[str] = []
@@ -113,6 +134,13 @@ class TrafficSignalEnv(ParallelEnv):
     def phase_names(self) -> list[str]:
         return list(self.maps[0].phases)
 
+    def tls_phases(self) -> dict:
+        """Per TLS, what each action shows: its signal state and the movements it serves (a program's phases differ
+        between TLSs; a movement set's are the same everywhere), and the all-red clearance."""
+        return {m.tls_id: {"states": list(m.green_states), "red_time": m.red_time,
+                           "movements": [[MOVEMENTS[i] for i in mv] for mv in m.phase_movements[:len(m.green_states)]],
+                           **({"program": m.program["id"]} if m.program else {})} for m in self.maps}
+
     def observation_spec(self) -> list[dict]:
         """Feature spec shared by all agents: bounds are the widest over the intersections."""
         specs = list(self.feature_specs.values())
@@ -130,9 +158,10 @@ class TrafficSignalEnv(ParallelEnv):
         # outright, so their close() never ran) are removed first
         self._outdir = cli.owned_folder(Path(tempfile.gettempdir()), SUMO_PREFIX)
         _ACTIVE.append(self)  # from here on close() (close_all at exit or on a worker's SIGTERM) removes the folder
-        cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(self.scenario.net_file),
-               "-r", str(self.scenario.route_file), "--seed", str(seed), "--begin", "0",
-               "--end", str(self.num_seconds), "--step-length", "1", "--no-step-log", "true",
+        sc = self.scenario
+        cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(sc.net_file),
+               "-r", ",".join(map(str, sc.route_files)), "--seed", str(seed), "--begin", str(self.begin),
+               "--end", str(self.begin + self.num_seconds), "--step-length", "1", "--no-step-log", "true",
                "--time-to-teleport", str(self.time_to_teleport), "--collision.check-junctions", "true",
                "--duration-log.disable", "true"]
         if self.travel_time_outputs:
@@ -143,6 +172,8 @@ class TrafficSignalEnv(ParallelEnv):
                     "--statistic-output", str(self._outdir / "statistics.xml")]
         # warnings are off unless asked for: then they go to `warnings_log` (and stderr) so unsafe greens show
         cmd += ["--error-log", str(self.warnings_log)] if self.warnings_log else ["--no-warnings", "true"]
+        if sc.additional_files:
+            cmd += ["-a", ",".join(map(str, sc.additional_files))]
         if self.depart_offset > 0:
             cmd += ["--random-depart-offset", str(self.depart_offset)]
         if self.gui:
@@ -154,8 +185,8 @@ class TrafficSignalEnv(ParallelEnv):
         except Exception as exc:  # noqa: BLE001 - libsumo raises its own error types
             self._sim = None
             self.close()
-            raise UsageError(f"SUMO could not load scenario '{self.scenario.name}' "
-                             f"({self.scenario.net_file}, {self.scenario.route_file}): {exc}") from exc
+            raise UsageError(f"SUMO could not load scenario '{sc.name}' "
+                             f"({sc.net_file}, {', '.join(map(str, sc.route_files))}): {exc}") from exc
 
     def close(self) -> None:
         try:
@@ -199,47 +230,117 @@ class TrafficSignalEnv(ParallelEnv):
         self.departed = 0
         self.teleports = 0
         self.out_of_bounds = 0
+        self.following = {}  # agent -> True while its TLS runs its own program
+        self._shown = {}  # agent -> seconds each green phase of its program was shown in the step
+        self._clock = {}  # agent -> (program phase, seconds left in it, time) when the env took the TLS over
+        tl = self._sim.trafficlight
         for m in self.maps:
+            if m.program is not None:  # the TLS starts on its own program; the first action decides
+                self.following[m.tls_id] = True
+                green = m.program["green"][tl.getPhase(m.tls_id)]
+                self.phase[m.tls_id] = max(green, 0)
+                continue
             self.phase[m.tls_id] = m.available.index(True)
-            self._sim.trafficlight.setRedYellowGreenState(m.tls_id, m.green_states[self.phase[m.tls_id]])
+            tl.setRedYellowGreenState(m.tls_id, m.green_states[self.phase[m.tls_id]])
         self._measure()
         self.episode_count += 1
         return self._observations(), self._infos()
 
     def _advance(self, until: int) -> None:
-        sim = self._sim.simulation
+        sim, tl = self._sim.simulation, self._sim.trafficlight
+        following = [a for a in self.agents if self.following.get(a)]
         while self.t < until:
             self._sim.simulationStep()
             self.t += 1
             self.arrived += sim.getArrivedNumber()
             self.departed += sim.getDepartedNumber()
             self.teleports += sim.getStartingTeleportNumber()
+            for a in following:  # seconds each green phase of a program is shown
+                green = self.map_of[a].program["green"][tl.getPhase(a)]
+                if green >= 0:
+                    self._shown[a][green] += 1
+
+    def _take_over(self, a: str) -> None:
+        """The env drives TLS `a` from now on: note where its program's clock stands, to resume it there."""
+        tl = self._sim.trafficlight
+        now = self._sim.simulation.getTime()
+        self._clock[a] = (tl.getPhase(a), tl.getNextSwitch(a) - now, now)
+        self.following[a] = False
+
+    def _program_clock(self, a: str, ahead: float = 0.0) -> tuple[int, float]:
+        """(phase, seconds left in it) of TLS `a`'s program `ahead` seconds from now, had it run on since the env
+        took the TLS over."""
+        phases = self.map_of[a].program["phases"]
+        idx, left, then = self._clock[a]
+        elapsed = self._sim.simulation.getTime() + ahead - then
+        while elapsed >= left:
+            elapsed -= left
+            idx = (idx + 1) % len(phases)
+            left = phases[idx][1]
+        return idx, left - elapsed
+
+    def _program_phase_at(self, a: str, ahead: float) -> int:
+        return self._program_clock(a, ahead)[0]
+
+    def _resume_program(self, a: str) -> None:
+        """Hand TLS `a` back to its program, at the phase and second its clock has reached since the take-over."""
+        tl = self._sim.trafficlight
+        idx, left = self._program_clock(a)
+        tl.setProgram(a, self.map_of[a].program["id"])
+        tl.setPhase(a, idx)
+        tl.setPhaseDuration(a, left)
+        self.following[a] = True
 
     def step(self, actions: dict):
         if not self.agents:
             raise RuntimeError("step() called after the episode ended; call reset()")
         tl = self._sim.trafficlight
-        changed = []
+        events: dict[int, list] = {}  # second of the step -> [(agent, state, or None to resume its program)]
+        targets = {}
         for a in self.agents:
-            act = int(actions[a])
+            m, act = self.map_of[a], int(actions[a])
+            shown = tl.getRedYellowGreenState(a)
+            if act == RUN_PROGRAM:
+                if m.program is None:
+                    raise ValueError(f"action {RUN_PROGRAM} (run the TLS's own program) for agent {a} needs "
+                                     "program phases (phases='program')")
+                if not self.following[a]:  # back to its plan: a yellow from what it shows, then the program
+                    prog_state = m.program["phases"][self._program_phase_at(a, self.yellow_time)][0]
+                    events.setdefault(0, []).append((a, transition_state(shown, prog_state)))
+                    events.setdefault(self.yellow_time, []).append((a, None))
+                continue
             if not 0 <= act < self.n_phases:
                 raise ValueError(f"action {act} for agent {a} is outside the phase set 0..{self.n_phases - 1}")
-            if not self.map_of[a].available[act]:
+            if not m.available[act]:
                 act = self.phase[a]  # an unavailable phase of a partial TLS: hold the current one
-            if act != self.phase[a]:
-                changed.append((a, act))
-                if self.yellow_time > 0:
-                    tl.setRedYellowGreenState(a, self.map_of[a].yellow_state(self.phase[a], act))
-                else:
-                    tl.setRedYellowGreenState(a, self.map_of[a].green_states[act])
+            target = m.green_states[act]
+            if self.following.get(a):
+                self._take_over(a)
+            targets[a] = act
+            if shown == target:
+                continue
+            if self.yellow_time > 0 and transition_state(shown, target) != target:
+                events.setdefault(0, []).append((a, transition_state(shown, target)))
+                if m.red_time:
+                    events.setdefault(self.yellow_time, []).append((a, transition_state(shown, target, red=True)))
+                events.setdefault(self.yellow_time + m.red_time, []).append((a, target))
+            else:
+                events.setdefault(0, []).append((a, target))
+        self._shown = {a: np.zeros(self.n_phases) for a in self.agents if self.map_of[a].program is not None}
         start = self.t
-        if changed and self.yellow_time > 0:
-            self._advance(start + self.yellow_time)
-            for a, act in changed:
-                tl.setRedYellowGreenState(a, self.map_of[a].green_states[act])
-        for a, act in changed:
-            self.phase[a] = act
+        for offset in sorted(events):
+            self._advance(start + offset)
+            for a, state in events[offset]:
+                if state is None:
+                    self._resume_program(a)
+                else:
+                    tl.setRedYellowGreenState(a, state)
         self._advance(start + self.delta_time)
+        for a, act in targets.items():
+            self.phase[a] = act
+        for a, seconds in self._shown.items():  # the program's green shown longest (the later one on a tie)
+            if self.following[a] and seconds.any():
+                self.phase[a] = int(len(seconds) - 1 - np.argmax(seconds[::-1]))
         self.step_count += 1
         self._measure()
         obs, infos = self._observations(), self._infos()
@@ -285,8 +386,25 @@ class TrafficSignalEnv(ParallelEnv):
                     q_out[i, lanes[ln]] = 1.0 / len(outs)
                     q_out_sum[i, lanes[ln]] = 1.0
             self._mats[m.tls_id] = (q_in, q_out, q_out_sum, veh)
-        idx = {mv: i for i, mv in enumerate(MOVEMENTS)}
-        self._phase_mov = {m.tls_id: [[idx[x] for x in p.split("+")] for p in m.phases] for m in self.maps}
+        self._phase_mov = {m.tls_id: m.phase_movements for m in self.maps}
+        # program phases: each phase's pressure over the lanes its green links connect (in, and downstream roads)
+        self._phase_mats = {}
+        for m in self.maps:
+            if m.program is None:
+                continue
+            k_max = len(m.phases)
+            p_in, p_out, p_out_sum = (np.zeros((k_max, len(lanes))) for _ in range(3))
+            p_run = np.zeros((k_max, len(in_lanes)))
+            for k, state in enumerate(m.green_states):
+                served = [i for i, c in enumerate(state) if c in "Gg" and m.link_lane[i] is not None]
+                for ln in {m.link_lane[i] for i in served}:
+                    p_in[k, lanes[ln]] = 1.0
+                    p_run[k, in_lanes[ln]] = 1.0
+                for road in {tuple(m.link_out_road[i]) for i in served}:
+                    for ln in road:
+                        p_out[k, lanes[ln]] += 1.0 / len(road)
+                        p_out_sum[k, lanes[ln]] = 1.0
+            self._phase_mats[m.tls_id] = (p_in, p_out, p_out_sum, p_run)
 
     def map_of_lane(self, lane_id: str):
         return next(m for m in self.maps if lane_id in m.lane_length)
@@ -314,6 +432,7 @@ class TrafficSignalEnv(ParallelEnv):
             ratio = np.minimum(v / self._in_vmax[j], 1.0)
             feats = np.stack([np.ones_like(ratio), 1.0 - ratio, ratio], axis=1)
             np.add.at(segs, (j[ok], seg[ok]), feats[ok])
+        self._halting, self._running = halting, running
         self.states = {}
         for m in self.maps:
             q_in, q_out, q_out_sum, vm = self._mats[m.tls_id]
@@ -351,16 +470,23 @@ class TrafficSignalEnv(ParallelEnv):
             st = self.states[m.tls_id]
             ep = st.efficient_pressure
             vp = st.pressure
-            phase_mov = self._phase_mov[m.tls_id]
+            if m.tls_id in self._phase_mats:  # program phases: over the lanes each phase's green links connect
+                p_in, p_out, p_out_sum, p_run = self._phase_mats[m.tls_id]
+                h = self._halting
+                phase_ep, phase_vp, demand = p_in @ h - p_out @ h, p_in @ h - p_out_sum @ h, p_run @ self._running
+            else:  # a movement set: over the movements each phase names
+                phase_mov = self._phase_mov[m.tls_id]
+                phase_ep, phase_vp = [ep[ix].sum() for ix in phase_mov], [vp[ix].sum() for ix in phase_mov]
+                demand = np.array([st.running[ix].sum() for ix in phase_mov])
             infos[m.tls_id] = {
                 "time": self.t,
                 "phase": st.phase,
                 "queue": float(st.queue_in.sum()),
                 "pressure": float(ep.sum()),
-                "phase_pressure": np.where(m.available, [ep[ix].sum() for ix in phase_mov], -np.inf),
-                "phase_varaiya_pressure": np.where(m.available, [vp[ix].sum() for ix in phase_mov], -np.inf),
+                "phase_pressure": np.where(m.available, phase_ep, -np.inf),
+                "phase_varaiya_pressure": np.where(m.available, phase_vp, -np.inf),
                 "action_mask": np.array(m.available, dtype=np.int8),  # Gymnasium's mask convention: int8, 1 = allowed
-                "phase_running_demand": np.array([st.running[ix].sum() for ix in phase_mov]),
+                "phase_running_demand": demand,
                 "advanced_state": amp.compute(st, m),
                 "throughput": self.arrived,
                 "departed": self.departed,
