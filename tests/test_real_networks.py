@@ -203,6 +203,24 @@ def test_bad_real_network_input_is_one_line_and_writes_nothing(tmp_path):
                                                         "--routes", routes)
 
 
+def test_the_own_program_is_recorded_as_the_green_it_shows_and_an_action_takes_the_tls_over():
+    """Following its program, TLS A (42 s per green, 3 s yellow) is logged as the green shown longest in each 15-s
+    step; an action for the green it shows already holds that green from then on (the program is stopped)."""
+    from tsc_goda import rollout
+    from tsc_goda.env import parallel_env
+
+    kw = dict(scenario=None, sumocfg=str(sumocfg("corridor")), num_seconds=180)
+    tr = rollout.run_episode(kw, {"controller": "fixed_time"}, seed=0)["transitions"]
+    assert tr["actions"][tr["intersection_ids"] == 0].tolist() == [0, 0, 0, 1, 1, 1] * 2
+    env = parallel_env(None, sumocfg=str(sumocfg("corridor")), tls_ids=["A"])
+    env.reset(seed=0)
+    for _ in range(3):  # 45 s: the program itself would show yellow from 42 s and its next green from 45 s
+        env.step({"A": 0})
+    tl = env._sim.trafficlight
+    assert tl.getProgram("A") == "online" and tl.getRedYellowGreenState("A") == env.maps[0].green_states[0]
+    env.close()
+
+
 def test_a_log_of_the_own_program_with_exploration(tmp_path):
     """A fixed-time log on a real network: the program's greens as actions (+ epsilon random ones), the per-TLS
     phases in the metadata; it loads as any dataset."""
@@ -237,6 +255,8 @@ def test_the_whole_pipeline_runs_on_a_real_shaped_network(tmp_path):
     assert df["time_loss"].notna().all()
     table = (tmp_path / "report" / "travel_time.md").read_text()
     assert "| corridor | fixed_time |" in table and (tmp_path / "report" / "headline.md").is_file()
+    delay = (tmp_path / "report" / "delay.md").read_text()
+    assert "| corridor | fixed_time | CQL | GODA |" in delay and "| corridor | fixed_time | behaviour |" in delay
     assert any(p.name.startswith("queue_map_corridor") for p in (tmp_path / "report").iterdir())
 
 

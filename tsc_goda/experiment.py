@@ -119,6 +119,23 @@ def scenario_args(scenario: str) -> list[str]:
     return ["--sumocfg", scenario] if str(scenario).endswith(".sumocfg") else ["--scenario", scenario]
 
 
+SCENARIO_HASH = " sha256:"  # in a .sumocfg scenario's cache key, between its path and its files' digest
+
+
+def scenario_key(scenario: str) -> str:
+    """A scenario as the cache keys hold it: an embedded one by its name; a user's .sumocfg by its path and the
+    sha256 of the configuration and every file it names, so that an edited network or route file is run again."""
+    if not str(scenario).endswith(".sumocfg"):
+        return scenario
+    from tsc_goda.scenarios import read_sumocfg
+
+    cfg = read_sumocfg(scenario)
+    digest = hashlib.sha256()
+    for f in (Path(scenario), cfg["net"], *cfg["routes"], *cfg["additional"]):
+        digest.update(Path(f).read_bytes())
+    return f"{scenario}{SCENARIO_HASH}{digest.hexdigest()[:16]}"
+
+
 def validate_grid(grid: dict, name: str = "grid") -> dict:
     from behavior_policies import CONTROLLERS
     from tsc_goda.algos import ALGOS
@@ -282,8 +299,9 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
     episodes = int(ev.get("episodes", 1))
     behavior: dict[str, str] = {}
     for scenario in grid["scenarios"]:
+        skey = scenario_key(scenario)
         for controller in dict.fromkeys(grid["controllers"] + grid.get("reference_controllers", [])):
-            beh = Task("evaluate", {"scenario": scenario, "controller": controller, "episodes": episodes,
+            beh = Task("evaluate", {"scenario": skey, "controller": controller, "episodes": episodes,
                                     "seed": int(ev.get("seed", 100))}, [], origin="[evaluate]")
             beh.args = ["tsc_goda.evaluate", *scenario_args(scenario), "--controller", controller, "--episodes",
                         str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
@@ -293,7 +311,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
             views = list(dict.fromkeys(observation_for(grid, ln) for ln in grid.get("view_learners",
                                                                                       grid["learners"])))
             # (a single view keeps the key it had before views existed, so such grids keep their caches)
-            ck = {"scenario": scenario, "controller": controller,
+            ck = {"scenario": skey, "controller": controller,
                   **({"observations": views} if len(views) > 1 else {"observation": views[0]}),
                   "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
                   "seed": int(col.get("seed", 0))}
@@ -325,6 +343,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
 def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug, episodes, ev, add, out) -> list:
     """The augment, train and evaluate tasks of one log (`src`: the collection `c` or a subset of it)."""
     rows = []
+    skey = scenario_key(scenario)
     for learner in grid["learners"]:
         obs = observation_for(grid, learner)
         trn = train_settings(grid, learner)
@@ -391,7 +410,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     flag = f"--{k.replace('_', '-')}"
                     t.args += [flag] if v is True else [] if v is False else [flag, str(v)]
                 t = add(2, t)
-                ek = {"policy": t.hash, "scenario": scenario, "episodes": episodes,
+                ek = {"policy": t.hash, "scenario": skey, "episodes": episodes,
                       "seed": int(ev.get("seed", 100))}
                 e = Task("evaluate", ek, [], [t.hash], uses_torch=True, origin="[evaluate]")
                 e.args = ["tsc_goda.evaluate", "--policy", str(out(t) / "run" / "policy.pt"),
@@ -629,7 +648,7 @@ def behavior_results(grid: dict, waves, cache: Path, finished_only: bool = False
             continue
         if t.stage == "evaluate" and "controller" in t.key:
             m = json.loads((cache / "evaluate" / t.hash / "m.json").read_text())
-            rows.append({"scenario": t.key["scenario"], "controller": t.key["controller"],
+            rows.append({"scenario": t.key["scenario"].split(SCENARIO_HASH)[0], "controller": t.key["controller"],
                          **{k: m.get(k) for k in RESULT_METRICS}})
     return rows
 

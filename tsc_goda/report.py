@@ -949,6 +949,25 @@ def plot_headline(table: pd.DataFrame, out: Path) -> list[Path]:
     return paths
 
 
+def delay_table(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> str:
+    """Markdown: SUMO's time loss and waiting time per vehicle (s), mean ± std over seeds, per (scenario, log,
+    learner, training set), the behaviour controller's beside; empty where the runs predate these metrics."""
+    cols = [c for c in ("time_loss", "mean_waiting_time") if c in df and df[c].notna().any()]
+    if len(cols) < 2:
+        return ""
+    lines = ["| scenario | log | learner | training set | time loss (s) | waiting (s) |", "|---|---|---|---|---|---|"]
+    for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
+        if beh is not None and all(c in beh for c in cols):
+            b = beh[(beh.scenario == scen) & (beh.controller == ctrl)]
+            if len(b):
+                lines.append(f"| {scen} | {ctrl} | behaviour | — | " + " | ".join(
+                    f"{b[c].iloc[0]:.1f}" for c in cols) + " |")
+        for (ln, aug), g in sub.groupby(["learner", "augmentation"], sort=False):
+            lines.append(f"| {scen} | {ctrl} | {learner_label(ln)} | {AUG_LABELS.get(aug, aug)} | "
+                         + " | ".join(_mean_sd(g[c].dropna().to_numpy(float)) for c in cols) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def make_report(results: str | Path, out: str | Path) -> dict:
     df, beh, _ = read_results(results)
     out = Path(out)
@@ -988,6 +1007,9 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         (out / "headline.md").write_text("# Headline: GODA against the log alone and SynthER\n\n"
                                          + HEADLINE_NOTE + "\n\n" + headline_markdown(head))
         head_figs = plot_headline(head, out)
+    delay_md = delay_table(df, beh)
+    if delay_md:
+        (out / "delay.md").write_text("# Delay: time loss and waiting time\n\n" + delay_md)
     stats_md = statistics(df, beh)
     if stats_md:
         (out / "statistics.md").write_text("# GODA against the original data and SynthER\n\n" + stats_md)

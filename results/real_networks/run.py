@@ -85,8 +85,7 @@ def table(raw: Path) -> str:
             cells = [cell([e[k] for e in m["episodes"]]) for k, _ in COLUMNS]
             lines.append(f"| {name} | {LABELS[ctrl]} | " + " | ".join(cells) + " |")
     lines += ["", "The env's run of the own program against `sumo -c` on the same files and seeds (the same random "
-              "departure offset of up to 10 s), env / sumo -c; the env checks collisions on junctions too "
-              "(`--collision.check-junctions`, which sumo -c leaves off), and teleports a vehicle it finds in one:",
+              "departure offset of up to 10 s), env / sumo -c:",
               "", "| network | inserted | trip duration (s) | time loss (s) | waiting (s) | teleports | collisions |",
               "|---|---|---|---|---|---|---|"]
     for name in NETWORKS:

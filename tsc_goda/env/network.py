@@ -151,6 +151,8 @@ def _movement_map(tls) -> dict:
     """The movement of every link of a TLS, its incoming and downstream lanes: approaches by heading sector (several
     roads from one side are one approach), turns from SUMO's connection direction (a U-turn with the left)."""
     conns = tls.getConnections()  # [inLane, outLane, linkIndex]
+    if not conns:
+        raise UsageError(f"TLS '{tls.getID()}' controls no connection between lanes: nothing to control")
     n_links = max(c[2] for c in conns) + 1
     link_movement: list[str | None] = [None] * n_links
     link_lane: list[str | None] = [None] * n_links
@@ -202,9 +204,12 @@ def _map_program(tls, net_file: str) -> IntersectionMap:
     if not greens:
         raise UsageError(f"TLS '{tid}' in '{net_file}' cannot be controlled: its program '{pid}' has no green phase "
                          "(every phase is yellow or red); use --tls to leave it alone")
-    if len(greens[0]) != mm["n_links"]:
+    if len(greens[0]) < mm["n_links"]:
         raise UsageError(f"TLS '{tid}' in '{net_file}': its program's states have {len(greens[0])} links, its "
                          f"connections {mm['n_links']}")
+    extra = len(greens[0]) - mm["n_links"]  # pedestrian crossings: driven by the program's states alone
+    mm.update(n_links=len(greens[0]), link_movement=mm["link_movement"] + [None] * extra,
+              link_lane=mm["link_lane"] + [None] * extra, link_out_road=mm["link_out_road"] + [[]] * extra)
     all_red = [d for state, d in phases if all(c in "rs" for c in state)]
     green_of = [greens.index(state) if state in greens else -1 for state, _ in phases]
     imap = IntersectionMap(tid, mm["n_links"], mm["movement_lanes"], mm["movement_out"], mm["link_movement"],

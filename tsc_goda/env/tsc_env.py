@@ -162,8 +162,9 @@ class TrafficSignalEnv(ParallelEnv):
         cmd = [sumo_binary("sumo-gui" if self.gui else "sumo"), "-n", str(sc.net_file),
                "-r", ",".join(map(str, sc.route_files)), "--seed", str(seed), "--begin", str(self.begin),
                "--end", str(self.begin + self.num_seconds), "--step-length", "1", "--no-step-log", "true",
-               "--time-to-teleport", str(self.time_to_teleport), "--collision.check-junctions", "true",
-               "--duration-log.disable", "true"]
+               "--time-to-teleport", str(self.time_to_teleport), "--duration-log.disable", "true"]
+        if not sc.own_network:  # the generated grids are checked for collisions on junctions too; a user's network
+            cmd += ["--collision.check-junctions", "true"]  # runs with SUMO's own default, as `sumo -c` runs it
         if self.travel_time_outputs:
             cmd += ["--vehroute-output", str(self._outdir / "vehroute.xml"), "--vehroute-output.exit-times", "true",
                     "--vehroute-output.write-unfinished", "true",
@@ -314,10 +315,13 @@ class TrafficSignalEnv(ParallelEnv):
             if not m.available[act]:
                 act = self.phase[a]  # an unavailable phase of a partial TLS: hold the current one
             target = m.green_states[act]
-            if self.following.get(a):
+            took_over = self.following.get(a, False)
+            if took_over:
                 self._take_over(a)
             targets[a] = act
             if shown == target:
+                if took_over:  # the green it shows, held from now on: the state stops the program
+                    events.setdefault(0, []).append((a, target))
                 continue
             if self.yellow_time > 0 and transition_state(shown, target) != target:
                 events.setdefault(0, []).append((a, transition_state(shown, target)))
@@ -396,7 +400,9 @@ class TrafficSignalEnv(ParallelEnv):
             p_in, p_out, p_out_sum = (np.zeros((k_max, len(lanes))) for _ in range(3))
             p_run = np.zeros((k_max, len(in_lanes)))
             for k, state in enumerate(m.green_states):
-                served = [i for i, c in enumerate(state) if c in "Gg" and m.link_lane[i] is not None]
+                # lanes with a protected green (G) in the phase; a phase with only permissive ones (g): those
+                green = "G" if "G" in state else "Gg"
+                served = [i for i, c in enumerate(state) if c in green and m.link_lane[i] is not None]
                 for ln in {m.link_lane[i] for i in served}:
                     p_in[k, lanes[ln]] = 1.0
                     p_run[k, in_lanes[ln]] = 1.0

@@ -146,10 +146,13 @@ def route_departures(route_files) -> dict:
                     t = sumo_seconds(el.get("depart"))
                     if t is not None:
                         spans.append((t, t))
-                elif tag == "flow":
+                elif tag == "flow":  # without an end: `number` vehicles a `period` apart, else SUMO's 24 h
                     b = sumo_seconds(el.get("begin")) or 0.0
                     e = sumo_seconds(el.get("end"))
-                    spans.append((b, b if e is None or math.isinf(e) else max(b, e)))
+                    if e is None or math.isinf(e):
+                        number, period = el.get("number"), sumo_seconds(el.get("period"))
+                        e = b + float(number) * period if number and period else 86400.0
+                    spans.append((b, max(b, e)))
                 if tag in ("vehicle", "trip", "flow"):
                     el.clear()
         except ET.ParseError as exc:
