@@ -12,6 +12,13 @@ observation):
   the max-efficient-pressure phase.
 
 Queues are halting vehicles (speed < 0.1 m/s). Unavailable phases of a partial TLS have pressure -inf.
+
+All three clear a joined cluster first: where vehicles stand halted inside the junction at a red link of the same TLS
+(`infos["phase_trapped"]`: on the way between two nodes of one traffic light, a road too short to hold them), the phase
+that releases the most of them is chosen, ties by pressure. Such a vehicle blocks the crossing it stands on, so the
+queue behind it grows while its phase stays green and pressure alone would keep that phase until SUMO teleports it
+(results/real_networks: the `cluster` network). A TLS without internal roads never has a trapped vehicle, so the
+rule changes nothing there.
 """
 
 from __future__ import annotations
@@ -19,19 +26,43 @@ from __future__ import annotations
 import numpy as np
 
 
+def _flag(value) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"clearance must be true or false; got {value!r}")
+    return value
+
+
+def clearance_phase(info: dict, pressure: np.ndarray) -> int | None:
+    """The phase releasing the most vehicles trapped inside a joined cluster (ties by `pressure`), None if none is."""
+    trapped = info.get("phase_trapped")
+    if trapped is None or not np.any(trapped > 0):
+        return None
+    best = np.flatnonzero(trapped == trapped.max())
+    return int(best[np.argmax(pressure[best])])
+
+
 class MaxPressure:
     name = "max_pressure"
     key = "phase_varaiya_pressure"
+
+    def __init__(self, clearance: bool = True):
+        """`clearance=False`: pressure alone, even where vehicles are trapped inside a joined cluster."""
+        self.clearance = _flag(clearance)
 
     def reset(self, agents, n_phases, seed=None):
         pass
 
     def act(self, observations, infos):
-        return {a: int(np.argmax(infos[a][self.key])) for a in observations}
+        actions = {}
+        for a in observations:
+            pressure = infos[a][self.key]
+            clear = clearance_phase(infos[a], pressure) if self.clearance else None
+            actions[a] = int(np.argmax(pressure)) if clear is None else clear
+        return actions
 
     def params(self):
         return {"pressure": "incoming queue minus the whole downstream road's queue per movement (Varaiya 2013), "
-                            "summed over the phase"}
+                            "summed over the phase", "clearance": self.clearance}
 
 
 class EfficientMaxPressure(MaxPressure):
@@ -40,7 +71,7 @@ class EfficientMaxPressure(MaxPressure):
 
     def params(self):
         return {"pressure": "incoming queue minus the mean downstream queue per lane per movement (efficient "
-                            "pressure), summed over the phase"}
+                            "pressure), summed over the phase", "clearance": self.clearance}
 
 
 class AdvancedMaxPressure:
@@ -48,6 +79,9 @@ class AdvancedMaxPressure:
     else switch to the max-efficient-pressure phase."""
 
     name = "advanced_max_pressure"
+
+    def __init__(self, clearance: bool = True):
+        self.clearance = _flag(clearance)
 
     def reset(self, agents, n_phases, seed=None):
         pass
@@ -58,11 +92,15 @@ class AdvancedMaxPressure:
             info = infos[a]
             pressure = info["phase_pressure"]
             current = int(info["phase"])
-            if info["phase_running_demand"][current] >= pressure.max():
+            clear = clearance_phase(info, pressure) if self.clearance else None
+            if clear is not None:
+                actions[a] = clear
+            elif info["phase_running_demand"][current] >= pressure.max():
                 actions[a] = current
             else:
                 actions[a] = int(np.argmax(pressure))
         return actions
 
     def params(self):
-        return {"running_distance": "v_max * delta_time", "pressure": "efficient pressure"}
+        return {"running_distance": "v_max * delta_time", "pressure": "efficient pressure",
+                "clearance": self.clearance}

@@ -184,7 +184,8 @@ def test_controllers_respect_the_action_mask(name):
     ("fixed_time", {"order": [0, 1], "steps": 2}, "lists of integers"),
     ("fixed_time", {"steps": ["a", 1, 1, 1]}, "must hold integers"),
     ("webster", {"saturation_flow": -5}, "positive number"),
-    ("max_pressure", {"x": 1}, "valid: none"),
+    ("max_pressure", {"x": 1}, "valid: clearance"), ("random", {"x": 1}, "valid: none"),
+    ("advanced_max_pressure", {"clearance": "no"}, "clearance must be true or false"),
 ])
 def test_bad_controller_params_are_refused(name, params, message):
     with pytest.raises(UsageError, match=message.replace("(", r"\(")):

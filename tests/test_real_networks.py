@@ -51,8 +51,8 @@ def test_the_env_running_a_networks_own_program_is_sumo_itself(name, tmp_path):
 
 def test_max_pressure_over_program_phases_beats_the_own_program_there(tmp_path):
     """On each network max pressure over the programs' green phases inserts every vehicle the own program inserts
-    and loses less time on at least two of the three; it teleports no more except in the cluster, where its short
-    greens can lock the 20-m link between the cluster's two stop lines (results/real_networks/)."""
+    and loses less time on at least two of the three, teleporting no more (in the cluster only because it releases
+    vehicles trapped between the cluster's two stop lines first; results/real_networks/)."""
     better = 0
     for name in NETWORKS:
         runs = {}
@@ -63,7 +63,7 @@ def test_max_pressure_over_program_phases_beats_the_own_program_there(tmp_path):
             runs[ctrl] = json.loads(out.read_text())
         own, mp = runs["fixed_time"], runs["max_pressure"]
         assert mp["inserted"] >= own["inserted"], name
-        assert name == "cluster" or mp["teleports"] <= own["teleports"], name
+        assert mp["teleports"] <= own["teleports"], name
         better += mp["time_loss"] < own["time_loss"]
     assert better >= 2
 
@@ -95,6 +95,37 @@ def test_program_phases_of_junctions_of_any_shape():
     tl = env._sim.trafficlight
     assert tl.getRedYellowGreenState("X") == by_id["X"].green_states[3]
     env.close()
+
+
+def test_vehicles_trapped_inside_a_joined_cluster_are_counted_and_released_first():
+    """The cluster's two nodes are one TLS joined by roads of 0.2 m: a vehicle that crossed one node waits inside that
+    junction, at the other node's stop line, blocking the crossing it stands on. The env counts it for the phases
+    that give its link green (`phase_trapped`), and max pressure chooses such a phase before any other; pressure alone
+    (the argmax) keeps the blocked main road's phase instead."""
+    from behavior_policies import MaxPressure
+    from tsc_goda.env import parallel_env
+
+    env = parallel_env(None, sumocfg=str(sumocfg("cluster")))
+    joined = next(m for m in env.maps if m.tls_id.startswith("joined"))
+    assert joined.trap_vias and all(not m.trap_vias for m in env.maps if m is not joined)
+    obs, infos = env.reset(seed=100)
+    seen = 0
+    while env.agents:
+        info = infos[joined.tls_id]
+        trapped = info["phase_trapped"]
+        if trapped.any():
+            # what SUMO says: halted vehicles on the cluster's internal lanes whose next signal is a red of this TLS
+            veh = env._sim.vehicle
+            waiting = [v for ln in env._trap_lanes[joined.tls_id] for v in env._sim.lane.getLastStepVehicleIDs(ln)
+                       if veh.getSpeed(v) < 0.1 and veh.getNextTLS(v)[0][0] == joined.tls_id]
+            assert waiting and trapped.max() <= len(waiting)
+            choice = MaxPressure().act(obs, infos)[joined.tls_id]
+            assert trapped[choice] == trapped.max()
+            seen += int(np.argmax(info["phase_varaiya_pressure"]) != choice)
+        actions = {a: int(np.argmax(infos[a]["phase_varaiya_pressure"])) for a in env.agents}  # pressure alone
+        obs, _, _, _, infos = env.step(actions)
+    assert seen > 0  # pressure alone would have kept the trapped vehicles waiting at least once
+    assert infos[joined.tls_id]["phase_trapped"].shape == (env.n_phases,)
 
 
 def test_a_change_shows_yellow_then_the_programs_all_red_then_green():

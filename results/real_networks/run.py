@@ -30,10 +30,13 @@ from tsc_goda._sumo import sumo_binary, sumo_version  # noqa: E402
 from tsc_goda.env.metrics import tripinfo_summary  # noqa: E402
 
 NETWORKS = ("corridor", "cluster", "star")
-CONTROLLERS = ("fixed_time", "webster", "max_pressure", "efficient_max_pressure", "advanced_max_pressure",
-               "random")
+CONTROLLERS = ("fixed_time", "webster", "max_pressure", "max_pressure_alone", "efficient_max_pressure",
+               "advanced_max_pressure", "random")
 LABELS = {"fixed_time": "own program (fixed time)", "webster": "Webster", "max_pressure": "max pressure",
-          "efficient_max_pressure": "efficient MP", "advanced_max_pressure": "Advanced-MP", "random": "random"}
+          "max_pressure_alone": "max pressure, no clearance", "efficient_max_pressure": "efficient MP",
+          "advanced_max_pressure": "Advanced-MP", "random": "random"}
+# a row that is a controller with parameters: max pressure without its cluster-clearance rule (pressure alone)
+VARIANTS = {"max_pressure_alone": ("max_pressure", {"clearance": False})}
 SEED, EPISODES = 100, 3
 COLUMNS = (("time_loss", "time loss (s)"), ("mean_waiting_time", "waiting (s)"),
            ("average_travel_time", "travel time (s)"), ("full_trip_travel_time", "trip duration (s)"),
@@ -44,9 +47,11 @@ def sumocfg(name: str) -> Path:
     return ROOT / "scenarios" / "real_shaped" / name / f"{name}.sumocfg"
 
 
-def evaluate(name: str, controller: str, out: Path, workers: int) -> None:
+def evaluate(name: str, row: str, out: Path, workers: int) -> None:
+    controller, params = VARIANTS.get(row, (row, {}))
+    extra = ["--controller-params", json.dumps(params)] if params else []
     subprocess.run([sys.executable, "-m", "tsc_goda.evaluate", "--sumocfg", str(sumocfg(name)), "--controller",
-                    controller, "--episodes", str(EPISODES), "--seed", str(SEED), "--workers", str(workers),
+                    controller, *extra, "--episodes", str(EPISODES), "--seed", str(SEED), "--workers", str(workers),
                     "--quiet", "--json", str(out)], check=True, cwd=ROOT, capture_output=True)
 
 
@@ -156,6 +161,7 @@ def main(argv=None) -> int:
             "sumo_version": sumo_version("libsumo"), "python": platform.python_version(),
             "cpu": platform.processor() or platform.machine(), "wall_seconds": round(time.perf_counter() - t0, 1),
             "networks": {n: str(sumocfg(n).relative_to(ROOT)) for n in NETWORKS}, "controllers": list(CONTROLLERS),
+            "variants": VARIANTS,
             "evaluation": {"seed": SEED, "episodes": EPISODES}}, indent=2) + "\n")
     print(out / "table.md")
     return 0

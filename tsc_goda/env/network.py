@@ -68,6 +68,9 @@ class IntersectionMap:
     """link index -> its incoming lane"""
     link_out_road: list[list[str]] = field(default_factory=list)
     """link index -> the lanes of its downstream road"""
+    trap_vias: list[str] = field(default_factory=list)
+    """internal (via) lanes of the links that lead into a road between two nodes of this TLS (a joined cluster's
+    internal road): a vehicle halted there waits at a link of this same TLS, inside the junction"""
     program: dict | None = None
     """with program phases: {"id": programID, "phases": [[state, duration], ...], "green": program phase index ->
     action (-1 for a transition)}, to hand the TLS back to its own program"""
@@ -161,7 +164,13 @@ def _movement_map(tls) -> dict:
     movement_out: dict[str, list[str]] = {m: [] for m in MOVEMENTS}
     lane_length: dict[str, float] = {}
     speed = 0.0
+    in_edges = {in_lane.getEdge().getID() for in_lane, _, _ in conns}
+    trap_vias: list[str] = []
     for in_lane, out_lane, link in conns:
+        if out_lane.getEdge().getID() in in_edges:  # a road inside a joined cluster: its links are this TLS's too
+            via = next((c.getViaLaneID() for c in in_lane.getOutgoing() if c.getToLane() == out_lane), "")
+            if via and via not in trap_vias:
+                trap_vias.append(via)
         direction = next((c.getDirection() for c in in_lane.getOutgoing() if c.getToLane() == out_lane), "s")
         turn = _DIR_TO_TURN.get(direction)
         if turn is None:  # an invalid or unknown direction: the link is driven by its program state alone
@@ -178,7 +187,7 @@ def _movement_map(tls) -> dict:
         lane_length[in_lane.getID()] = in_lane.getLength()
         speed = max(speed, in_lane.getSpeed())
     return dict(n_links=n_links, link_movement=link_movement, link_lane=link_lane, link_out_road=link_out_road,
-                movement_lanes=movement_lanes,
+                trap_vias=trap_vias, movement_lanes=movement_lanes,
                 movement_out=movement_out, lane_length=lane_length, speed=speed)
 
 
@@ -216,7 +225,7 @@ def _map_program(tls, net_file: str) -> IntersectionMap:
                            mm["lane_length"], mm["speed"], (), green_states=greens,
                            phase_movements=[_served(g, mm["link_movement"]) for g in greens],
                            red_time=max(all_red, default=0), link_lane=mm["link_lane"],
-                           link_out_road=mm["link_out_road"],
+                           link_out_road=mm["link_out_road"], trap_vias=mm["trap_vias"],
                            program={"id": pid, "phases": [list(p) for p in phases], "green": green_of})
     return imap
 
@@ -261,4 +270,5 @@ def _map_tls(tls, phases: tuple[str, ...], net_file: str, partial: bool = False)
         states.append("".join(state))
     return IntersectionMap(tid, mm["n_links"], movement_lanes, mm["movement_out"], link_movement,
                            mm["lane_length"], mm["speed"], phases, green_states=states, available=available,
-                           phase_movements=[[MOVEMENTS.index(m) for m in phase_movements(p)] for p in phases])
+                           phase_movements=[[MOVEMENTS.index(m) for m in phase_movements(p)] for p in phases],
+                           trap_vias=mm["trap_vias"])

@@ -188,6 +188,39 @@ class TrafficSignalEnv(ParallelEnv):
             self.close()
             raise UsageError(f"SUMO could not load scenario '{sc.name}' "
                              f"({sc.net_file}, {', '.join(map(str, sc.route_files))}): {exc}") from exc
+        self._trap_lanes = {m.tls_id: self._internal_chain(m.trap_vias) for m in self.maps if m.trap_vias}
+
+    def _internal_chain(self, vias: list[str]) -> list[str]:
+        """The via lanes and the internal lanes that follow them inside the junction (an internal junction splits a
+        link's way across a junction into several lanes)."""
+        seen, todo = [], list(vias)
+        while todo:
+            ln = todo.pop()
+            if ln in seen:
+                continue
+            seen.append(ln)
+            for link in self._sim.lane.getLinks(ln):
+                todo += [x for x in (link[0], link[4]) if x and x.startswith(":")]
+        return seen
+
+    def _trapped(self, m) -> np.ndarray:
+        """Per phase: vehicles halted inside the junction (on a joined cluster's internal way) at a link of this TLS
+        that the phase gives green. Such a vehicle blocks the crossing it stands on until that link turns green."""
+        out = np.zeros(len(m.available))
+        lanes = self._trap_lanes.get(m.tls_id)
+        if not lanes:
+            return out
+        veh = self._sim.vehicle
+        links = []
+        for ln in lanes:
+            for vid in self._sim.lane.getLastStepVehicleIDs(ln):
+                if veh.getSpeed(vid) < 0.1:
+                    nxt = veh.getNextTLS(vid)
+                    if nxt and nxt[0][0] == m.tls_id:
+                        links.append(nxt[0][1])
+        for k, state in enumerate(m.green_states):
+            out[k] = sum(state[i] in "Gg" for i in links)
+        return out
 
     def close(self) -> None:
         try:
@@ -493,6 +526,7 @@ class TrafficSignalEnv(ParallelEnv):
                 "phase_varaiya_pressure": np.where(m.available, phase_vp, -np.inf),
                 "action_mask": np.array(m.available, dtype=np.int8),  # Gymnasium's mask convention: int8, 1 = allowed
                 "phase_running_demand": demand,
+                "phase_trapped": np.where(m.available, self._trapped(m), 0.0),
                 "advanced_state": amp.compute(st, m),
                 "throughput": self.arrived,
                 "departed": self.departed,
