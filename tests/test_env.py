@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from pettingzoo.test import parallel_api_test
 
+from tests.conftest import ROOT
 from tsc_goda._sumo import sumo_binary
 from tsc_goda.env import parallel_env
 from tsc_goda.env.network import MOVEMENTS
@@ -262,3 +263,24 @@ def test_saturated_hour_has_no_unsafe_greens(tmp_path):
     for word in ("collision", "unsafe", "emergency braking"):
         assert word not in text, text[:2000]
     assert m["inserted"] > 500
+
+
+def test_the_env_takes_a_resolved_scenario_and_never_resolves_one_itself(monkeypatch):
+    """The stage layer resolves a scenario once (files, begin, end, own network); the env class only takes that
+    object: with the registry and generator made to fail, an env still builds from a resolved Scenario."""
+    from tsc_goda import scenarios
+    from tsc_goda.env import TrafficSignalEnv
+
+    sc = scenarios.resolve(None, sumocfg=str(ROOT / "scenarios" / "real_shaped" / "star" / "star.sumocfg"))
+
+    def no_resolving(*a, **k):
+        raise AssertionError("the env resolved a scenario itself")
+
+    monkeypatch.setattr(scenarios, "resolve", no_resolving)
+    monkeypatch.setattr(scenarios, "from_folder", no_resolving)
+    env = parallel_env(sc)
+    assert env.scenario is sc and env.begin == 43200 and env.phase_source == "program"
+    with pytest.raises(TypeError, match="resolved"):
+        TrafficSignalEnv("jinan_1")
+    with pytest.raises(UsageError, match="resolved Scenario"):
+        parallel_env(sc, begin=0)

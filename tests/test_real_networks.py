@@ -49,6 +49,54 @@ def test_the_env_running_a_networks_own_program_is_sumo_itself(name, tmp_path):
         assert m[ours] == pytest.approx(ref[theirs], rel=0.01), (ours, m[ours], ref[theirs])
 
 
+CITY_PROGRAM = """<additional>
+    <tlLogic id="X" type="static" programID="city" offset="10">
+        <phase duration="30" state="GGGGgGrrrrrrrrrrrrrrrrrrrrr"/>
+        <phase duration="3"  state="yyyyyyrrrrrrrrrrrrrrrrrrrrr"/>
+        <phase duration="2"  state="rrrrrrrrrrrrrrrrrrrrrrrrrrr"/>
+        <phase duration="30" state="rrrrrrrrrrGGGGggrrrrrGGGggg"/>
+        <phase duration="3"  state="rrrrrrrrrryyyyyyrrrrryyyyyy"/>
+        <phase duration="2"  state="rrrrrrrrrrrrrrrrrrrrrrrrrrr"/>
+        <phase duration="36" state="rrrrrGGGggrrrrrrGGgggrrrrrr"/>
+        <phase duration="3"  state="rrrrryyyggrrrrrryygggrrrrrr"/>
+        <phase duration="2"  state="rrrrrrrrrrrrrrrrrrrrrrrrrrr"/>
+    </tlLogic>
+</additional>
+"""
+
+
+def test_a_program_from_an_additional_file_is_the_one_controlled_and_run(tmp_path):
+    """A city's signal timings often come in an additional file: SUMO runs the last program it loads, so the env
+    takes that program's green phases as the actions and its timings as `fixed_time`, which again is `sumo -c`."""
+    import shutil
+
+    from tsc_goda.env import parallel_env
+
+    src = sumocfg("star").parent
+    for f in ("star.net.xml", "star.rou.xml"):
+        shutil.copy(src / f, tmp_path / f)
+    (tmp_path / "city.add.xml").write_text(CITY_PROGRAM)
+    cfg = tmp_path / "star.sumocfg"
+    cfg.write_text(sumocfg("star").read_text().replace(
+        '<route-files value="star.rou.xml"/>', '<route-files value="star.rou.xml"/>\n'
+        '        <additional-files value="city.add.xml"/>'))
+    env = parallel_env(None, sumocfg=str(cfg))
+    x = env.map_of["X"]
+    assert x.program["id"] == "city" and x.red_time == 2
+    assert x.green_states == ["GGGGgGrrrrrrrrrrrrrrrrrrrrr", "rrrrrrrrrrGGGGggrrrrrGGGggg",
+                              "rrrrrGGGggrrrrrrGGgggrrrrrr"]
+    env.close()
+    ref = sumo_itself(cfg, 3, tmp_path)
+    run_cli("tsc_goda.evaluate", "--sumocfg", cfg, "--controller", "fixed_time", "--depart-offset", "0",
+            "--seed", "3", "--quiet", "--json", tmp_path / "m.json", check=True)
+    m = json.loads((tmp_path / "m.json").read_text())
+    assert m["inserted"] == ref["inserted"] and m["teleports"] <= ref["teleports"]
+    for ours, theirs in (("full_trip_travel_time", "duration"), ("time_loss", "time_loss")):
+        assert m[ours] == pytest.approx(ref[theirs], rel=0.01), (ours, m[ours], ref[theirs])
+    plain = sumo_itself(sumocfg("star"), 3, tmp_path)  # the city's timings differ from the net's: a real check
+    assert abs(plain["time_loss"] - ref["time_loss"]) > 0.5
+
+
 def test_max_pressure_over_program_phases_beats_the_own_program_there(tmp_path):
     """On each network max pressure over the programs' green phases inserts every vehicle the own program inserts
     and loses less time on at least two of the three, teleporting no more (in the cluster only because it releases

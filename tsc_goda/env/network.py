@@ -109,8 +109,25 @@ def _heading_approach(shape: list[tuple[float, float]]) -> str:
 PARTIAL_TLS_RULES = ("reject", "subset")
 
 
+def loaded_programs(additional_files=()) -> dict[str, tuple[str, list[tuple[str, int]]]]:
+    """TLS id -> (programID, [(state, duration), ...]) of the `<tlLogic>`s in additional files: the program SUMO runs
+    for a TLS is the last one it loads (the net's first, then the additional files in their order)."""
+    import xml.etree.ElementTree as ET
+
+    out = {}
+    for path in additional_files:
+        try:
+            root = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as exc:
+            raise UsageError(f"cannot read additional file '{path}': {exc}") from exc
+        for logic in root.iter("tlLogic"):
+            phases = [(ph.get("state"), int(round(float(ph.get("duration"))))) for ph in logic.iter("phase")]
+            out[logic.get("id")] = (logic.get("programID", "0"), phases)
+    return out
+
+
 def build_maps(net_file: str | Path, n_phases: int | str = 8, tls_ids: list[str] | None = None,
-               partial_tls: str = "reject") -> list[IntersectionMap]:
+               partial_tls: str = "reject", additional_files=()) -> list[IntersectionMap]:
     """Read the network with sumolib and map every (selected) TLS.
 
     With a movement phase set, a TLS lacking a movement of the set (a 3-leg junction, say) is rejected
@@ -118,7 +135,8 @@ def build_maps(net_file: str | Path, n_phases: int | str = 8, tls_ids: list[str]
     others stay in the action space (so that one network serves every intersection) but are unavailable —
     `infos["action_mask"]` marks them and the environment holds the current phase when one is chosen. A TLS with
     fewer than two available phases is always rejected. With `n_phases="program"` every TLS with at least one green
-    phase in its program is controlled with its own phases."""
+    phase in its program is controlled with its own phases: the program SUMO runs, the net's or the last one an
+    additional file loads (`additional_files`)."""
     if partial_tls not in PARTIAL_TLS_RULES:
         raise UsageError(f"unknown partial-TLS rule '{partial_tls}'; valid: {', '.join(PARTIAL_TLS_RULES)}")
     import sumolib
@@ -138,7 +156,8 @@ def build_maps(net_file: str | Path, n_phases: int | str = 8, tls_ids: list[str]
             raise UsageError(f"unknown TLS '{missing[0]}'; valid: {', '.join(sorted(all_tls))}")
     chosen = sorted(tls_ids if tls_ids is not None else all_tls)
     if n_phases == PROGRAM:
-        maps = [_map_program(all_tls[tid], str(net_file)) for tid in chosen]
+        loaded = loaded_programs(additional_files)
+        maps = [_map_program(all_tls[tid], str(net_file), loaded.get(tid)) for tid in chosen]
         width = max(len(m.green_states) for m in maps)
         names = tuple(f"p{k}" for k in range(width))
         for m in maps:  # one action space for the network: the largest phase count, the rest masked
@@ -197,15 +216,19 @@ def _served(state: str, link_movement: list[str | None]) -> list[int]:
     return sorted({idx[m] for c, m in zip(state, link_movement, strict=True) if c in GREEN and m is not None})
 
 
-def _map_program(tls, net_file: str) -> IntersectionMap:
-    """A TLS controlled with its own program's green phases (the first program by id, as SUMO starts it)."""
+def _map_program(tls, net_file: str, loaded: tuple[str, list] | None = None) -> IntersectionMap:
+    """A TLS controlled with the green phases of the program SUMO runs for it: `loaded` (programID, phases) from an
+    additional file, else the net file's (the last one it defines, as SUMO loads them)."""
     tid = tls.getID()
     mm = _movement_map(tls)
     programs = tls.getPrograms()
-    if not programs:
+    if loaded is not None:
+        pid, phases = loaded
+    elif programs:
+        pid = list(programs)[-1]
+        phases = [(ph.state, int(round(float(ph.duration)))) for ph in programs[pid].getPhases()]
+    else:
         raise UsageError(f"TLS '{tid}' in '{net_file}' has no signal program to take its phases from")
-    pid = sorted(programs)[0]
-    phases = [(ph.state, int(round(float(ph.duration)))) for ph in programs[pid].getPhases()]
     greens: list[str] = []
     for state, _ in phases:
         if any(c in GREEN for c in state) and not any(c in YELLOW for c in state) and state not in greens:

@@ -62,17 +62,20 @@ atexit.register(close_all)
 class TrafficSignalEnv(ParallelEnv):
     metadata = {"name": "tsc_goda_v0", "render_modes": ["human"], "is_parallelizable": True}
 
-    def __init__(self, scenario: str | None = "jinan_1", *, net_file: str | None = None, route_file: str | None = None,
-                 scenario_dir: str | None = None, observation: str = "amp", reward: str = "pressure",
+    def __init__(self, scenario: scenarios.Scenario, *, observation: str = "amp", reward: str = "pressure",
                  delta_time: int = 15, yellow_time: int = 5, num_seconds: int | None = None,
-                 phases: int | str | None = None, sumocfg: str | None = None, begin: int | None = None,
-                 seed: int = 0, backend: str = "libsumo", gui: bool = False, tls_ids: list[str] | None = None,
-                 depart_offset: float = 10.0, time_to_teleport: int = 300, partial_tls: str = "reject",
-                 sumo_args: tuple[str, ...] = (), warnings_log: str | None = None,
+                 phases: int | str | None = None, seed: int = 0, backend: str = "libsumo", gui: bool = False,
+                 tls_ids: list[str] | None = None, depart_offset: float = 10.0, time_to_teleport: int = 300,
+                 partial_tls: str = "reject", sumo_args: tuple[str, ...] = (), warnings_log: str | None = None,
                  render_mode: str | None = None, travel_time_outputs: bool = True):
+        """`scenario` is resolved already (`tsc_goda.scenarios.resolve`: its files, begin, end and whether it is a
+        user's network); `parallel_env` resolves one from a name or files."""
+        if not isinstance(scenario, scenarios.Scenario):
+            raise TypeError(f"TrafficSignalEnv takes a resolved tsc_goda.scenarios.Scenario, got "
+                            f"{type(scenario).__name__}; use tsc_goda.env.parallel_env for a name or files")
         if not 0 <= yellow_time < delta_time:
             raise UsageError(f"yellow_time must be in [0, delta_time); got {yellow_time} with delta_time {delta_time}")
-        self.scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir, sumocfg, begin)
+        self.scenario = scenario
         self.begin = self.scenario.begin
         self.obs_fn = get_observation(observation)
         self._amp = AMPObservation()
@@ -99,7 +102,8 @@ class TrafficSignalEnv(ParallelEnv):
         self.warnings_log = warnings_log
         self.travel_time_outputs = bool(travel_time_outputs)
         self.render_mode = render_mode
-        self.maps = build_maps(self.scenario.net_file, self.phase_source, tls_ids, partial_tls)
+        self.maps = build_maps(self.scenario.net_file, self.phase_source, tls_ids, partial_tls,
+                               self.scenario.additional_files)
         self.n_phases = len(self.maps[0].phases)
         for m in self.maps:
             if self.yellow_time + m.red_time >= self.delta_time:
@@ -541,7 +545,16 @@ class TrafficSignalEnv(ParallelEnv):
         return np.concatenate([self._observations()[a] for a in self.possible_agents])
 
 
-def parallel_env(scenario: str | None = "jinan_1", **kwargs) -> TrafficSignalEnv:
+def parallel_env(scenario: str | scenarios.Scenario | None = "jinan_1", *, net_file: str | None = None,
+                 route_file: str | None = None, scenario_dir: str | None = None, sumocfg: str | None = None,
+                 begin: int | None = None, **kwargs) -> TrafficSignalEnv:
     """`tsc_goda.env.parallel_env(scenario="jinan_1", observation="amp", reward="pressure", delta_time=15,
-    yellow_time=5, num_seconds=3600, phases=8, seed=0, ...)`: see `TrafficSignalEnv`."""
+    yellow_time=5, num_seconds=3600, phases=8, seed=0, ...)`: the scenario resolved once from an embedded name,
+    `scenario_dir`, `sumocfg` or `net_file`/`route_file` (and `begin`), or given resolved; the other keywords are
+    `TrafficSignalEnv`'s."""
+    if not isinstance(scenario, scenarios.Scenario):
+        scenario = scenarios.resolve(scenario, net_file, route_file, scenario_dir, sumocfg, begin)
+    elif any(v is not None for v in (net_file, route_file, scenario_dir, sumocfg, begin)):
+        raise UsageError("a resolved Scenario already names its files and begin; pass them to "
+                         "tsc_goda.scenarios.resolve instead")
     return TrafficSignalEnv(scenario, **kwargs)
