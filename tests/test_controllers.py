@@ -114,6 +114,13 @@ def test_webster_reads_flows_and_flow_elements_from_the_route_file(tmp_path):
     assert peak[MOVEMENTS.index("WT")] == pytest.approx((150 + 1) * 4)
     assert peak[MOVEMENTS.index("NT")] == pytest.approx(120.0)
     assert d.headway == pytest.approx(2 + 7.5 / 11.111, rel=1e-3)
+    # times as SUMO also writes them ([[d:]h:]m:s), in a window from 07:00: the same counts
+    clock = tmp_path / "clock.rou.xml"
+    clock.write_text(routes.read_text().replace('begin="0" end="1800"', 'begin="7:00:00" end="7:30:00"')
+                     .replace('begin="0" end="3600"', 'begin="7:00:00" end="8:00:00"')
+                     .replace('depart="10"', 'depart="7:00:10"'))
+    at7 = read_demand(clock, env.maps, 3600, peak_minutes=None, begin=25200).flows[imap.tls_id]
+    assert at7.tolist() == pytest.approx(flows.tolist())
     env2 = parallel_env(None, phases=8, net_file=str(folder / "single_intersection.net.xml"), route_file=str(routes))
     w = make_controller("webster", env=env2)
     plan = w.plans[imap.tls_id]

@@ -579,3 +579,20 @@ def test_a_terminated_grid_stops_the_stage_it_runs(tmp_path, executor):
     if executor == "local":
         log = next(out.glob("cache/train/*/stdout.log")).read_text()
         assert "terminated: the last checkpoint" in log, log
+
+
+def test_only_names_a_sumocfg_scenario_by_its_path_or_label(tmp_path, monkeypatch):
+    """A grid holds a .sumocfg as the absolute path it resolved; `--only scenarios=` takes it as written in the grid,
+    as a path from the working folder, or by the report's label, and refuses a label two files share."""
+    from tsc_goda.experiment import load_grid, slice_grid
+
+    grid = load_grid(ROOT / "experiments" / "smoke_real.toml")
+    full = grid["scenarios"][0]
+    monkeypatch.chdir(ROOT / "experiments")
+    for name in (full, "../scenarios/real_shaped/corridor/corridor.sumocfg", "corridor"):
+        assert slice_grid(grid, f"scenarios={name}")["scenarios"] == [full], name
+    twin = str(tmp_path / "corridor.sumocfg")
+    with pytest.raises(UsageError, match="label of several"):
+        slice_grid(dict(grid, scenarios=[full, twin]), "scenarios=corridor")
+    with pytest.raises(UsageError, match="not in the grid"):
+        slice_grid(grid, "scenarios=star")

@@ -176,6 +176,21 @@ def test_vehicles_trapped_inside_a_joined_cluster_are_counted_and_released_first
     assert infos[joined.tls_id]["phase_trapped"].shape == (env.n_phases,)
 
 
+def test_a_link_without_a_turn_direction_is_refused_under_a_movement_set(tmp_path):
+    """A movement set cannot place a link whose direction SUMO leaves 'invalid': rather than keep it red for good,
+    the TLS is refused with its id and the link; its own program's phases still control it."""
+    from tsc_goda.env.network import build_maps
+    from tsc_goda.errors import UsageError
+
+    net = (ROOT / "scenarios" / "single_intersection" / "single_intersection.net.xml").read_text()
+    odd = tmp_path / "odd.net.xml"
+    odd.write_text(net.replace('linkIndex="10" dir="s"', 'linkIndex="10" dir="invalid"', 1))
+    with pytest.raises(UsageError, match=r"TLS 'intersection_1_1' .* link\(s\) 10 have no turn direction"):
+        build_maps(odd, 8)
+    assert build_maps(odd, "program")[0].link_movement[10] is None
+    assert build_maps(ROOT / "scenarios" / "single_intersection" / "single_intersection.net.xml", 8)
+
+
 def test_a_change_shows_yellow_then_the_programs_all_red_then_green():
     from tsc_goda.env import parallel_env
 

@@ -524,3 +524,16 @@ def test_headline_is_the_mean_over_cells_of_relative_differences_with_a_hierarch
                                                                               ("synther", 290.0))], columns=HEADER)
     single = headline(one)
     assert single["low_pct"].isna().all() and "(no interval)" in headline_markdown(single)
+
+
+def test_two_networks_with_one_file_name_keep_apart_in_a_report():
+    """A .sumocfg is shown by its file name; two files of one name (two cities' `osm.sumocfg`) get their folders,
+    so their rows are never averaged together."""
+    from tsc_goda.report import scenario_labels
+
+    labels = scenario_labels(["/a/lyon/osm.sumocfg", "/b/turin/osm.sumocfg", "/c/corridor.sumocfg", "jinan_1",
+                              "/d/jinan_1.sumocfg"])
+    assert labels["/a/lyon/osm.sumocfg"] == "lyon/osm" and labels["/b/turin/osm.sumocfg"] == "turin/osm"
+    assert labels["/c/corridor.sumocfg"] == "corridor" and labels["jinan_1"] == "jinan_1"
+    assert labels["/d/jinan_1.sumocfg"] == "d/jinan_1"
+    assert len(set(scenario_labels(["/x/m/osm.sumocfg", "/y/m/osm.sumocfg"]).values())) == 2  # the whole paths

@@ -257,12 +257,33 @@ def slice_grid(grid: dict, only: str) -> dict:
         # an ablation's variants by name ('variants=lambda=1.0,cond=none': the name is all after the first '=')
         name = (lambda v: v["name"]) if key == "variants" else str
         have = {name(v): v for v in grid.get(key, [1.0] if key == "log_fractions" else [])}
+        if key == "scenarios":
+            want = [_scenario_in(v, have) for v in want]
         missing = [v for v in want if v not in have]
         if missing:
             raise UsageError(f"--only: {key} {', '.join(missing)} not in the grid (it has "
                              f"{', '.join(have) or 'none'})")
         grid[key] = [have[v] for v in want]
     return grid
+
+
+def _scenario_in(value: str, have: dict) -> str:
+    """A grid's scenario named as in the grid, by a path to the same .sumocfg (from the working folder), or by the
+    report's label (the file name without its suffix) where one scenario has it."""
+    if value in have:
+        return value
+    if value.endswith(".sumocfg"):
+        target = Path(value).resolve()
+        same = [h for h in have if h.endswith(".sumocfg") and Path(h).resolve() == target]
+        if same:
+            return same[0]
+    from tsc_goda.report import scenario_name
+
+    labelled = [h for h in have if h.endswith(".sumocfg") and scenario_name(h) == value]
+    if len(labelled) > 1:
+        raise UsageError(f"--only: scenario '{value}' is the label of several .sumocfg files ({', '.join(labelled)}); "
+                         "name one by its path")
+    return labelled[0] if labelled else value
 
 
 def algo_of(grid: dict, learner: str) -> str:

@@ -63,9 +63,11 @@ def read_results(path: str | Path) -> tuple[pd.DataFrame, pd.DataFrame | None, P
         raise UsageError(f"'{csv_path}' lacks column(s) {', '.join(sorted(missing))}")
     beh_path = csv_path.with_name("behavior.csv")
     beh = pd.read_csv(beh_path) if beh_path.exists() else None
+    paths = set(df["scenario"].astype(str)) | (set(beh["scenario"].astype(str)) if beh is not None else set())
+    labels = scenario_labels(paths)
     for frame in (df, beh):  # a user's network, given by its .sumocfg's path, is shown by the file's name
         if frame is not None:
-            frame["scenario"] = frame["scenario"].map(scenario_name)
+            frame["scenario"] = frame["scenario"].astype(str).map(labels)
     return df, beh, csv_path.parent
 
 
@@ -73,6 +75,22 @@ def scenario_name(scenario: str) -> str:
     """An embedded scenario's name as it is; a .sumocfg path as its file name without the suffix."""
     text = str(scenario)
     return Path(text).name.split(".")[0] if text.endswith(".sumocfg") else text
+
+
+def scenario_labels(scenarios) -> dict[str, str]:
+    """Each scenario's label in a report: `scenario_name`, or where two .sumocfg files (or a file and an embedded
+    scenario) would share one, the file's folder and name (`mine/corridor`), then its whole path."""
+    scenarios = sorted(set(map(str, scenarios)))
+    labels = {s: scenario_name(s) for s in scenarios}
+    for depth in (2, None):
+        clash = {lab for lab in labels.values() if list(labels.values()).count(lab) > 1}
+        if not clash:
+            break
+        for s in scenarios:
+            if labels[s] in clash and s.endswith(".sumocfg"):
+                parts = Path(s).parts
+                labels[s] = s if depth is None else "/".join((*parts[-depth:-1], scenario_name(s)))
+    return labels
 
 
 def column_values(text: str, flag: str = "--where") -> dict[str, str]:

@@ -36,10 +36,19 @@ class Demand:
     """trips without an explicit route, which could not be counted"""
 
 
+_TIMES = ("depart", "begin", "end", "period")
+
+
 def _float(el, key, default=None):
+    """A number attribute; a time (`depart`, `begin`, `end`, `period`) also as SUMO writes it, [[d:]h:]m:s."""
     v = el.get(key)
     if v is None:
         return default
+    if key in _TIMES:
+        from tsc_goda.scenarios import sumo_seconds
+
+        t = sumo_seconds(v)
+        return default if t is None else t
     try:
         return float(v)
     except ValueError:
@@ -62,7 +71,7 @@ def _flow_count(el, lo_t: float, hi_t: float) -> float:
         period = el.get("period")
         if period.startswith("exp(") and period.endswith(")"):  # Poisson with rate
             return float(period[4:-1]) * overlap
-        return overlap / float(period)
+        return overlap / _float(el, "period", float("inf"))
     if el.get("probability") is not None:
         return _float(el, "probability", 0.0) * overlap
     return 0.0

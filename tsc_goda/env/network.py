@@ -257,6 +257,13 @@ def _map_tls(tls, phases: tuple[str, ...], net_file: str, partial: bool = False)
     tid = tls.getID()
     mm = _movement_map(tls)
     movement_lanes, link_movement = mm["movement_lanes"], mm["link_movement"]
+    linked = {c[2] for c in tls.getConnections()}
+    unknown = [i for i, m in enumerate(link_movement) if m is None and i in linked]
+    if unknown:  # a movement set would keep such a link red for good
+        raise UsageError(f"TLS '{tid}' in '{net_file}' cannot be controlled with the phase set {', '.join(phases)}: "
+                         f"link(s) {', '.join(map(str, unknown))} have no turn direction SUMO names (s, l, r, t); "
+                         "use --phases program to control it with its own program's phases, or --tls to leave it "
+                         "alone")
     approaches = sorted({m[0] for m, lanes in movement_lanes.items() if lanes})
     needed = sorted({m for p in phases for m in phase_movements(p)})
     missing = [m for m in needed if not movement_lanes[m]]
