@@ -284,3 +284,21 @@ def test_the_env_takes_a_resolved_scenario_and_never_resolves_one_itself(monkeyp
         TrafficSignalEnv("jinan_1")
     with pytest.raises(UsageError, match="resolved Scenario"):
         parallel_env(sc, begin=0)
+
+
+def test_the_env_benchmarks_sumo_alone_on_the_envs_own_plan(tmp_path):
+    """benchmarks/bench_env.py compares the env with SUMO alone on the same traffic: the env's fixed-time signal
+    timeline, replayed as a static program through libsumo, arrives exactly the vehicles the env's episode does."""
+    import json
+    import sys
+
+    from benchmarks.bench_env import plan_program_file
+
+    add = plan_program_file("single_intersection", tmp_path / "plan.add.xml")
+    runs = {}
+    for kind, args in (("raw", [str(add), "1", "0"]), ("env", ["1"])):
+        out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "bench_env.py"), "--part", kind,
+                              "single_intersection", *args], capture_output=True, text=True, check=True, cwd=ROOT)
+        runs[kind] = json.loads(out.stdout.strip().splitlines()[-1])
+    assert runs["raw"]["arrived"] == runs["env"]["arrived"] > 100
+    assert 0 < runs["env"]["step_seconds"] < runs["env"]["wall"]
