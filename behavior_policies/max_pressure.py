@@ -13,12 +13,12 @@ observation):
 
 Queues are halting vehicles (speed < 0.1 m/s). Unavailable phases of a partial TLS have pressure -inf.
 
-All three clear a joined cluster first: where vehicles stand halted inside the junction at a red link of the same TLS
-(`infos["phase_trapped"]`: on the way between two nodes of one traffic light, a road too short to hold them), the phase
-that releases the most of them is chosen, ties by pressure. Such a vehicle blocks the crossing it stands on, so the
-queue behind it grows while its phase stays green and pressure alone would keep that phase until SUMO teleports it
-(results/real_networks: the `cluster` network). A TLS without internal roads never has a trapped vehicle, so the
-rule changes nothing there.
+All three clear a joined cluster first: where vehicles stand halted inside the junction at a red or yellow link of the
+same TLS (`infos["phase_trapped"]`: on the way into a road between two nodes of one traffic light, short or full), the
+phase that releases the most of them is chosen, ties by pressure. Such a vehicle blocks the crossing it stands on,
+so the queue behind it grows while its phase stays green and pressure alone would keep that phase until SUMO
+teleports it (results/real_networks: the `cluster` network). A TLS without internal roads never has a trapped
+vehicle, so the rule changes nothing there.
 """
 
 from __future__ import annotations

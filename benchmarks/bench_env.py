@@ -9,12 +9,12 @@
     (no trip outputs: `collect --no-travel-time`, what the grid collects with) and as an evaluation episode (the
     outputs its travel-time metrics are read from): `env_vs_plain_sumo=` is the collection episode over plain SUMO
     (the target, <= 1.05), `eval_env_vs_raw_sumo=` the evaluation episode over SUMO with the same outputs;
-    `env_over_its_sumo_calls=` the collection episode's wall over the time inside its own simulationStep calls
-    (what the env adds around libsumo, whatever build);
+    `env_over_its_sumo_calls=` the collection episode's steps (from reset to the end) over the time inside their
+    simulationStep calls (what the env adds around libsumo, whatever build);
 (c) sumo-rl's `SumoEnvironment` (plain multi-agent env, fixed_ts, libsumo) if installed.
 Then collection throughput (as the grid collects: no trip outputs) with 1 and 2 worker processes. Each part runs
 in its own process (libsumo: one simulation per process).
-Usage: `python benchmarks/bench_env.py [--scenario jinan_1] [--repeats 2]`.
+Usage: `python benchmarks/bench_env.py [--scenario jinan_1] [--repeats 2]` (an embedded scenario's name).
 """
 
 from __future__ import annotations
@@ -40,8 +40,10 @@ class _Recorder:
         self.states: list[dict] = []
         self.step_seconds = 0.0
 
-    def __getattr__(self, name):
-        return getattr(self._sim, name)
+    def __getattr__(self, name):  # called once per name: the module's attribute is kept on the proxy
+        value = getattr(self._sim, name)
+        setattr(self, name, value)
+        return value
 
     def simulationStep(self, *args):  # noqa: N802 - libsumo's name
         if self._record:
@@ -64,8 +66,10 @@ def _fixed_time_episode(scenario: str, outputs: bool, record: bool = False):
     rec = _Recorder(env._sim, env.possible_agents, record)
     env._sim = rec
     ctrl.reset(env.agents, env.n_phases)
+    t_loop = time.perf_counter()
     while env.agents:
         obs, *_, infos = env.step(ctrl.act(obs, infos))
+    rec.loop_seconds = time.perf_counter() - t_loop  # the episode's steps, without building the env and SUMO's start
     return time.perf_counter() - t0, rec, env
 
 
@@ -135,7 +139,8 @@ def part_raw(scenario: str, add_file: str, outputs: bool, binary: bool = False) 
 
 def part_env(scenario: str, outputs: bool = True) -> dict:
     wall, rec, env = _fixed_time_episode(scenario, outputs)
-    return {"wall": wall, "arrived": int(env.arrived), "step_seconds": rec.step_seconds}
+    return {"wall": wall, "arrived": int(env.arrived), "step_seconds": rec.step_seconds,
+            "loop_seconds": rec.loop_seconds}
 
 
 def part_sumo_rl(scenario: str, add_file: str) -> float | None:
@@ -224,7 +229,7 @@ def main() -> None:
     print(f"collection: {sps1:.0f} samples/s with 1 worker, {sps2:.0f} samples/s with 2 workers")
     print(f"same_traffic={same}")
     print(f"env_vs_plain_sumo={wall['env_collect'] / wall['raw_no_outputs']:.3f}")
-    print(f"env_over_its_sumo_calls={wall['env_collect'] / best['env_collect']['step_seconds']:.3f}")
+    print(f"env_over_its_sumo_calls={best['env_collect']['loop_seconds'] / best['env_collect']['step_seconds']:.3f}")
     print(f"eval_env_vs_raw_sumo={wall['env'] / wall['raw']:.3f}")
     print(f"outputs_vs_plain_sumo={wall['raw'] / wall['raw_no_outputs']:.3f}")
     print(f"binary_vs_libsumo={wall['binary_no_outputs'] / wall['raw_no_outputs']:.3f}")

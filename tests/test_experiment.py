@@ -594,5 +594,7 @@ def test_only_names_a_sumocfg_scenario_by_its_path_or_label(tmp_path, monkeypatc
     twin = str(tmp_path / "corridor.sumocfg")
     with pytest.raises(UsageError, match="label of several"):
         slice_grid(dict(grid, scenarios=[full, twin]), "scenarios=corridor")
+    both = dict(grid, scenarios=[full, twin])
+    assert slice_grid(both, f"scenarios={tmp_path.name}/corridor")["scenarios"] == [twin]  # the report's label
     with pytest.raises(UsageError, match="not in the grid"):
         slice_grid(grid, "scenarios=star")

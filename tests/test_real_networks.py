@@ -95,6 +95,18 @@ def test_a_program_from_an_additional_file_is_the_one_controlled_and_run(tmp_pat
         assert m[ours] == pytest.approx(ref[theirs], rel=0.01), (ours, m[ours], ref[theirs])
     plain = sumo_itself(sumocfg("star"), 3, tmp_path)  # the city's timings differ from the net's: a real check
     assert abs(plain["time_loss"] - ref["time_loss"]) > 0.5
+    # a later file's program replaces an earlier one's, gzipped files read as SUMO reads them
+    import gzip
+
+    later = CITY_PROGRAM.replace('programID="city"', 'programID="later"').replace('duration="36"', 'duration="20"')
+    (tmp_path / "later.add.xml.gz").write_bytes(gzip.compress(later.encode()))
+    cfg.write_text(cfg.read_text().replace('value="city.add.xml"', 'value="city.add.xml,later.add.xml.gz"'))
+    env = parallel_env(None, sumocfg=str(cfg))
+    assert env.map_of["X"].program["id"] == "later" and env.map_of["X"].program["phases"][6] == [
+        "rrrrrGGGggrrrrrrGGgggrrrrrr", 20]
+    assert env.map_of["T"].program["id"] == "0"  # a TLS no additional file names keeps the net's program
+    env.reset(seed=0)  # SUMO runs the same program
+    env.close()
 
 
 def test_max_pressure_over_program_phases_beats_the_own_program_there(tmp_path):
@@ -161,14 +173,18 @@ def test_vehicles_trapped_inside_a_joined_cluster_are_counted_and_released_first
     while env.agents:
         info = infos[joined.tls_id]
         trapped = info["phase_trapped"]
+        # what SUMO says: vehicles halted on the cluster's internal lanes whose next signal is this TLS's, not green
+        veh = env._sim.vehicle
+        links = [veh.getNextTLS(v)[0][1] for ln in env._trap_lanes[joined.tls_id]
+                 for v in env._sim.lane.getLastStepVehicleIDs(ln)
+                 if veh.getSpeed(v) < 0.1 and veh.getNextTLS(v) and veh.getNextTLS(v)[0][0] == joined.tls_id
+                 and veh.getNextTLS(v)[0][3] not in "Gg"]
+        expected = [sum(g[i] in "Gg" for i in links) for g in joined.green_states]
+        assert trapped.tolist() == expected + [0] * (env.n_phases - len(expected))
         if trapped.any():
-            # what SUMO says: halted vehicles on the cluster's internal lanes whose next signal is a red of this TLS
-            veh = env._sim.vehicle
-            waiting = [v for ln in env._trap_lanes[joined.tls_id] for v in env._sim.lane.getLastStepVehicleIDs(ln)
-                       if veh.getSpeed(v) < 0.1 and veh.getNextTLS(v)[0][0] == joined.tls_id]
-            assert waiting and trapped.max() <= len(waiting)
             choice = MaxPressure().act(obs, infos)[joined.tls_id]
-            assert trapped[choice] == trapped.max()
+            assert trapped[choice] == trapped.max()  # the phase releasing the most of them
+            assert sum(joined.green_states[choice][i] in "Gg" for i in links) == trapped.max()
             seen += int(np.argmax(info["phase_varaiya_pressure"]) != choice)
         actions = {a: int(np.argmax(infos[a]["phase_varaiya_pressure"])) for a in env.agents}  # pressure alone
         obs, _, _, _, infos = env.step(actions)

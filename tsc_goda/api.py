@@ -52,8 +52,9 @@ class Dataset:
 
 
 def parallel_env(scenario: str | None = "jinan_1", **kwargs):
-    """The PettingZoo `ParallelEnv` over SUMO, one agent per signalised intersection (`TrafficSignalEnv`); keyword
-    arguments as `tsc_goda.env.TrafficSignalEnv` (`observation`, `reward`, `delta_time`, `net_file`, ...)."""
+    """The PettingZoo `ParallelEnv` over SUMO, one agent per signalised intersection (`TrafficSignalEnv`): the
+    scenario by name, or `sumocfg=`, `net_file=` + `route_file=`, `scenario_dir=` (and `begin=`); the other keyword
+    arguments as `tsc_goda.env.TrafficSignalEnv` (`observation`, `reward`, `delta_time`, `phases`, ...)."""
     from tsc_goda.env import parallel_env as make
 
     return make(scenario, **kwargs)

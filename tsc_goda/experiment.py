@@ -277,8 +277,12 @@ def _scenario_in(value: str, have: dict) -> str:
         same = [h for h in have if h.endswith(".sumocfg") and Path(h).resolve() == target]
         if same:
             return same[0]
-    from tsc_goda.report import scenario_name
+    from tsc_goda.report import scenario_labels, scenario_name
 
+    labels = scenario_labels(have)  # as the report shows them ('corridor', or 'mine/corridor' for twins)
+    exact = [h for h in have if labels[h] == value]
+    if len(exact) == 1:
+        return exact[0]
     labelled = [h for h in have if h.endswith(".sumocfg") and scenario_name(h) == value]
     if len(labelled) > 1:
         raise UsageError(f"--only: scenario '{value}' is the label of several .sumocfg files ({', '.join(labelled)}); "

@@ -112,17 +112,24 @@ PARTIAL_TLS_RULES = ("reject", "subset")
 def loaded_programs(additional_files=()) -> dict[str, tuple[str, list[tuple[str, int]]]]:
     """TLS id -> (programID, [(state, duration), ...]) of the `<tlLogic>`s in additional files: the program SUMO runs
     for a TLS is the last one it loads (the net's first, then the additional files in their order)."""
+    import gzip
     import xml.etree.ElementTree as ET
 
     out = {}
     for path in additional_files:
         try:
-            root = ET.parse(path).getroot()
-        except (OSError, ET.ParseError) as exc:
+            with open(path, "rb") as raw:
+                gz = raw.read(2) == b"\x1f\x8b"  # SUMO reads gzipped files whatever their name
+            with (gzip.open if gz else open)(path, "rb") as f:
+                for _, el in ET.iterparse(f):
+                    if el.tag == "tlLogic":
+                        phases = [(ph.get("state"), int(round(float(ph.get("duration"))))) for ph in el.iter("phase")]
+                        out[el.get("id")] = (el.get("programID", "0"), phases)
+                        el.clear()
+                    elif el.tag not in ("phase", "param", "condition", "assignment", "function"):
+                        el.clear()  # polygons, detectors, ...: not kept
+        except (OSError, EOFError, ET.ParseError) as exc:
             raise UsageError(f"cannot read additional file '{path}': {exc}") from exc
-        for logic in root.iter("tlLogic"):
-            phases = [(ph.get("state"), int(round(float(ph.get("duration"))))) for ph in logic.iter("phase")]
-            out[logic.get("id")] = (logic.get("programID", "0"), phases)
     return out
 
 

@@ -202,14 +202,19 @@ class TrafficSignalEnv(ParallelEnv):
             ln = todo.pop()
             if ln in seen:
                 continue
+            try:
+                links = self._sim.lane.getLinks(ln)
+            except Exception:  # noqa: BLE001 - no such lane (SUMO run with --no-internal-links): nothing to watch
+                continue
             seen.append(ln)
-            for link in self._sim.lane.getLinks(ln):
+            for link in links:
                 todo += [x for x in (link[0], link[4]) if x and x.startswith(":")]
         return seen
 
     def _trapped(self, m) -> np.ndarray:
-        """Per phase: vehicles halted inside the junction (on a joined cluster's internal way) at a link of this TLS
-        that the phase gives green. Such a vehicle blocks the crossing it stands on until that link turns green."""
+        """Per phase: vehicles halted inside the junction (on the way into a road between two nodes of this TLS)
+        whose next signal is a link of this TLS showing red or yellow, counted for the phases that give that link
+        green. Such a vehicle blocks the crossing it stands on until that link turns green."""
         out = np.zeros(len(m.available))
         lanes = self._trap_lanes.get(m.tls_id)
         if not lanes:
@@ -220,7 +225,7 @@ class TrafficSignalEnv(ParallelEnv):
             for vid in self._sim.lane.getLastStepVehicleIDs(ln):
                 if veh.getSpeed(vid) < 0.1:
                     nxt = veh.getNextTLS(vid)
-                    if nxt and nxt[0][0] == m.tls_id:
+                    if nxt and nxt[0][0] == m.tls_id and nxt[0][3] not in "Gg":
                         links.append(nxt[0][1])
         for k, state in enumerate(m.green_states):
             out[k] = sum(state[i] in "Gg" for i in links)
@@ -274,6 +279,12 @@ class TrafficSignalEnv(ParallelEnv):
         tl = self._sim.trafficlight
         for m in self.maps:
             if m.program is not None:  # the TLS starts on its own program; the first action decides
+                running = tl.getProgram(m.tls_id)
+                if running != m.program["id"]:
+                    self.close()
+                    raise UsageError(f"TLS '{m.tls_id}' runs program '{running}', not '{m.program['id']}' whose "
+                                     "phases the env took (the last one the net and additional files define); a "
+                                     "program switch (WAUT) at the start is not supported")
                 self.following[m.tls_id] = True
                 green = m.program["green"][tl.getPhase(m.tls_id)]
                 self.phase[m.tls_id] = max(green, 0)
