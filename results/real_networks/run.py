@@ -2,7 +2,8 @@
 controllers over its program's phases, and the env's run of the own program against `sumo -c` on the same files.
 
 Writes raw/<network>__<controller>.json (evaluate's metrics, SUMO seeds 100-102), raw/<network>__sumo.json (what
-`sumo -c`'s tripinfo says on the same seeds), table.md and provenance.json.
+`sumo -c`'s tripinfo says on the same seeds), online/<network>/ (Advanced-CoLight trained online there: its weights,
+learning curve and summary), table.md and provenance.json.
 
 Usage: python results/real_networks/run.py [--out results/real_networks] [--workers 2]
        python results/real_networks/run.py --table-only   # table.md again from raw/
@@ -13,6 +14,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -31,10 +33,11 @@ from tsc_goda.env.metrics import tripinfo_summary  # noqa: E402
 
 NETWORKS = ("corridor", "cluster", "star")
 CONTROLLERS = ("fixed_time", "webster", "max_pressure", "max_pressure_alone", "efficient_max_pressure",
-               "advanced_max_pressure", "random")
+               "advanced_max_pressure", "advanced_colight", "random")
 LABELS = {"fixed_time": "own program (fixed time)", "webster": "Webster", "max_pressure": "max pressure",
           "max_pressure_alone": "max pressure, no clearance", "efficient_max_pressure": "efficient MP",
-          "advanced_max_pressure": "Advanced-MP", "random": "random"}
+          "advanced_max_pressure": "Advanced-MP", "advanced_colight": "Advanced-CoLight (trained here)",
+          "random": "random"}
 # a row that is a controller with parameters: max pressure without its cluster-clearance rule (pressure alone)
 VARIANTS = {"max_pressure_alone": ("max_pressure", {"clearance": False})}
 SEED, EPISODES = 100, 3
@@ -47,8 +50,23 @@ def sumocfg(name: str) -> Path:
     return ROOT / "scenarios" / "real_shaped" / name / f"{name}.sumocfg"
 
 
+def train_online(name: str, run: Path, out: Path) -> Path:
+    """Advanced-CoLight trained online on the network (`python -m tsc_goda.online --sumocfg`, its defaults: 40
+    episodes, seeds 0-39, validation seed 1000), into `run` (kept: a second call reuses it); its weights, learning
+    curve and summary copied to `out`."""
+    if not (run / "summary.json").exists():
+        subprocess.run([sys.executable, "-m", "tsc_goda.online", "--sumocfg", str(sumocfg(name)), "--out", str(run),
+                        "--threads", "1", "--quiet", "--overwrite"], check=True, cwd=ROOT, capture_output=True)
+    out.mkdir(parents=True, exist_ok=True)
+    for f in ("advanced_colight.pt", "learning_curve.csv", "summary.json"):
+        shutil.copy(run / f, out / f)
+    return out / "advanced_colight.pt"
+
+
 def evaluate(name: str, row: str, out: Path, workers: int) -> None:
     controller, params = VARIANTS.get(row, (row, {}))
+    if row == "advanced_colight":
+        params = {"weights": str(HERE / "online" / name / "advanced_colight.pt")}
     extra = ["--controller-params", json.dumps(params)] if params else []
     subprocess.run([sys.executable, "-m", "tsc_goda.evaluate", "--sumocfg", str(sumocfg(name)), "--controller",
                     controller, *extra, "--episodes", str(EPISODES), "--seed", str(SEED), "--workers", str(workers),
@@ -138,6 +156,8 @@ def main(argv=None) -> int:
     p.add_argument("--out", default=str(HERE))
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--table-only", action="store_true", help="only write table.md from the raw files")
+    p.add_argument("--online-runs", default=str(ROOT / "runs" / "real_networks_online"),
+                   help="where Advanced-CoLight trains on each network (kept, reused)")
     args = p.parse_args(argv)
     out = Path(args.out)
     raw = out / "raw"
@@ -145,6 +165,7 @@ def main(argv=None) -> int:
     if not args.table_only:
         raw.mkdir(parents=True, exist_ok=True)
         for name in NETWORKS:
+            train_online(name, Path(args.online_runs) / name, HERE / "online" / name)
             for ctrl in CONTROLLERS:
                 evaluate(name, ctrl, raw / f"{name}__{ctrl}.json", args.workers)
             env = json.loads((raw / f"{name}__fixed_time.json").read_text())
