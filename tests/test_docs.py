@@ -197,7 +197,7 @@ def test_experiments_page_indexes_every_grid_file():
 def test_readme_real_network_table_is_the_committed_one():
     """Each time loss in the README's own-network table is the cell of results/real_networks/table.md."""
     labels = {"own program": "own program (fixed time)", "Webster": "Webster", "max pressure": "max pressure",
-              "Advanced-MP": "Advanced-MP"}
+              "Advanced-MP": "Advanced-MP", "Advanced-CoLight": "Advanced-CoLight (trained here)"}
     committed = {}
     for line in (ROOT / "results" / "real_networks" / "table.md").read_text().splitlines():
         cells = [c.strip() for c in line.strip("|").split("|")]
