@@ -101,3 +101,27 @@ def test_a_worker_pool_keeps_its_scratch_folder_only_while_it_runs_and_sweeps_th
     finally:
         running.kill()
         running.wait()
+
+
+def test_a_sigterm_during_an_import_is_raised_once_the_import_has_finished(tmp_path):
+    """SIGTERM raised inside an import can cross an extension's initialisation that cannot carry it (torch's pybind11
+    then aborts the process, code 134, with no cleanup): a stage defers it until the import is done, then exits 143."""
+    import signal
+
+    from tests.conftest import interrupt_when
+
+    started, done = tmp_path / "started", tmp_path / "done"
+    (tmp_path / "slow_module.py").write_text(
+        "import pathlib, time\n"
+        f"pathlib.Path({str(started)!r}).touch()\n"
+        "time.sleep(1.5)\n"
+        f"pathlib.Path({str(done)!r}).touch()\n")
+    script = tmp_path / "stage.py"
+    script.write_text(
+        f"import sys, time\nsys.path.insert(0, {str(tmp_path)!r})\nfrom tsc_goda import cli\n"
+        "def main(argv):\n    import slow_module\n    time.sleep(30)\n"
+        "raise SystemExit(cli.run_main(main, interrupted='x'))\n")
+    rc, err = interrupt_when(str(script), sig=signal.SIGTERM, what="the import's start", ready=started.exists,
+                             timeout=20)
+    assert rc == 143 and "terminated: x" in err, (rc, err)
+    assert done.exists(), "the signal was raised inside the import"

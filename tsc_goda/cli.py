@@ -73,8 +73,26 @@ class Terminated(KeyboardInterrupt):
 _SIGTERM_SEEN = threading.Event()  # a library that turns Terminated into a plain KeyboardInterrupt (Ray) loses the type
 
 
+_RETRY_S = 0.05  # how soon a SIGTERM deferred out of an import is raised (if the import has finished by then)
+
+
+def _inside_import(frame) -> bool:
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib._bootstrap"):
+            return True
+        frame = frame.f_back
+    return False
+
+
 def _raise_terminated(signum, frame):
+    """Raise Terminated, but not inside an import: there the exception may cross an extension's initialisation that
+    cannot carry it (torch's pybind11 then aborts the whole process, code 134, with no cleanup); it is raised
+    `_RETRY_S` later instead, as SIGALRM, once the import has finished."""
     _SIGTERM_SEEN.set()
+    if _inside_import(frame):
+        signal.signal(signal.SIGALRM, _raise_terminated)  # terminate_as_interrupt puts the one before back
+        signal.setitimer(signal.ITIMER_REAL, _RETRY_S)
+        return
     raise Terminated()
 
 
@@ -86,10 +104,14 @@ def terminate_as_interrupt():
         yield
         return
     before = signal.signal(signal.SIGTERM, _raise_terminated)
+    alarm = signal.getsignal(signal.SIGALRM)  # a SIGTERM deferred out of an import comes back as SIGALRM
     try:
         yield
     finally:
         signal.signal(signal.SIGTERM, before)
+        if signal.getsignal(signal.SIGALRM) is _raise_terminated:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, alarm)
 
 
 def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None,
