@@ -30,6 +30,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tsc_goda._sumo import sumo_version  # noqa: E402
+from tsc_goda.experiment import code_identity  # noqa: E402
 from tsc_goda.report import t_quantile  # noqa: E402
 
 NETWORK = "corridor"
@@ -112,11 +113,8 @@ def main(argv=None) -> int:
             evaluate(["--policy", found[label]], raw / f"{label.replace(' ', '_')}.json", args.workers)
     (out / "table.md").write_text(table(raw, labels))
     if not args.table_only:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=ROOT).stdout.strip()
-        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--", "tsc_goda", "behavior_policies"],
-                                    capture_output=True, text=True, cwd=ROOT).stdout.strip())
         (out / "provenance.json").write_text(json.dumps({
-            "commit": commit, "uncommitted_changes": dirty, "command": ["python", *sys.argv],
+            **code_identity(), "command": ["python", *sys.argv],
             "pipeline_command": ["python", *cmd[1:]], "sumo_version": sumo_version("libsumo"),
             "python": platform.python_version(), "cpu": platform.processor() or platform.machine(),
             "wall_seconds": round(time.perf_counter() - t0, 1), "network": str(sumocfg().relative_to(ROOT)),

@@ -30,6 +30,7 @@ sys.path.insert(0, str(ROOT))
 
 from tsc_goda._sumo import sumo_binary, sumo_version  # noqa: E402
 from tsc_goda.env.metrics import tripinfo_summary  # noqa: E402
+from tsc_goda.experiment import code_identity  # noqa: E402
 
 NETWORKS = ("corridor", "cluster", "star")
 CONTROLLERS = ("fixed_time", "webster", "max_pressure", "max_pressure_alone", "efficient_max_pressure",
@@ -174,11 +175,8 @@ def main(argv=None) -> int:
     (out / "table.md").write_text(table(raw))
     figure(raw, out / "time_loss.png")
     if not args.table_only:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=ROOT).stdout.strip()
-        dirty = bool(subprocess.run(["git", "status", "--porcelain", "--", "tsc_goda", "behavior_policies"],
-                                    capture_output=True, text=True, cwd=ROOT).stdout.strip())
         (out / "provenance.json").write_text(json.dumps({
-            "commit": commit, "uncommitted_changes": dirty, "command": ["python", *sys.argv],
+            **code_identity(), "command": ["python", *sys.argv],
             "sumo_version": sumo_version("libsumo"), "python": platform.python_version(),
             "cpu": platform.processor() or platform.machine(), "wall_seconds": round(time.perf_counter() - t0, 1),
             "networks": {n: str(sumocfg(n).relative_to(ROOT)) for n in NETWORKS}, "controllers": list(CONTROLLERS),
