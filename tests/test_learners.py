@@ -91,6 +91,51 @@ def test_learner_finds_the_best_action_that_imitation_misses(algo, tmp_path):
         assert (policy.greedy(moved) == greedy).mean() > 0.7
 
 
+def test_datalight_tells_apart_what_one_program_phase_serves_at_each_tls(tmp_path):
+    """Program phases: p0 serves the north-east half of the movements at one TLS and the other half at the other
+    (p1 the reverse), and the best phase serves the lanes with the most vehicles. DataLight reads which lanes each
+    phase serves from the observation (`serves_*`): it finds the best phase at both TLSs, where the fallback without
+    those features (one lane set per phase for all TLSs) cannot tell the two TLSs apart (measured 0.97 and 0.49)."""
+    rng = np.random.default_rng(0)
+    phases, n = ["p0", "p1"], 4000
+    halves = [list(range(6)), list(range(6, 12))]
+    names = [f"phase_{p}" for p in phases] + _datalight_names()[len(PHASES):]
+    serve_names = [f"serves_{p}_{m}" for p in phases for m in MOVEMENTS]
+    tls = rng.integers(0, 2, n)
+    serves = np.zeros((n, 2, 12), np.float32)
+    for k in range(2):
+        for t in range(2):
+            serves[np.ix_(tls == t, [k], halves[(k + t) % 2])] = 1.0
+    obs = np.zeros((n, len(names)), np.float32)
+    obs[np.arange(n), rng.integers(0, 2, n)] = 1
+    obs[:, 2:] = rng.integers(0, 4, (n, len(names) - 2))
+    st = datalight_structure(names + serve_names, phases)
+    counts = np.stack([obs[:, [st["seg_idx"][m][s][0] for s in range(4)]].sum(1) for m in range(12)], 1)
+    best = np.einsum("nkm,nm->nk", serves, counts).argmax(1)
+    u = rng.random(n)
+    actions = np.where(u < 0.5, rng.integers(0, 2, n), best).astype(np.int64)
+    rewards = 4.0 * ((actions == best).astype(np.float32) - 1.0)
+    t = np.tile(np.arange(40), n // 40).astype(np.int32)
+    agreement = {}
+    for with_serves in (True, False):
+        o = np.concatenate([obs, serves.reshape(n, -1)], 1) if with_serves else obs
+        d = {"observations": o, "actions": actions, "rewards": rewards, "next_observations": o[rng.permutation(n)],
+             "terminations": np.zeros(n, bool), "truncations": t == 39, "episode_ids": (np.arange(n) // 40).astype(
+                 np.int32), "timesteps": t, "intersection_ids": tls.astype(np.int16)}
+        d["returns_to_go"] = data.returns_to_go(rewards, d["episode_ids"], d["intersection_ids"], t)
+        tls_phases = {str(i): {"movements": [[MOVEMENTS[m] for m in halves[(k + i) % 2]] for k in range(2)]}
+                      for i in range(2)}
+        folder = tmp_path / str(with_serves)
+        data.save(folder, d, {"observation": "datalight", "observation_features": names + serve_names * with_serves,
+                              "action_phases": phases, "reward": "pressure", "tls_phases": tls_phases})
+        args = parse_args(["--algo", "datalight", "--dataset", str(folder / "dataset.npz"), "--steps", "300",
+                           "--out", str(folder / "run"), "--quiet", "--gamma", "0.5", "--lr", "1e-3",
+                           "--threads", "2"])
+        train(args)
+        agreement[with_serves] = (load_policy(folder / "run" / "policy.pt").greedy(o[:1000]) == best[:1000]).mean()
+    assert agreement[True] > 0.8 and agreement[False] < 0.7, agreement
+
+
 def test_bcq_mask_on_hand_made_values():
     logits = torch.log(torch.tensor([[0.5, 0.2, 0.1, 0.2], [0.25, 0.25, 0.25, 0.25]]))
     mask = bcq_mask(logits, 0.3)  # ratios to max: [1, .4, .2, .4] and all 1
@@ -217,6 +262,7 @@ def test_learner_step_benchmark_times_datalight_on_its_own_view(capsys):
     class Imap:  # every movement with one lane, as datalight_features assumes; only the names are compared
         movement_lanes = {m: ["lane"] for m in MOVEMENTS}
         phases = PHASES
+        program = None  # a movement set
 
     env_names = [f["name"] for f in DataLightObservation().feature_spec(Imap(), 10)]
     assert datalight_features() == env_names

@@ -379,3 +379,24 @@ def test_the_real_shaped_networks_rebuild_identically(tmp_path):
             ours = (ROOT / "scenarios" / "real_shaped" / name / f"{name}{suffix}").read_text()
             again = (tmp_path / name / f"{name}{suffix}").read_text()
             assert re.sub(r"<!--.*?-->", "", ours, flags=re.S) == re.sub(r"<!--.*?-->", "", again, flags=re.S)
+
+
+def test_the_datalight_observation_says_which_movements_each_program_phase_serves():
+    """Under program phases phase k serves other movements at each TLS: the datalight observation carries, per TLS,
+    `serves_{phase}_{movement}` = 1 exactly for the movements its phase has a green link of (none for a phase it
+    lacks), the same in every step."""
+    from tsc_goda.env import parallel_env
+    from tsc_goda.env.network import MOVEMENTS
+
+    env = parallel_env(None, sumocfg=str(sumocfg("corridor")), observation="datalight", num_seconds=60)
+    obs, _ = env.reset(seed=0)
+    names = [f["name"] for f in env.observation_spec()]
+    tls = env.tls_phases()
+    assert len({tuple(t["movements"][1]) for t in tls.values()}) == 3  # slot p1 serves other movements at A, B, C
+    for _ in range(2):
+        for agent, o in obs.items():
+            got = {(p, m) for p in env.phase_names for m in MOVEMENTS if o[names.index(f"serves_{p}_{m}")] == 1}
+            want = {(f"p{k}", m) for k, mv in enumerate(tls[agent]["movements"]) for m in mv}
+            assert got == want, agent
+        obs, *_ = env.step({a: 0 for a in obs})
+    env.close()

@@ -340,6 +340,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                   **({"observations": views} if len(views) > 1 else {"observation": views[0]}),
                   "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
                   "seed": int(col.get("seed", 0))}
+            if "datalight" in views and str(scenario).endswith(".sumocfg"):
+                ck["serves"] = True  # program phases' datalight view says what each phase serves (older logs do not)
             c = Task("collect", ck, [], origin="[collect]")
             c.args = ["tsc_goda.collect", *scenario_args(scenario), "--controller", controller, "--observation",
                       views[0], "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed",

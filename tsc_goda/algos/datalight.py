@@ -26,10 +26,14 @@ from tsc_goda.errors import UsageError
 
 
 def datalight_structure(feature_names: list[str], phase_names: list[str], tls_phases: dict | None = None) -> dict:
-    """Indices of the phase one-hot, of each movement's segment features, and each phase's movements: those a
-    movement-set phase names, or for a network's own program phases (`tls_phases` of the log's metadata, which
-    differ between TLSs) the movements phase k serves at any of its TLSs — one shared model needs one map — each
-    list cycled to the longest one's length (the phase attention pools a fixed number of lane tokens)."""
+    """Indices of the phase one-hot, of each movement's segment features, and each phase's movements.
+
+    A movement-set phase serves the movements it names, the same at every TLS. A network's own program phases serve
+    other movements at each TLS: where the observation says which (`serves_{phase}_{movement}`, the datalight
+    observation under program phases), `serve_idx` holds those features' indices and each phase pools all 12 lanes,
+    masked per sample to the ones it serves; a log without them (collected before they existed) falls back to the
+    movements phase k serves at any of its TLSs (`tls_phases` of the log's metadata), each list cycled to the
+    longest one's length (the phase attention pools a fixed number of lane tokens)."""
     pos = {n: i for i, n in enumerate(feature_names)}
     try:
         phase_idx = [pos[f"phase_{p}"] for p in phase_names]
@@ -38,6 +42,10 @@ def datalight_structure(feature_names: list[str], phase_names: list[str], tls_ph
     except KeyError as exc:
         raise UsageError(f"the datalight learner needs the 'datalight' observation (missing feature {exc}); "
                          "collect with --observation datalight") from exc
+    if all(f"serves_{p}_{m}" in pos for p in phase_names for m in MOVEMENTS):
+        return {"phase_idx": phase_idx, "seg_idx": seg_idx,
+                "phase_movements": [list(range(len(MOVEMENTS))) for _ in phase_names],
+                "serve_idx": [[pos[f"serves_{p}_{m}"] for m in MOVEMENTS] for p in phase_names]}
     if tls_phases and not all(set(p.split("+")) <= set(MOVEMENTS) for p in phase_names):
         served = [sorted({MOVEMENTS.index(m) for t in tls_phases.values() if k < len(t["movements"])
                           for m in t["movements"][k]}) for k in range(len(phase_names))]
@@ -73,15 +81,16 @@ class SelfAttention(nn.MultiheadAttention):
     where torch may take its fused fast path, it is `nn.MultiheadAttention` itself. The parameters, their
     initialisation and the state-dict keys are nn.MultiheadAttention's, so policies saved before load unchanged."""
 
-    def self_attend(self, x: torch.Tensor) -> torch.Tensor:  # [N, T, E] -> [N, T, E]
+    def self_attend(self, x: torch.Tensor, keep: torch.Tensor | None = None) -> torch.Tensor:  # [N, T, E] -> same
+        """`keep` [N, T] bool: the tokens each sequence's queries may attend to (at least one per sequence)."""
         if not self.training or self.dropout or not self._qkv_same_embed_dim \
                 or self.bias_k is not None or self.add_zero_attn or not self.batch_first or x.dim() != 3:
-            return self(x, x, x, need_weights=False)[0]
+            return self(x, x, x, need_weights=False, key_padding_mask=None if keep is None else ~keep)[0]
         n, t, e = x.shape
         h = self.num_heads
         proj = F.linear(x.transpose(1, 0), self.in_proj_weight, self.in_proj_bias)  # [T, N, 3E]
         q, k, v = (y.permute(1, 2, 0, 3) for y in proj.view(t, n, 3, h, e // h).unbind(2))
-        out = F.scaled_dot_product_attention(q, k, v, None, 0.0, False)
+        out = F.scaled_dot_product_attention(q, k, v, None if keep is None else keep[:, None, None, :], 0.0, False)
         out = F.linear(out.permute(2, 0, 1, 3).reshape(n * t, e), self.out_proj.weight, self.out_proj.bias)
         return out.view(t, n, e).transpose(1, 0)
 
@@ -95,16 +104,23 @@ class SelfAttentionPool(nn.Module):
         self.attn = SelfAttention(dim, num_heads=heads, batch_first=True)
         self.norm = nn.LayerNorm(dim)
 
-    def forward(self, h: torch.Tensor) -> torch.Tensor:  # [..., T, d] -> [..., d]
+    def forward(self, h: torch.Tensor, keep: torch.Tensor | None = None) -> torch.Tensor:  # [..., T, d] -> [..., d]
+        """`keep` [..., T] bool: pool only these tokens, each attending only to them (at least one per sequence)."""
         lead = h.shape[:-2]
         x = (h + self.pos).reshape(-1, *h.shape[-2:])
-        return self.norm(x + self.attn.self_attend(x)).mean(1).reshape(*lead, h.shape[-1])
+        if keep is None:
+            return self.norm(x + self.attn.self_attend(x)).mean(1).reshape(*lead, h.shape[-1])
+        keep = keep.reshape(-1, h.shape[-2])
+        y = self.norm(x + self.attn.self_attend(x, keep)) * keep.unsqueeze(-1)
+        return (y.sum(1) / keep.sum(1, keepdim=True)).reshape(*lead, h.shape[-1])
 
 
 class DataLightNet(nn.Module):
     """Segment tokens of each lane (count, saturation, unsaturation) -> self-attention with positional encoding over
     the 4 segments -> lane embedding; the lanes of each phase -> self-attention with positional encoding -> phase
-    embedding (+ a learned flag for the current phase); self-attention across phases; dueling head."""
+    embedding (+ a learned flag for the current phase); self-attention across phases; dueling head. With `serve_idx`
+    (program phases), a phase's lanes are the 12 lanes masked to those the sample's TLS serves in it (a phase the
+    TLS lacks: all 12; its action is masked when acting)."""
 
     def __init__(self, obs_dim, n_actions, dim, mean, std, structure, heads: int = 4):
         super().__init__()
@@ -114,6 +130,8 @@ class DataLightNet(nn.Module):
         self.register_buffer("phase_idx", torch.tensor(structure["phase_idx"]))
         self.register_buffer("seg_idx", torch.tensor(structure["seg_idx"]))  # [12, 4, 3]
         self.register_buffer("phase_movements", torch.tensor(structure["phase_movements"]))  # [P, 2]
+        serve = structure.get("serve_idx")
+        self.register_buffer("serve_idx", None if serve is None else torch.tensor(serve))  # [P, 12] or None
         self.seg_embed = nn.Linear(3, dim)
         self.seg_attn = SelfAttentionPool(dim, heads, self.seg_idx.shape[1])
         self.lane_attn = SelfAttentionPool(dim, heads, self.phase_movements.shape[1])
@@ -127,7 +145,12 @@ class DataLightNet(nn.Module):
         x = self.norm(obs)
         segs = x[:, self.seg_idx]  # [B, 12, 4, 3]
         lanes = self.seg_attn(torch.relu(self.seg_embed(segs)))  # [B, 12, d]
-        phases = self.lane_attn(lanes[:, self.phase_movements])  # [B, P, d]
+        if self.serve_idx is None:
+            phases = self.lane_attn(lanes[:, self.phase_movements])  # [B, P, d]
+        else:
+            keep = obs[:, self.serve_idx] > 0.5  # [B, P, 12] raw 0/1
+            keep = keep | ~keep.any(-1, keepdim=True)
+            phases = self.lane_attn(lanes.unsqueeze(1).expand(-1, keep.shape[1], -1, -1), keep)
         cur = obs[:, self.phase_idx].unsqueeze(-1)  # raw one-hot
         phases = phases + cur * self.current
         phases = self.ln(phases + self.across.self_attend(phases))

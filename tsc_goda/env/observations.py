@@ -99,10 +99,20 @@ class AMPObservation(Observation):
         return np.concatenate([self.one_hot(state, imap), state.efficient_pressure, state.running]).astype(np.float32)
 
 
+def serves(imap: IntersectionMap) -> np.ndarray:
+    """[phases, 12] 0/1: the movements each of this TLS's phases serves (a phase it lacks: none)."""
+    out = np.zeros((len(imap.phases), len(MOVEMENTS)), dtype=np.float32)
+    for k, mv in enumerate(imap.phase_movements):
+        out[k, mv] = 1.0
+    return out
+
+
 class DataLightObservation(Observation):
     """DataLight state (Zhang & Deng 2023): phase one-hot plus, per movement lane group and each of the 4 segments
     of 50 m nearest the stop line, the vehicle count, velocity saturation sum(1 - v/vmax) and unsaturation
-    sum(v/vmax)."""
+    sum(v/vmax). Under a network's own program phases, whose phase k serves other movements at each TLS, it also
+    says which: `serves_{phase}_{movement}` (1 where the phase has a green link of the movement; constant per TLS),
+    so that a model shared by the TLSs can tell each one's phases apart."""
 
     name = "datalight"
 
@@ -116,10 +126,16 @@ class DataLightObservation(Observation):
                 spec.append(dict(name=f"count_{m}_seg{s}", kind="count", low=0.0, high=hi))
                 spec.append(dict(name=f"saturation_{m}_seg{s}", kind="nonneg", low=0.0, high=hi))
                 spec.append(dict(name=f"unsaturation_{m}_seg{s}", kind="nonneg", low=0.0, high=hi))
+        if imap.program is not None:
+            spec += [dict(name=f"serves_{p}_{m}", kind="count", low=0.0, high=1.0)
+                     for p in imap.phases for m in MOVEMENTS]
         return spec
 
     def compute(self, state, imap):
-        return np.concatenate([self.one_hot(state, imap), state.segments.reshape(-1)]).astype(np.float32)
+        parts = [self.one_hot(state, imap), state.segments.reshape(-1)]
+        if imap.program is not None:
+            parts.append(serves(imap).reshape(-1))
+        return np.concatenate(parts).astype(np.float32)
 
 
 class QueueObservation(Observation):
