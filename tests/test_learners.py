@@ -136,6 +136,82 @@ def test_datalight_tells_apart_what_one_program_phase_serves_at_each_tls(tmp_pat
     assert agreement[True] > 0.8 and agreement[False] < 0.7, agreement
 
 
+def _program_learners(compiled: bool):
+    """Two DataLight learners from one initialisation on program phases (3 phases, the lanes masked per sample)."""
+    from tsc_goda.algos.common import LearnerConfig, ReplayData
+    from tsc_goda.algos.datalight import DataLight
+
+    phases = ["p0", "p1", "p2"]
+    names = [f"phase_{p}" for p in phases] + _datalight_names()[len(PHASES):] + \
+        [f"serves_{p}_{m}" for p in phases for m in MOVEMENTS]
+    rng = np.random.default_rng(0)
+    obs = rng.poisson(2.0, (600, len(names))).astype(np.float32)
+    obs[:, -36:] = rng.random((600, 36)) < 0.4
+    obs[:6, -36:] = 0.0  # a sample whose TLS lacks every phase: all lanes
+    log = {"observations": obs, "actions": rng.integers(0, 3, 600), "rewards": -rng.random(600).astype(np.float32),
+           "next_observations": obs[rng.permutation(600)], "terminations": np.zeros(600, bool)}
+    replay = ReplayData([log])
+    out = []
+    for _ in range(2):
+        torch.manual_seed(0)
+        out.append(DataLight(len(names), 3, LearnerConfig(batch_size=32), replay.obs_mean, replay.obs_std,
+                             datalight_structure(names, phases)))
+    if compiled:
+        out[1].compile()
+    return replay, out
+
+
+def test_compiled_datalight_trains_what_the_eager_one_trains(capsys):
+    """`--compile`: DataLight's training forwards through torch.compile (the attention as broadcasts and sums) give
+    the eager network's Q values, with and without gradients, and its gradients, to float rounding, on program
+    phases with masked lanes; 8 updates from one initialisation on the same batches keep the same losses; and it
+    really ran compiled (no fallback warning)."""
+    replay, (eager, compiled) = _program_learners(compiled=True)
+    gen = torch.Generator().manual_seed(0)
+    b = replay.sample(32, gen)
+    for net_e, net_c in ((eager.q_step, compiled.q_step), (eager.q_target_step, compiled.q_target_step)):
+        with torch.no_grad():
+            torch.testing.assert_close(net_c(b.next_obs), net_e(b.next_obs), atol=1e-5, rtol=1e-4)
+    (eager.q_step(b.obs) ** 2).mean().backward()
+    (compiled.q_step(b.obs) ** 2).mean().backward()
+    for (k, p), q in zip(eager.q.named_parameters(), compiled.q.parameters()):
+        torch.testing.assert_close(q.grad, p.grad, atol=1e-6, rtol=1e-3, msg=k)
+    for b in [replay.sample(32, gen) for _ in range(8)]:
+        a, c = eager.update(b), compiled.update(b)
+        assert abs(a["loss"] - c["loss"]) < 1e-3 * max(1.0, abs(a["loss"])), (a, c)
+    assert "warning" not in capsys.readouterr().err and compiled.q_step is not compiled.q
+
+
+def test_a_failed_compilation_trains_eagerly_with_one_warning(monkeypatch, capsys):
+    def broken(module, **kw):
+        def call(*a):
+            raise RuntimeError("no C++ compiler found\nmore")
+        return call
+
+    monkeypatch.setattr(torch, "compile", broken)
+    replay, (eager, compiled) = _program_learners(compiled=True)
+    gen = torch.Generator().manual_seed(0)
+    for b in [replay.sample(32, gen) for _ in range(3)]:
+        assert eager.update(b) == compiled.update(b)
+    err = capsys.readouterr().err
+    assert err.count("warning: torch.compile failed (RuntimeError: no C++ compiler found)") == 1, err
+    assert compiled.q_step is compiled.q
+
+
+def test_compile_auto_only_where_it_pays():
+    from tsc_goda.algos.datalight import COMPILE_MIN_STEPS
+    from tsc_goda.train import compiles
+
+    def args(*extra):
+        return parse_args(["--algo", "datalight", "--dataset", "d.npz", *extra])
+
+    assert compiles(args("--steps", str(COMPILE_MIN_STEPS)))
+    assert not compiles(args("--steps", str(COMPILE_MIN_STEPS - 1)))
+    assert compiles(args("--steps", "10", "--compile", "on"))
+    assert not compiles(args("--compile", "off"))
+    assert not compiles(parse_args(["--algo", "cql", "--dataset", "d.npz", "--compile", "on"]))
+
+
 def test_bcq_mask_on_hand_made_values():
     logits = torch.log(torch.tensor([[0.5, 0.2, 0.1, 0.2], [0.25, 0.25, 0.25, 0.25]]))
     mask = bcq_mask(logits, 0.3)  # ratios to max: [1, .4, .2, .4] and all 1

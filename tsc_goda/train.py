@@ -11,6 +11,8 @@ import argparse
 import csv
 import io
 import json
+import os
+import shutil
 import time
 from dataclasses import asdict
 from pathlib import Path
@@ -22,7 +24,7 @@ import tsc_goda
 from tsc_goda import cli, data
 from tsc_goda.algos import ALGOS
 from tsc_goda.algos.common import LearnerConfig, ReplayData
-from tsc_goda.algos.datalight import datalight_structure
+from tsc_goda.algos.datalight import COMPILE_MIN_STEPS, datalight_structure
 from tsc_goda.algos.policy import policy_payload
 from tsc_goda.errors import UsageError, unknown
 
@@ -57,6 +59,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--snapshot-every", type=int, default=0, help="also write the policy every N steps to "
                    "RUN/snapshots/policy_stepNNNNNNN.pt, for travel-time learning curves (`python -m tsc_goda.curve "
                    "RUN`); 0: none")
+    p.add_argument("--compile", default="auto", choices=("auto", "on", "off"), help="DataLight: run its training "
+                   f"forwards through torch.compile (auto: from {COMPILE_MIN_STEPS} steps, where a C++ compiler is "
+                   "found; a failed compilation falls back to eager with a warning)")
     p.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--quiet", action="store_true")
@@ -107,6 +112,14 @@ def load_union(paths: list[str], synthetic_only: bool) -> tuple[list[dict], dict
             raise UsageError("--synthetic-only: none of the datasets is synthetic")
     base = next((m for m in metas if "observation_features" in m), metas[0])
     return parts, base
+
+
+def compiles(args) -> bool:
+    """Whether this training compiles its forwards (`--compile`; DataLight only)."""
+    if args.algo != "datalight" or args.compile == "off":
+        return False
+    return args.compile == "on" or (args.steps >= COMPILE_MIN_STEPS and any(
+        shutil.which(c) for c in (os.environ.get("CXX", "c++"), "g++", "clang++")))
 
 
 def check_options(args) -> None:
@@ -166,6 +179,8 @@ def train(args) -> dict:
                         alpha=args.alpha, bcq_threshold=args.bcq_threshold, attention_dim=args.attention_dim,
                         attention_heads=args.attention_heads, reward_scale=args.reward_scale)
     learner = ALGOS[args.algo](obs_dim, n_actions, cfg, replay.obs_mean, replay.obs_std, structure)
+    if compiles(args):
+        learner.compile()
     gen = torch.Generator().manual_seed(args.seed)
     step, rows = 0, []
     if args.resume:

@@ -25,6 +25,7 @@ class CQL:
         self.q = self.acting_net(obs_dim, n_actions, cfg, obs_mean, obs_std, structure)
         self.q_target = copy.deepcopy(self.q).requires_grad_(False)
         self.opt = torch.optim.Adam(self.q.parameters(), lr=cfg.lr)
+        self.q_step, self.q_target_step = self.q, self.q_target  # what update() calls (DataLight: maybe compiled)
 
     @staticmethod
     def acting_net(obs_dim, n_actions, cfg, obs_mean, obs_std, structure=None):
@@ -34,10 +35,11 @@ class CQL:
         return self.q
 
     def update(self, b) -> dict:
-        q_all = self.q(b.obs)
+        q_all = self.q_step(b.obs)
         q_data = q_all.gather(1, b.actions.unsqueeze(1)).squeeze(1)
         with torch.no_grad():
-            y = td_target(b.rewards, self.q(b.next_obs), self.q_target(b.next_obs), b.terminations, self.cfg.gamma)
+            y = td_target(b.rewards, self.q_step(b.next_obs), self.q_target_step(b.next_obs), b.terminations,
+                          self.cfg.gamma)
         td = F.mse_loss(q_data, y)
         cql = conservative_penalty(q_all, b.actions)
         loss = td + self.cfg.alpha * cql

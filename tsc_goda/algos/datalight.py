@@ -15,6 +15,8 @@ always zero and its CQL term summed over the batch).
 
 from __future__ import annotations
 
+import sys
+
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -68,6 +70,17 @@ def sinusoidal_positions(n: int, dim: int) -> torch.Tensor:
     return pe
 
 
+def short_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, keep: torch.Tensor | None = None):
+    """softmax(q kᵀ / √e) v over [..., T, e] (`keep` broadcast to [..., T, T]: the keys each query may see), written
+    with broadcasts and sums instead of matrix products. Compiled (`DataLight.compile`), it becomes one fused loop
+    over all sequences, where the flash kernel pays per sequence: DataLight's sequences hold 2 to 12 tokens, and a
+    step runs ~16 000 of them per head (benchmarks/bench_learners.py). The same function to float rounding."""
+    s = (q.unsqueeze(-2) * k.unsqueeze(-3)).sum(-1) * q.shape[-1] ** -0.5
+    if keep is not None:
+        s = s.masked_fill(~keep, float("-inf"))
+    return (s.softmax(-1).unsqueeze(-1) * v.unsqueeze(-3)).sum(-2)
+
+
 class SelfAttention(nn.MultiheadAttention):
     """`nn.MultiheadAttention` over batch-first tokens attending to themselves (`self_attend(x)`), its output only.
 
@@ -81,18 +94,42 @@ class SelfAttention(nn.MultiheadAttention):
     where torch may take its fused fast path, it is `nn.MultiheadAttention` itself. The parameters, their
     initialisation and the state-dict keys are nn.MultiheadAttention's, so policies saved before load unchanged."""
 
-    def self_attend(self, x: torch.Tensor, keep: torch.Tensor | None = None) -> torch.Tensor:  # [N, T, E] -> same
-        """`keep` [N, T] bool: the tokens each sequence's queries may attend to (at least one per sequence)."""
-        if not self.training or self.dropout or not self._qkv_same_embed_dim \
-                or self.bias_k is not None or self.add_zero_attn or not self.batch_first or x.dim() != 3:
-            return self(x, x, x, need_weights=False, key_padding_mask=None if keep is None else ~keep)[0]
+    def _fast(self, x: torch.Tensor) -> bool:
+        return self.training and not self.dropout and self._qkv_same_embed_dim and self.bias_k is None \
+            and not self.add_zero_attn and self.batch_first and x.dim() == 3
+
+    def self_attend(self, x: torch.Tensor) -> torch.Tensor:  # [N, T, E] -> [N, T, E]
+        if not self._fast(x):
+            return self(x, x, x, need_weights=False)[0]
         n, t, e = x.shape
         h = self.num_heads
         proj = F.linear(x.transpose(1, 0), self.in_proj_weight, self.in_proj_bias)  # [T, N, 3E]
         q, k, v = (y.permute(1, 2, 0, 3) for y in proj.view(t, n, 3, h, e // h).unbind(2))
-        out = F.scaled_dot_product_attention(q, k, v, None if keep is None else keep[:, None, None, :], 0.0, False)
+        out = short_attention(q, k, v) if torch.compiler.is_compiling() else \
+            F.scaled_dot_product_attention(q, k, v, None, 0.0, False)
         out = F.linear(out.permute(2, 0, 1, 3).reshape(n * t, e), self.out_proj.weight, self.out_proj.bias)
         return out.view(t, n, e).transpose(1, 0)
+
+    def self_attend_masked(self, x: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
+        """x [N, T, E] attending to itself under each of P key masks `keep` [N, P, T] (True: the token may be
+        attended to; at least one per mask) -> [N, P, T, E]: one projection of the tokens serves every mask."""
+        n, t, e = x.shape
+        p = keep.shape[1]
+        if not self._fast(x):
+            out = self(*(x.unsqueeze(1).expand(n, p, t, e).reshape(n * p, t, e),) * 3, need_weights=False,
+                       key_padding_mask=~keep.reshape(n * p, t))[0]
+            return out.view(n, p, t, e)
+        h = self.num_heads
+        proj = F.linear(x, self.in_proj_weight, self.in_proj_bias)  # [N, T, 3E]
+        q, k, v = (y.transpose(1, 2).unsqueeze(1) for y in proj.view(n, t, 3, h, e // h).unbind(2))  # [N,1,h,T,e]
+        mask = keep[:, :, None, None, :]  # [N, P, 1, 1, T]
+        if torch.compiler.is_compiling():
+            out = short_attention(q, k, v, mask)
+        else:
+            q, k, v = (y.expand(n, p, h, t, e // h) for y in (q, k, v))
+            out = F.scaled_dot_product_attention(q, k, v, mask, 0.0, False)
+        out = F.linear(out.permute(0, 1, 3, 2, 4).reshape(n, p, t, e), self.out_proj.weight, self.out_proj.bias)
+        return out
 
 
 class SelfAttentionPool(nn.Module):
@@ -104,15 +141,17 @@ class SelfAttentionPool(nn.Module):
         self.attn = SelfAttention(dim, num_heads=heads, batch_first=True)
         self.norm = nn.LayerNorm(dim)
 
-    def forward(self, h: torch.Tensor, keep: torch.Tensor | None = None) -> torch.Tensor:  # [..., T, d] -> [..., d]
-        """`keep` [..., T] bool: pool only these tokens, each attending only to them (at least one per sequence)."""
+    def forward(self, h: torch.Tensor) -> torch.Tensor:  # [..., T, d] -> [..., d]
         lead = h.shape[:-2]
         x = (h + self.pos).reshape(-1, *h.shape[-2:])
-        if keep is None:
-            return self.norm(x + self.attn.self_attend(x)).mean(1).reshape(*lead, h.shape[-1])
-        keep = keep.reshape(-1, h.shape[-2])
-        y = self.norm(x + self.attn.self_attend(x, keep)) * keep.unsqueeze(-1)
-        return (y.sum(1) / keep.sum(1, keepdim=True)).reshape(*lead, h.shape[-1])
+        return self.norm(x + self.attn.self_attend(x)).mean(1).reshape(*lead, h.shape[-1])
+
+    def pool_masked(self, h: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:  # [N, T, d], [N, P, T] -> [N, P, d]
+        """One pooling of the tokens per mask `keep` (True: the token takes part; at least one per mask): only those
+        tokens attend, are attended to and are averaged."""
+        x = h + self.pos
+        y = self.norm(x.unsqueeze(1) + self.attn.self_attend_masked(x, keep)) * keep.unsqueeze(-1)
+        return y.sum(2) / keep.sum(2, keepdim=True)
 
 
 class DataLightNet(nn.Module):
@@ -150,7 +189,7 @@ class DataLightNet(nn.Module):
         else:
             keep = obs[:, self.serve_idx] > 0.5  # [B, P, 12] raw 0/1
             keep = keep | ~keep.any(-1, keepdim=True)
-            phases = self.lane_attn(lanes.unsqueeze(1).expand(-1, keep.shape[1], -1, -1), keep)
+            phases = self.lane_attn.pool_masked(lanes, keep)
         cur = obs[:, self.phase_idx].unsqueeze(-1)  # raw one-hot
         phases = phases + cur * self.current
         phases = self.ln(phases + self.across.self_attend(phases))
@@ -159,8 +198,35 @@ class DataLightNet(nn.Module):
         return val + adv - adv.mean(1, keepdim=True)
 
 
+COMPILE_MIN_STEPS = 2000
+"""`--compile auto` compiles DataLight's training forwards from this many steps on: the compiled step took 0.4-0.5
+of the eager one (benchmarks/bench_learners.py, one thread), and a first compilation ~2 min on 2 cores with an empty
+inductor cache (seconds once cached), so below ~1 500 steps it does not pay back."""
+
+
 class DataLight(CQL):
     name = "datalight"
+
+    def compile(self) -> None:
+        """Run the training forwards through torch.compile (inductor; the attention as `short_attention`). The policy
+        saved is the plain module. If compiling fails on the first update (no C++ compiler, say), that update and
+        the rest run eagerly, with one warning."""
+        self.q_step = torch.compile(self.q, dynamic=False)
+        self.q_target_step = torch.compile(self.q_target, dynamic=False)
+        self._first_compiled = True
+
+    def update(self, b) -> dict:
+        if not getattr(self, "_first_compiled", False):
+            return super().update(b)
+        self._first_compiled = False
+        try:
+            return super().update(b)
+        except Exception as exc:  # noqa: BLE001 - inductor raises many kinds; the eager update re-raises real errors
+            print(f"warning: torch.compile failed ({type(exc).__name__}: {str(exc).splitlines()[0][:200]}); "
+                  "DataLight trains eagerly", file=sys.stderr, flush=True)
+            self.q_step, self.q_target_step = self.q, self.q_target
+            self.opt.zero_grad()
+            return super().update(b)
 
     @staticmethod
     def acting_net(obs_dim, n_actions, cfg, obs_mean, obs_std, structure=None):
