@@ -11,13 +11,16 @@ depend on the values) — and then DataLight twice more:
   matmuls of the three self-attentions over sequences of 4, 2 and 8 tokens);
 - with its self-attentions run by `nn.MultiheadAttention`'s own forward (as before issue "Throughput"'s DataLight
   change) beside DataLight's `SelfAttention` (the same ops with the packed q, k, v split by unbind), alternating,
-  the best of --repeats each, from the same initialisation on the same batches: both end with the same weights.
+  the best of --repeats each, from the same initialisation on the same batches: both end with the same weights;
+- compiled (`DataLight.compile`, what `train --compile auto` does from 2 000 steps: torch.compile with the
+  attention as broadcasts and sums), timed after its warm-up steps, which hold the compilation.
 
 Prints `datalight_vs_cql_step=`, `datalight_vs_bcq_step=`, `datalight_attention_share=`,
 `datalight_math_vs_flash_step=` (< 1: the math kernel is faster), `datalight_stock_vs_ours_step=` (> 1: DataLight's
 own split is faster) with `datalight_stock_equals_ours=` (every weight equal to the bit after the steps), and the
-per-step milliseconds.
-Usage: `python benchmarks/bench_learners.py [--steps 40] [--threads 1]`.
+per-step milliseconds, and `datalight_new_vs_stock_step=` (compiled against stock; issue "Speed" asks <= 0.5) with
+`datalight_compiled_vs_ours_step=`.
+Usage: `python benchmarks/bench_learners.py [--steps 40] [--threads 1] [--device cpu|cuda]`.
 """
 
 from __future__ import annotations
@@ -62,7 +65,16 @@ def learner(algo: str, replay: ReplayData, structure=None):
     d = ALGO_DEFAULTS[algo]
     cfg = LearnerConfig(gamma=d["gamma"], alpha=d["alpha"], reward_scale=d["reward_scale"])
     torch.manual_seed(0)
-    return ALGOS[algo](replay.obs.shape[1], len(PHASES), cfg, replay.obs_mean, replay.obs_std, structure)
+    lrn = ALGOS[algo](replay.obs.shape[1], len(PHASES), cfg, replay.obs_mean, replay.obs_std, structure)
+    for net in vars(lrn).values():  # as train does: the networks on the replay's device
+        if isinstance(net, torch.nn.Module):
+            net.to(replay.device)
+    return lrn
+
+
+def _sync(replay: ReplayData) -> None:
+    if replay.device.type == "cuda":
+        torch.cuda.synchronize()
 
 
 def step_ms(lrn, replay: ReplayData, batch: int, steps: int, warmup: int = 5) -> float:
@@ -70,9 +82,11 @@ def step_ms(lrn, replay: ReplayData, batch: int, steps: int, warmup: int = 5) ->
     batches = [replay.sample(batch, gen) for _ in range(warmup + steps)]
     for b in batches[:warmup]:
         lrn.update(b)
+    _sync(replay)
     t = time.perf_counter()
     for b in batches[warmup:]:
         lrn.update(b)
+    _sync(replay)
     return (time.perf_counter() - t) / steps * 1e3
 
 
@@ -105,13 +119,17 @@ def main(argv=None) -> int:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--batch", type=int, default=256)
     p.add_argument("--repeats", type=int, default=2, help="alternating runs of stock and DataLight's attention")
+    p.add_argument("--device", default="cpu", choices=("auto", "cpu", "cuda"))
     args = p.parse_args(argv)
     torch.set_num_threads(args.threads)
     from torch.nn.attention import SDPBackend, sdpa_kernel
 
-    amp = ReplayData([fake_log(32)])
+    from tsc_goda.cli import resolve_device
+
+    device = resolve_device(args.device)
+    amp = ReplayData([fake_log(32)], device=device)
     names = datalight_features()
-    dl_replay = ReplayData([fake_log(len(names))])
+    dl_replay = ReplayData([fake_log(len(names))], device=device)
     structure = datalight_structure(names, PHASES)
     ms = {}
     for algo in ("bcq", "cql"):
@@ -126,6 +144,9 @@ def main(argv=None) -> int:
             lrn = learner("datalight", dl_replay, structure)
             pair[name].append((step_ms(lrn if name == "ours" else stock_attention(lrn), dl_replay, args.batch,
                                        args.steps), lrn.q.state_dict()))
+    compiled = learner("datalight", dl_replay, structure)
+    compiled.compile()
+    ms["datalight_compiled"] = step_ms(compiled, dl_replay, args.batch, args.steps)
     ms["datalight_stock"] = min(t for t, _ in pair["stock"])
     ms["datalight_ours"] = min(t for t, _ in pair["ours"])
     ours, stock = pair["ours"][-1][1], pair["stock"][-1][1]
@@ -140,6 +161,8 @@ def main(argv=None) -> int:
     print(f"datalight_math_vs_flash_step={ms['datalight_math'] / ms['datalight']:.3f}")
     print(f"datalight_stock_vs_ours_step={ms['datalight_stock'] / ms['datalight_ours']:.3f}")
     print(f"datalight_stock_equals_ours={same}")
+    print(f"datalight_compiled_vs_ours_step={ms['datalight_compiled'] / ms['datalight_ours']:.3f}")
+    print(f"datalight_new_vs_stock_step={ms['datalight_compiled'] / ms['datalight_stock']:.3f}")
     return 0
 
 

@@ -347,6 +347,7 @@ def test_learner_step_benchmark_times_datalight_on_its_own_view(capsys):
     assert float(out["datalight_vs_cql_step"]) > 1
     assert 0.1 < float(out["datalight_attention_share"]) < 1
     assert out["datalight_stock_equals_ours"] == "True" and float(out["datalight_stock_vs_ours_step"]) > 0
+    assert float(out["datalight_new_vs_stock_step"]) > 0 and float(out["datalight_compiled_vs_ours_step"]) > 0
 
 
 @pytest.mark.parametrize("tokens, batch", [(4, 3072), (2, 2048), (8, 256), (3, 5)])
@@ -378,3 +379,31 @@ def test_datalights_self_attention_is_torchs_float_for_float(tokens, batch):
     ours.eval(), stock.eval()
     with torch.no_grad():  # evaluation: torch's fused fast path, the same one for both
         assert torch.equal(ours.self_attend(x), stock(x, x, x, need_weights=False)[0])
+
+
+def test_the_device_is_the_gpu_where_one_is_visible_and_the_cpu_here(tmp_path, monkeypatch):
+    """`--device auto` (train's and augment's default) picks CUDA only where torch sees a GPU; `--device cuda`
+    without one is a one-line error (exit 2) before anything is written; a CPU training records its device and
+    writes a policy of CPU tensors."""
+    from tsc_goda import cli
+
+    assert cli.resolve_device("auto") == ("cuda" if torch.cuda.is_available() else "cpu")
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
+    assert cli.resolve_device("auto") == "cuda"
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    assert cli.resolve_device("auto") == "cpu"
+    with pytest.raises(cli.UsageError, match="no CUDA device"):
+        cli.resolve_device("cuda")
+    path, _, _ = _bandit(tmp_path / "d")
+    if torch.cuda.is_available():
+        return
+    res = run_cli("tsc_goda.train", "--algo", "cql", "--dataset", path, "--steps", "5", "--device", "cuda",
+                  "--out", tmp_path / "gpu", "--quiet")
+    assert res.returncode == 2 and res.stderr.strip().splitlines() == [
+        "error: --device cuda: no CUDA device is available (use --device cpu or auto)"], res.stderr
+    assert not (tmp_path / "gpu").exists()
+    config, _ = train(parse_args(["--algo", "cql", "--dataset", str(path), "--steps", "5", "--out",
+                                  str(tmp_path / "cpu"), "--quiet"]))
+    assert config["device"] == "cpu"
+    state = torch.load(tmp_path / "cpu" / "policy.pt", weights_only=True)
+    assert all(v.device.type == "cpu" for v in state["state_dict"].values())

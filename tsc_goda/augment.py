@@ -196,14 +196,6 @@ def check_option_scope(args) -> None:
     args.lr = 3e-4 if args.lr is None else args.lr
 
 
-def resolve_device(name: str) -> str:
-    if name == "auto":
-        return "cuda" if torch.cuda.is_available() else "cpu"
-    if name == "cuda" and not torch.cuda.is_available():
-        raise UsageError("--device cuda: no CUDA device is available (use --device cpu or auto)")
-    return name
-
-
 def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np.ndarray | None = None):
     prof = dict(PROFILES[args.profile])
     published = args.method == "synther" and args.synther_config == "published"
@@ -304,7 +296,7 @@ def run(args: argparse.Namespace) -> Path | None:
     if args.method == "goda" and args.goal_selection == "return" and n_traj < 2:
         raise UsageError("the dataset holds a single trajectory; return-prior goal selection needs several")
     check_goal_args(args, real)
-    device = resolve_device(args.device)
+    device = cli.resolve_device(args.device)
     n_actions = len(meta.get("action_phases") or []) or int(real["actions"].max()) + 1
     spec = meta.get("observation_spec") or [dict(name=f"obs_{i}", kind="signed", low=-np.inf, high=np.inf)
                                             for i in range(real["observations"].shape[1])]

@@ -62,7 +62,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--compile", default="auto", choices=("auto", "on", "off"), help="DataLight: run its training "
                    f"forwards through torch.compile (auto: from {COMPILE_MIN_STEPS} steps, where a C++ compiler is "
                    "found; a failed compilation falls back to eager with a warning)")
-    p.add_argument("--device", default="cpu", choices=("cpu", "cuda"))
+    p.add_argument("--device", default="auto", choices=("auto", "cpu", "cuda"), help="auto: CUDA where a GPU is "
+                   "visible, else the CPU (the policy file is written for the CPU either way)")
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--inject-nan-at-step", type=int, default=None, help=argparse.SUPPRESS)
@@ -145,6 +146,7 @@ def check_options(args) -> None:
             raise UsageError(f"--reward-scale must be a positive number or 'auto'; got {args.reward_scale}") from None
         if not ok:
             raise UsageError(f"--reward-scale must be positive; got {args.reward_scale}")
+    cli.resolve_device(args.device)  # --device cuda without a GPU: refused here, before any file is written
     if args.attention_dim < 1 or args.attention_heads < 1 or args.attention_dim % args.attention_heads:
         raise UsageError(f"--attention-dim ({args.attention_dim}) must be a positive multiple of --attention-heads "
                          f"({args.attention_heads})")
@@ -174,24 +176,28 @@ def train(args) -> dict:
     if not args.quiet:
         print(f"training into {out}", flush=True)
     torch.manual_seed(args.seed)
-    replay = ReplayData(parts, args.synthetic_weight, args.device, args.reward_scale)
+    device = cli.resolve_device(args.device)
+    replay = ReplayData(parts, args.synthetic_weight, device, args.reward_scale)
     cfg = LearnerConfig(gamma=args.gamma, lr=args.lr, batch_size=args.batch_size, hidden=args.hidden,
                         alpha=args.alpha, bcq_threshold=args.bcq_threshold, attention_dim=args.attention_dim,
                         attention_heads=args.attention_heads, reward_scale=args.reward_scale)
     learner = ALGOS[args.algo](obs_dim, n_actions, cfg, replay.obs_mean, replay.obs_std, structure)
+    for net in vars(learner).values():  # its networks (in place: the optimiser keeps its parameters)
+        if isinstance(net, torch.nn.Module):
+            net.to(device)
     if compiles(args):
         learner.compile()
     gen = torch.Generator().manual_seed(args.seed)
     step, rows = 0, []
     if args.resume:
-        ck = torch.load(out / "checkpoint.pt", weights_only=True)
+        ck = torch.load(out / "checkpoint.pt", weights_only=True, map_location=device)
         learner.load(ck["learner"])
         gen.set_state(ck["generator"])
         step = int(ck["step"])
         rows = json.loads(ck["metrics"])
     config = {"algo": args.algo, "datasets": [str(Path(d).resolve()) for d in args.dataset], "steps": args.steps,
               "seed": args.seed, "learner": asdict(cfg), "synthetic_weight": args.synthetic_weight,
-              "synthetic_only": args.synthetic_only, "transitions": replay.n, "synthetic_transitions":
+              "synthetic_only": args.synthetic_only, "device": device, "transitions": replay.n, "synthetic_transitions":
               replay.n_synthetic, "package_version": tsc_goda.__version__}
     data.atomic_write_json(out / "config.json", config)
     bar = cli.progress(args.steps, f"train {args.algo}", args.quiet, unit="step")

@@ -18,7 +18,7 @@ def policy_payload(algo: str, cfg: LearnerConfig, obs_dim: int, n_actions: int, 
     from dataclasses import asdict
 
     return {"format": POLICY_FORMAT, "algo": algo, "config": asdict(cfg), "obs_dim": obs_dim, "n_actions": n_actions,
-            "structure": structure, "state_dict": net.state_dict(), **spec_meta}
+            "structure": structure, "state_dict": {k: v.cpu() for k, v in net.state_dict().items()}, **spec_meta}
 
 
 class LearnedPolicy:
