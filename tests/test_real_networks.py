@@ -347,9 +347,12 @@ def test_a_log_of_the_own_program_with_exploration(tmp_path):
     assert set(c.tolist()) == {0, 1, 2, 3}
 
 
-def test_the_study_readme_shows_the_committed_table():
+def test_the_study_readme_shows_the_committed_tables():
     folder = ROOT / "results" / "real_networks"
-    assert (folder / "table.md").read_text() in (folder / "README.md").read_text()
+    readme = (folder / "README.md").read_text()
+    assert (folder / "table.md").read_text() in readme
+    pipeline = [line for line in (folder / "pipeline" / "table.md").read_text().splitlines() if line.startswith("|")]
+    assert "\n".join(pipeline) in readme
 
 
 def test_the_whole_pipeline_runs_on_a_real_shaped_network(tmp_path):

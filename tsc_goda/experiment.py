@@ -703,6 +703,14 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
+def changed_since(start: dict) -> dict:
+    """For a script that writes its results into the checkout: {"code_changed_during_run": the commit now} where
+    the commit moved since `start` (its code_identity() as it began), else {}. Only the commit is compared: the
+    script's own outputs are uncommitted changes by then."""
+    now = code_identity()["commit"]
+    return {"code_changed_during_run": {"commit": now}} if now != start.get("commit") else {}
+
+
 def code_identity() -> dict:
     """The code's git commit, whether the checkout has uncommitted changes to tracked files, and if so the sha256
     of `git diff HEAD` (which changes: tells two runs of one dirty checkout apart). Cheap: three git calls."""

@@ -30,7 +30,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tsc_goda._sumo import sumo_version  # noqa: E402
-from tsc_goda.experiment import code_identity  # noqa: E402
+from tsc_goda.experiment import changed_since, code_identity  # noqa: E402
 from tsc_goda.report import t_quantile  # noqa: E402
 
 NETWORK = "corridor"
@@ -95,7 +95,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     out, run = Path(args.out), Path(args.run)
     raw = out / "raw"
-    t0 = time.perf_counter()
+    t0, code = time.perf_counter(), code_identity()  # the code as the run starts (it writes into the tree)
     if not args.table_only:
         cmd = [sys.executable, "-m", "tsc_goda.pipeline", "--sumocfg", str(sumocfg()), "--out", str(run),
                "--workers", str(args.workers), "--quiet"]
@@ -114,7 +114,7 @@ def main(argv=None) -> int:
     (out / "table.md").write_text(table(raw, labels))
     if not args.table_only:
         (out / "provenance.json").write_text(json.dumps({
-            **code_identity(), "command": ["python", *sys.argv],
+            **code, **changed_since(code), "command": ["python", *sys.argv],
             "pipeline_command": ["python", *cmd[1:]], "sumo_version": sumo_version("libsumo"),
             "python": platform.python_version(), "cpu": platform.processor() or platform.machine(),
             "wall_seconds": round(time.perf_counter() - t0, 1), "network": str(sumocfg().relative_to(ROOT)),

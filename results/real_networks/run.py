@@ -30,7 +30,7 @@ sys.path.insert(0, str(ROOT))
 
 from tsc_goda._sumo import sumo_binary, sumo_version  # noqa: E402
 from tsc_goda.env.metrics import tripinfo_summary  # noqa: E402
-from tsc_goda.experiment import code_identity  # noqa: E402
+from tsc_goda.experiment import changed_since, code_identity  # noqa: E402
 
 NETWORKS = ("corridor", "cluster", "star")
 CONTROLLERS = ("fixed_time", "webster", "max_pressure", "max_pressure_alone", "efficient_max_pressure",
@@ -162,7 +162,7 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     out = Path(args.out)
     raw = out / "raw"
-    t0 = time.perf_counter()
+    t0, code = time.perf_counter(), code_identity()  # the code as the run starts (it writes into the tree)
     if not args.table_only:
         raw.mkdir(parents=True, exist_ok=True)
         for name in NETWORKS:
@@ -176,7 +176,7 @@ def main(argv=None) -> int:
     figure(raw, out / "time_loss.png")
     if not args.table_only:
         (out / "provenance.json").write_text(json.dumps({
-            **code_identity(), "command": ["python", *sys.argv],
+            **code, **changed_since(code), "command": ["python", *sys.argv],
             "sumo_version": sumo_version("libsumo"), "python": platform.python_version(),
             "cpu": platform.processor() or platform.machine(), "wall_seconds": round(time.perf_counter() - t0, 1),
             "networks": {n: str(sumocfg(n).relative_to(ROOT)) for n in NETWORKS}, "controllers": list(CONTROLLERS),
