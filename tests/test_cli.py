@@ -125,3 +125,14 @@ def test_a_sigterm_during_an_import_is_raised_once_the_import_has_finished(tmp_p
                              timeout=20)
     assert rc == 143 and "terminated: x" in err, (rc, err)
     assert done.exists(), "the signal was raised inside the import"
+
+
+def test_a_sigterm_deferred_out_of_an_import_still_ends_a_stage_that_returns_at_once(tmp_path):
+    """The deferred SIGTERM must not be lost when the stage finishes before it comes back: exit 143."""
+    (tmp_path / "self_kill.py").write_text("import os, signal\nos.kill(os.getpid(), signal.SIGTERM)\n")
+    script = tmp_path / "stage.py"
+    script.write_text(f"import sys\nsys.path.insert(0, {str(tmp_path)!r})\nfrom tsc_goda import cli\n"
+                      "def main(argv):\n    import self_kill\n    return 0\n"
+                      "raise SystemExit(cli.run_main(main, interrupted='x'))\n")
+    res = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert res.returncode == 143 and "terminated: x" in res.stderr, (res.returncode, res.stderr)

@@ -65,7 +65,7 @@ def test_learner_finds_the_best_action_that_imitation_misses(algo, tmp_path):
     # 0.3, which the true ratio 0.28 / 0.53 passes, the 800-step imitation head cuts it off in ~30 % of states)
     args = parse_args(["--algo", algo, "--dataset", str(path), "--steps", "1500" if algo == "datalight" else "800",
                        "--out", str(tmp_path / "run"), "--quiet", "--gamma", "0.5", "--lr", "1e-3", "--threads", "2",
-                       "--bcq-threshold", "0.1"])
+                       "--bcq-threshold", "0.1", "--device", "cpu"])
     _, learner = train(args)
     policy = load_policy(tmp_path / "run" / "policy.pt")
     greedy = policy.greedy(obs[:1000])

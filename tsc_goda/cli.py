@@ -99,17 +99,24 @@ def _raise_terminated(signum, frame):
     """Raise Terminated, but not inside an import: there the exception may cross an extension's initialisation that
     cannot carry it (torch's pybind11 then aborts the whole process, code 134, with no cleanup); it is raised
     `_RETRY_S` later instead, as SIGALRM, once the import has finished."""
+    global _PENDING
     _SIGTERM_SEEN.set()
     if _inside_import(frame):
+        _PENDING = True
         signal.signal(signal.SIGALRM, _raise_terminated)  # terminate_as_interrupt puts the one before back
         signal.setitimer(signal.ITIMER_REAL, _RETRY_S)
         return
+    _PENDING = False
     raise Terminated()
+
+
+_PENDING = False  # a SIGTERM deferred out of an import and not raised yet
 
 
 @contextmanager
 def terminate_as_interrupt():
     """Inside: SIGTERM raises Terminated (main thread only; a SIGTERM handler someone else set is kept)."""
+    global _PENDING
     if threading.current_thread() is not threading.main_thread() or \
             signal.getsignal(signal.SIGTERM) not in (signal.SIG_DFL, _raise_terminated):
         yield
@@ -119,10 +126,13 @@ def terminate_as_interrupt():
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, before)
         if signal.getsignal(signal.SIGALRM) is _raise_terminated:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, alarm)
+        signal.signal(signal.SIGTERM, before)
+        if _PENDING:  # deferred out of an import, and the stage ended before it came back: it still ends as SIGTERM
+            _PENDING = False
+            raise Terminated()
 
 
 def run_main(main: Callable[[list[str] | None], int | None], argv: list[str] | None = None,

@@ -192,7 +192,7 @@ def train(args) -> dict:
     if args.resume:
         ck = torch.load(out / "checkpoint.pt", weights_only=True, map_location=device)
         learner.load(ck["learner"])
-        gen.set_state(ck["generator"])
+        gen.set_state(ck["generator"].cpu())  # the sampling generator is a CPU one, whatever the device
         step = int(ck["step"])
         rows = json.loads(ck["metrics"])
     config = {"algo": args.algo, "datasets": [str(Path(d).resolve()) for d in args.dataset], "steps": args.steps,

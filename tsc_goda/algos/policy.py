@@ -81,5 +81,9 @@ def load_policy(path: str | Path, env=None) -> LearnedPolicy:
                 f"policy '{path}' was trained on observation '{payload['observation']}' with "
                 f"{len(payload['observation_features'])} features and phases {payload['action_phases']}; "
                 f"the environment gives observation '{env.observation_name}' with {len(feats)} features and phases "
-                f"{env.phase_names}: evaluate with the observation and phase set the policy was trained on")
+                f"{env.phase_names}: evaluate with the observation and phase set the policy was trained on"
+                + ("; the datalight observation of program phases now also says what each phase serves "
+                   "(serves_* features): train the policy again on a log collected since"
+                   if any(f.startswith("serves_") for f in feats) and
+                   not any(f.startswith("serves_") for f in payload["observation_features"]) else ""))
     return LearnedPolicy(payload, str(path))
