@@ -211,3 +211,12 @@ def test_readme_real_network_table_is_the_committed_one():
     for row in body:
         for col, value in zip(head[1:], row[1:], strict=True):
             assert committed[(row[0], labels[col])] == value, (row[0], col)
+
+
+def test_compiled_datalight_study_shows_its_committed_comparison():
+    folder = ROOT / "results" / "throughput" / "datalight_compiled"
+    rows = [ln for ln in (folder / "comparison.md").read_text().splitlines() if ln.startswith("|")]
+    assert "\n".join(rows) in (folder / "README.md").read_text()
+    bench = dict(ln.split("=") for ln in (folder / "bench_learners.txt").read_text().split())
+    assert f"datalight_new_vs_stock_step={bench['datalight_new_vs_stock_step']}" in \
+        (ROOT / "results" / "throughput" / "README.md").read_text()
