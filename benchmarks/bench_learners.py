@@ -36,7 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tsc_goda.algos import ALGOS  # noqa: E402
-from tsc_goda.algos.common import LearnerConfig, ReplayData  # noqa: E402
+from tsc_goda.algos.common import LearnerConfig, ReplayData, to_device  # noqa: E402
 from tsc_goda.algos.datalight import SelfAttention, datalight_structure  # noqa: E402
 from tsc_goda.env.network import MOVEMENTS, PHASE_SETS  # noqa: E402
 from tsc_goda.train import ALGO_DEFAULTS  # noqa: E402
@@ -66,9 +66,7 @@ def learner(algo: str, replay: ReplayData, structure=None):
     cfg = LearnerConfig(gamma=d["gamma"], alpha=d["alpha"], reward_scale=d["reward_scale"])
     torch.manual_seed(0)
     lrn = ALGOS[algo](replay.obs.shape[1], len(PHASES), cfg, replay.obs_mean, replay.obs_std, structure)
-    for net in vars(lrn).values():  # as train does: the networks on the replay's device
-        if isinstance(net, torch.nn.Module):
-            net.to(replay.device)
+    to_device(lrn, replay.device)  # as train does
     return lrn
 
 

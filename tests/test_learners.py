@@ -174,7 +174,7 @@ def test_compiled_datalight_trains_what_the_eager_one_trains(capsys):
             torch.testing.assert_close(net_c(b.next_obs), net_e(b.next_obs), atol=1e-5, rtol=1e-4)
     (eager.q_step(b.obs) ** 2).mean().backward()
     (compiled.q_step(b.obs) ** 2).mean().backward()
-    for (k, p), q in zip(eager.q.named_parameters(), compiled.q.parameters()):
+    for (k, p), q in zip(eager.q.named_parameters(), compiled.q.parameters(), strict=True):
         torch.testing.assert_close(q.grad, p.grad, atol=1e-6, rtol=1e-3, msg=k)
     for b in [replay.sample(32, gen) for _ in range(8)]:
         a, c = eager.update(b), compiled.update(b)

@@ -23,7 +23,7 @@ import torch
 import tsc_goda
 from tsc_goda import cli, data
 from tsc_goda.algos import ALGOS
-from tsc_goda.algos.common import LearnerConfig, ReplayData
+from tsc_goda.algos.common import LearnerConfig, ReplayData, to_device
 from tsc_goda.algos.datalight import COMPILE_MIN_STEPS, datalight_structure
 from tsc_goda.algos.policy import policy_payload
 from tsc_goda.errors import UsageError, unknown
@@ -182,9 +182,7 @@ def train(args) -> dict:
                         alpha=args.alpha, bcq_threshold=args.bcq_threshold, attention_dim=args.attention_dim,
                         attention_heads=args.attention_heads, reward_scale=args.reward_scale)
     learner = ALGOS[args.algo](obs_dim, n_actions, cfg, replay.obs_mean, replay.obs_std, structure)
-    for net in vars(learner).values():  # its networks (in place: the optimiser keeps its parameters)
-        if isinstance(net, torch.nn.Module):
-            net.to(device)
+    to_device(learner, device)
     if compiles(args):
         learner.compile()
     gen = torch.Generator().manual_seed(args.seed)

@@ -39,6 +39,13 @@ class LearnerConfig:
     of the conservative term against the TD term, is)"""
 
 
+def to_device(learner, device) -> None:
+    """Move a learner's networks to `device` in place (its optimiser keeps the same parameters)."""
+    for net in vars(learner).values():
+        if isinstance(net, nn.Module):
+            net.to(device)
+
+
 class Batch:
     """Tensors of one minibatch."""
 

@@ -17,7 +17,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 HERE = Path(__file__).resolve().parent
@@ -47,7 +46,8 @@ def main(argv=None) -> int:
              "(`results/tsc_cpu/results.csv`): average travel time (s), mean ± std over training seeds 0-2 (SUMO "
              f"seeds 100-102, 3 episodes each); the difference with Welch's t interval at {CONFIDENCE:.0%} "
              f"Bonferroni-corrected over the {len(CELLS)} cells (each {level:.3f}; it resamples training seeds).",
-             "", "| scenario | log | compiled | eager (committed) | compiled − eager (s) | in % |", "|---|---|---|---|---|---|"]
+             "", "| scenario | log | compiled | eager (committed) | compiled − eager (s) | in % |",
+             "|---|---|---|---|---|---|"]
     found = {}
     for scenario, controller in CELLS:
         a, b = rows(new, scenario, controller), rows(old, scenario, controller)
