@@ -453,6 +453,70 @@ def test_scheduler_starts_a_task_when_its_inputs_exist_longest_path_first(tmp_pa
                for h, t in every.items())
 
 
+def test_a_collection_with_two_workers_holds_both_slots(tmp_path, monkeypatch):
+    """[collect] workers = 2 runs two SUMOs: the scheduler counts it as two of its slots, so nothing runs beside it
+    on a 2-slot grid (the behaviour controller's evaluation, ready from the start, waits), and a 1-worker collection
+    leaves the other slot to that evaluation."""
+    import time
+
+    from tsc_goda import experiment
+
+    def spans(workers: int) -> tuple[list, list]:
+        grid = load_grid(ROOT / "experiments" / "smoke.toml")
+        grid["collect"] = dict(grid["collect"], workers=workers)
+        cache = tmp_path / f"w{workers}"
+        waves, _ = experiment.plan(grid, cache)
+        every = {t.hash: t for w in waves for t in w}
+        assert {t.cores for t in every.values() if t.stage == "collect"} == {workers}
+
+        def fake(args, out_dir, threads, key):
+            t0 = time.time()
+            time.sleep(0.3 if Path(out_dir).parent.name == "collect" else 0.02)
+            Path(out_dir).mkdir(parents=True, exist_ok=True)
+            (Path(out_dir) / "times.json").write_text(json.dumps([t0, time.time()]))
+            return {"args": args, "wall_seconds": 1.0, "cpu_seconds": 0.5}
+
+        monkeypatch.setattr(experiment, "run_task", fake)
+        experiment.execute(waves, cache, "local", workers=2, quiet=True)
+        times = {h: json.loads((cache / t.stage / h / "times.json").read_text()) for h, t in every.items()}
+        logs = [times[h] for h, t in every.items() if t.stage == "collect"]
+        return logs, [times[h] for h, t in every.items() if t.stage != "collect"]
+
+    logs, others = spans(2)
+    assert logs and not any(o[0] < c[1] and c[0] < o[1] for c in logs for o in others)
+    logs, others = spans(1)
+    assert any(o[0] < c[1] and c[0] < o[1] for c in logs for o in others)
+
+
+def test_the_pipeline_prints_where_its_time_went(tmp_path, monkeypatch):
+    """The pipeline's last lines: per stage the summed wall seconds of its tasks and, per kind of task, how many
+    ran and how long one took (here every fake task takes 2 s: a DataLight training 4 x 2 s, not another kind's)."""
+    from tsc_goda import experiment
+    from tsc_goda.pipeline import stage_breakdown
+
+    waves, _ = experiment.plan(load_grid(ROOT / "experiments" / "smoke.toml"), tmp_path / "c")
+    every = [t for w in waves for t in w]
+
+    def fake(args, out_dir, threads, key):
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
+        return {"args": args, "wall_seconds": 2.0, "cpu_seconds": 1.0}
+
+    monkeypatch.setattr(experiment, "run_task", fake)
+    stats = dict(experiment.execute(waves, tmp_path / "c", "local", workers=2, quiet=True), cores=2,
+                 cpu_utilisation=0.9)
+    kinds = stats["kind_seconds"]
+    assert sum(k["tasks"] for k in kinds.values()) == len(every)
+    dl = sum(1 for t in every if t.stage == "train" and t.key["algo"] == "datalight")
+    assert dl and kinds["train datalight"] == {"tasks": dl, "wall_seconds": 2.0 * dl}
+    text = stage_breakdown(stats, 2)
+    lines = {line.split()[0]: line for line in text.splitlines()[1:]}
+    assert set(lines) == {t.stage for t in every}
+    assert f"datalight {dl} x 2 s" in lines["train"] and "datalight" not in lines["evaluate"]
+    n_train = sum(1 for t in every if t.stage == "train")
+    assert lines["train"].split()[1] == f"{2 * n_train}"
+    assert stage_breakdown({"computed": 0}, 2) == "stages: every task came from the cache"
+
+
 def test_quick_pipeline_trains_each_learner_at_the_evidence_grids_budget(tmp_path):
     """The budgets came from learning curves (results/tsc_cpu/budgets): CQL needs 10 000 steps where the others
     plateau at 5 000; the quick pipeline must not train CQL mid-oscillation (it gave 536 s at 5 000, behaviour 378)."""

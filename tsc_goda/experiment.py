@@ -70,6 +70,7 @@ class Task:
     args: list[str]
     deps: list[str] = field(default_factory=list)
     uses_torch: bool = False
+    cores: int = 1  # the scheduler's slots it holds while it runs (a collection with --workers N runs N SUMOs)
     origin: str = ""  # the grid settings its options come from (named when the stage would refuse them)
 
     @property
@@ -342,7 +343,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
                   "seed": int(col.get("seed", 0))}
             if "datalight" in views and str(scenario).endswith(".sumocfg"):
                 ck["serves"] = True  # program phases' datalight view says what each phase serves (older logs do not)
-            c = Task("collect", ck, [], origin="[collect]")
+            c = Task("collect", ck, [], cores=max(int(col.get("workers", 1)), 1), origin="[collect]")
             c.args = ["tsc_goda.collect", *scenario_args(scenario), "--controller", controller, "--observation",
                       views[0], "--samples", str(ck["samples"]), "--epsilon", str(ck["epsilon"]), "--seed",
                       str(ck["seed"]), "--workers", str(int(col.get("workers", 1))), "--quiet", "--overwrite",
@@ -535,7 +536,8 @@ def priorities(tasks: list[Task]) -> dict[str, float]:
 
 def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, address: str | None = None,
             quiet: bool = False, on_done: Callable[[Task], None] | None = None) -> dict:
-    """Run the tasks the cache lacks, `workers` at a time; `on_done(task)` after each one finishes."""
+    """Run the tasks the cache lacks on `workers` slots (a task holds `Task.cores` of them); `on_done(task)` after
+    each one finishes."""
     threads = max(1, (os.cpu_count() or 1) // max(workers, 1))
     every = [t for w in waves for t in w]
     done = {t.hash for t in every if (cache / t.stage / t.hash / "task.json").exists()}
@@ -594,7 +596,11 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
         while pending or running:
             ready = sorted((t for t in pending.values() if all(d in done for d in t.deps)),
                            key=lambda t: -prio[t.hash])
-            for t in ready[:slots - len(running)]:
+            # highest first while its cores fit; one that does not fit waits for them and nothing lower passes it
+            # (a lower one could take each freed core in turn and starve it); one wider than `slots` runs alone
+            for t in ready:
+                if running and sum(r.cores for r in running.values()) + t.cores > slots:
+                    break
                 del pending[t.hash]
                 running[submit(t)] = t
             if not running:
@@ -602,7 +608,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             for handle in finished_of(running):
                 t = running.pop(handle)
                 try:
-                    infos.append(result(handle))
+                    infos.append(dict(result(handle), kind=task_kind(t)))
                 except StageFailed as exc:  # start nothing more; the tasks running finish into the cache
                     failed = failed or exc
                     if running and not quiet:
@@ -623,7 +629,25 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
         st = i["args"][0].split(".")[-1]
         stats["stage_seconds"][st] = round(stats["stage_seconds"].get(st, 0.0) + i["wall_seconds"], 1)
     stats["cpu_seconds"] = round(sum(i.get("cpu_seconds", 0.0) for i in infos), 1)
+    kinds: dict[str, dict] = {}
+    for i in infos:
+        k = kinds.setdefault(i["kind"], {"tasks": 0, "wall_seconds": 0.0})
+        k["tasks"] += 1
+        k["wall_seconds"] = round(k["wall_seconds"] + i["wall_seconds"], 1)
+    stats["kind_seconds"] = kinds
     return stats
+
+
+def task_kind(t: Task) -> str:
+    """What a task is, in a few words ("train datalight", "augment goda datalight", "evaluate policy")."""
+    k = t.key
+    if t.stage == "augment":
+        return f"augment {k.get('method')} {k.get('observation', '')}".strip()
+    if t.stage == "train":
+        return f"train {k.get('algo')}"
+    if t.stage == "evaluate":
+        return "evaluate policy" if "policy" in k else "evaluate controller"
+    return t.stage
 
 
 def _log_transitions(log: str) -> int | None:

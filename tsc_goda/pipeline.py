@@ -23,7 +23,8 @@ from tsc_goda.report import make_report
 PROFILES = {
     "quick": {  # ~22 minutes on 2 CPU cores (1 243 s measured with CQL at 5 000 steps; DataLight's trainings most)
         "learners": ["bcq", "cql", "datalight"], "seeds": [0],
-        "collect": {"samples": 24000, "workers": 1},  # the grid already runs two tasks at once
+        # two SUMOs: the collection gates every other task but the controller's evaluation (it holds both slots)
+        "collect": {"samples": 24000, "workers": 2},
         "augment": {"profile": "cpu", "samples": 10000, "steps": 5000},
         # CQL 10 000 steps as in the evidence grid: at 5 000 its Q-values still oscillate (results/tsc_cpu/budgets:
         # seed 0 at 497.5 s after 5 000 steps, both seeds within ~1 % of their plateau from 10 000), and the quick
@@ -33,7 +34,7 @@ PROFILES = {
     },
     "paper": {
         "learners": ["bcq", "cql", "datalight"], "seeds": [0, 1, 2],
-        "collect": {"samples": 24000, "workers": 1},
+        "collect": {"samples": 24000, "workers": 2},
         "augment": {"profile": "paper", "samples": 20000},
         "train": {"steps": 100000},
         "evaluate": {"episodes": 3},
@@ -51,6 +52,21 @@ def pipeline_grid(profile: str, scenario: str, controller: str, epsilon: float) 
         "train": dict(p["train"]), "evaluate": dict(p["evaluate"], seed=100),
         "observations": {"default": "amp", "datalight": "datalight"},
     }, "pipeline")
+
+
+def stage_breakdown(stats: dict, workers: int) -> str:
+    """The computed tasks' summed wall seconds per stage and kind of task, and the share of the cores they kept
+    busy (run_grid's statistics)."""
+    if not stats.get("computed"):
+        return "stages: every task came from the cache"
+    lines = [f"stages (summed task wall seconds; {workers} tasks at a time on {stats['cores']} cores, cpu_utilisation "
+             f"{stats['cpu_utilisation']}):"]
+    kinds = stats.get("kind_seconds", {})
+    for stage, seconds in stats["stage_seconds"].items():
+        parts = [f"{k.split(' ', 1)[1] if ' ' in k else k} {v['tasks']} x {v['wall_seconds'] / v['tasks']:.0f} s"
+                 for k, v in kinds.items() if k.split(" ", 1)[0] == stage]
+        lines.append(f"  {stage:<8} {seconds:7.0f} s  " + ", ".join(parts))
+    return "\n".join(lines)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -80,6 +96,7 @@ def main(argv=None) -> int:
     print(rep["markdown"])
     print(f"pipeline ({args.profile}): {stats['tasks']} tasks ({stats['cached']} cached) in "
           f"{time.perf_counter() - t0:.0f} s")
+    print(stage_breakdown(stats, args.workers))
     print(f"report: {rep['table']} (+ {len(rep['figures'])} figures in {out / 'report'})")
     return 0
 
