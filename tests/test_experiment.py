@@ -274,6 +274,14 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
     assert synther_p == {t.hash for t in waves_v[1] if t.key["method"] == "synther"}
     assert set(goda_p[0].key) == {"dataset", "observation", "method", "profile", "samples", "goal_scale", "top_n",
                                   "goal_selection", "seed", "steps"}  # variant-only settings stay out of the key
+    # [augment] heun_steps: in the key and on the command line when set (both methods), absent otherwise
+    heun = load_grid(plain)
+    heun["augment"] = dict(heun["augment"], heun_steps=16)
+    augs = [t for t in plan(heun, tmp_path / "c")[0][1] if t.stage == "augment"]
+    assert {t.key["method"] for t in augs} == {"goda", "synther"}
+    assert all(t.key["heun_steps"] == 16 and t.args[t.args.index("--heun-steps") + 1] == "16" for t in augs)
+    assert not {t.hash for t in augs} & {t.hash for t in waves_p[1]}
+    assert all("--heun-steps" not in t.args for t in waves_p[1] if t.stage == "augment")
     # one collection per (scenario, controller) records both observations its learners read
     collects = [t for t in waves_p[0] if t.stage == "collect"]
     assert len(collects) == 1 and collects[0].args[collects[0].args.index("--also-observations") + 1] == "datalight"
@@ -486,6 +494,33 @@ def test_a_collection_with_two_workers_holds_both_slots(tmp_path, monkeypatch):
     assert logs and not any(o[0] < c[1] and c[0] < o[1] for c in logs for o in others)
     logs, others = spans(1)
     assert any(o[0] < c[1] and c[0] < o[1] for c in logs for o in others)
+
+
+def test_a_task_waiting_for_cores_is_not_passed_and_a_wider_one_runs_alone(tmp_path, monkeypatch):
+    """Three ready tasks on 2 slots, priorities 3 > 2 > 1: `first` (1 core) starts; `wide` (2 cores) waits for both
+    and the 1-core `last` does not pass it (it could take each freed core in turn and starve it); a 3-core task on 2
+    slots runs alone instead of waiting for ever."""
+    import time
+
+    from tsc_goda import experiment
+
+    tasks = [experiment.Task("evaluate", {"name": n}, [n], cores=c) for n, c in (("first", 1), ("wide", 2),
+                                                                                   ("last", 1), ("huge", 3))]
+    rank = {t.hash: p for t, p in zip(tasks, (3, 2, 1, 0), strict=True)}
+    monkeypatch.setattr(experiment, "priorities", lambda every: rank)
+
+    def fake(args, out_dir, threads, key):
+        t0 = time.time()
+        time.sleep(0.3)
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
+        (Path(out_dir) / "times.json").write_text(json.dumps([t0, time.time()]))
+        return {"args": args, "wall_seconds": 0.3, "cpu_seconds": 0.1}
+
+    monkeypatch.setattr(experiment, "run_task", fake)
+    experiment.execute([tasks], tmp_path, "local", workers=2, quiet=True)
+    t = {k.key["name"]: json.loads((tmp_path / "evaluate" / k.hash / "times.json").read_text()) for k in tasks}
+    assert t["wide"][0] >= t["first"][1] and t["last"][0] >= t["wide"][0]
+    assert t["huge"][0] >= max(t[n][1] for n in ("first", "wide", "last"))
 
 
 def test_the_pipeline_prints_where_its_time_went(tmp_path, monkeypatch):

@@ -82,7 +82,7 @@ class Task:
 SECTION_KEYS = {
     "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
     "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "steps",
-                "synther_config", *GATE_SWITCHES),
+                "heun_steps", "synther_config", *GATE_SWITCHES),
     "evaluate": ("episodes", "seed"),
 }
 """what each stage's table of a grid may set ([train] takes any of train's options: its parser checks them)"""
@@ -394,6 +394,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                       "top_n": augv.get("top_n", 0.1),
                       "goal_selection": augv.get("goal_selection", "return"),
                       "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
+                if augv.get("heun_steps") is not None:  # only when set: grids from before keep their caches
+                    ak["heun_steps"] = int(augv["heun_steps"])
                 for k in GODA_CHOICES:  # only when set
                     if augv.get(k) is not None and ak["method"] == "goda":
                         ak[k] = augv[k]
@@ -421,6 +423,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += ["--synther-config", ak["synther_config"]]
                 if ak["steps"] is not None:
                     a.args += ["--steps", str(ak["steps"])]
+                if "heun_steps" in ak:
+                    a.args += ["--heun-steps", str(ak["heun_steps"])]
                 a = add(1, a)
                 datasets.append(str(out(a) / "aug" / "dataset.npz"))
             for seed in grid["seeds"]:
@@ -565,9 +569,13 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             remote = ray.remote(num_cpus=1)(run_task)
             # a cluster (--address) runs as many at once as it has CPUs; a local Ray, `workers`
             slots = max(1, int(ray.cluster_resources().get("CPU", workers))) if address else max(workers, 1)
+            # a task books its cores on one node: at most the largest node's CPUs (more could never be placed)
+            widest = max((int(n.get("Resources", {}).get("CPU", 1)) for n in ray.nodes() if n.get("Alive")),
+                         default=1) if address else slots
 
             def submit(t: Task):
-                return remote.remote(t.args, str(cache / t.stage / t.hash), threads, t.key)
+                return remote.options(num_cpus=max(1, min(t.cores, widest))).remote(
+                    t.args, str(cache / t.stage / t.hash), threads, t.key)
 
             def finished_of(handles) -> list:
                 return ray.wait(list(handles), num_returns=1)[0]
@@ -608,7 +616,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
             for handle in finished_of(running):
                 t = running.pop(handle)
                 try:
-                    infos.append(dict(result(handle), kind=task_kind(t)))
+                    infos.append(dict(result(handle), kind=task_kind(t), stage=t.stage))
                 except StageFailed as exc:  # start nothing more; the tasks running finish into the cache
                     failed = failed or exc
                     if running and not quiet:
@@ -626,7 +634,7 @@ def execute(waves: list[list[Task]], cache: Path, executor: str, workers: int, a
                           "command again to continue)")
     stats["stage_seconds"] = {}
     for i in infos:
-        st = i["args"][0].split(".")[-1]
+        st = i["stage"]
         stats["stage_seconds"][st] = round(stats["stage_seconds"].get(st, 0.0) + i["wall_seconds"], 1)
     stats["cpu_seconds"] = round(sum(i.get("cpu_seconds", 0.0) for i in infos), 1)
     kinds: dict[str, dict] = {}
