@@ -141,6 +141,33 @@ def _toy_model(method="goda", conditioning="agc"):
     return TransitionDiffusion(cfg, codec, seed=0)
 
 
+def test_the_trainers_step_is_adam_then_the_ema_whichever_kernel_runs_it():
+    """TrainConfig.fused_adam: the fused Adam kernel and the per-parameter loop take the same steps (to float
+    rounding) from the same start and batches, and the EMA after each step is ema + (1 - decay) (net - ema), checked
+    against the weights the step left."""
+    from tsc_goda.diffusion.model import TrainConfig
+
+    rtg, ts = np.linspace(-5, 0, 64).astype(np.float32), np.arange(64)
+    runs = {}
+    for fused in (True, False):
+        m = _toy_model()
+        tcfg = TrainConfig(steps=30, batch_size=64, lr=1e-2, ema_decay=0.9, fused_adam=fused)
+        opt, sched = m.optimiser(tcfg)
+        assert opt.defaults["fused"] is (True if fused else None)
+        x = torch.randn(64, m.codec.dim, generator=torch.Generator().manual_seed(1))
+        gen = torch.Generator().manual_seed(2)
+        for _ in range(30):
+            ema_before = [p.detach().clone() for p in m.ema.parameters()]
+            m.train_step(x, m.goal(rtg, ts), opt, sched, tcfg, gen)
+            for e, e0, p in zip(m.ema.parameters(), ema_before, m.net.parameters(), strict=True):
+                torch.testing.assert_close(e, e0 + 0.1 * (p.detach() - e0), rtol=1e-6, atol=1e-7)
+        runs[fused] = [p.detach() for p in m.net.parameters()]
+    moved = max((a - b).abs().max().item() for a, b in zip(runs[True], _toy_model().net.parameters(), strict=True))
+    assert moved > 1e-2  # 30 steps at lr 1e-2 moved the weights ...
+    for a, b in zip(runs[True], runs[False], strict=True):  # ... the same way with either kernel
+        torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-5)
+
+
 def test_generated_set_does_not_depend_on_batch_size():
     m = _toy_model()
     rtg = np.linspace(-5, 0, 50).astype(np.float32)

@@ -35,6 +35,9 @@ class TrainConfig:
     checkpoint_every: int = 5_000
     """steps between atomic checkpoints (for --resume)"""
     log_every: int = 100
+    fused_adam: bool = True
+    """Adam's one fused kernel over all parameters (0.36 of the per-parameter loop's time on a CPU; the same update
+    up to float rounding, benchmarks/bench_diffusion_stages.py); False: the loop"""
     inject_nan_at_step: int | None = None
     """testing aid: make the loss NaN at this step to exercise the divergence path"""
 
@@ -161,13 +164,13 @@ class TransitionDiffusion:
         opt.step()
         sched.step()
         self.step += 1
-        with torch.no_grad():
-            for pe, p in zip(self.ema.parameters(), self.net.parameters(), strict=True):
-                pe.lerp_(p, 1 - tcfg.ema_decay)
+        with torch.no_grad():  # one call over every parameter (a Python loop of lerp_ cost 1.4-1.8x)
+            torch._foreach_lerp_(list(self.ema.parameters()), list(self.net.parameters()), 1 - tcfg.ema_decay)
         return loss
 
     def optimiser(self, tcfg: TrainConfig):
-        opt = torch.optim.Adam(self.net.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
+        opt = torch.optim.Adam(self.net.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay,
+                               **({"fused": True} if tcfg.fused_adam else {"foreach": False}))
         sched = torch.optim.lr_scheduler.LambdaLR(
             opt, lambda s: 0.5 * (1 + math.cos(math.pi * min(s, tcfg.steps) / tcfg.steps)))
         return opt, sched
