@@ -56,8 +56,10 @@ class _Recorder:
 
 def _fixed_time_episode(scenario: str, outputs: bool, record: bool = False):
     from behavior_policies import FixedTime
+    from tsc_goda._sumo import load_backend
     from tsc_goda.env import parallel_env
 
+    load_backend("libsumo")  # imported before the clock starts, as SUMO alone imports it before its clock
     t0 = time.perf_counter()
     env = parallel_env(scenario, seed=0, travel_time_outputs=outputs)
     ctrl = FixedTime()

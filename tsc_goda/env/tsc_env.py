@@ -438,7 +438,14 @@ class TrafficSignalEnv(ParallelEnv):
                     q_out[i, lanes[ln]] = 1.0 / len(outs)
                     q_out_sum[i, lanes[ln]] = 1.0
             self._mats[m.tls_id] = (q_in, q_out, q_out_sum, veh)
-        self._phase_mov = {m.tls_id: m.phase_movements for m in self.maps}
+        # each phase's movements as one index array (padded with index 12, a 0 appended to the 12 movements' values):
+        # a row sum adds the same numbers in the same order as summing each phase's movements alone
+        self._phase_mov = {}
+        for m in self.maps:
+            width = max((len(ix) for ix in m.phase_movements), default=0)
+            self._phase_mov[m.tls_id] = np.array([list(ix) + [len(MOVEMENTS)] * (width - len(ix))
+                                                  for ix in m.phase_movements], dtype=np.intp).reshape(
+                len(m.phase_movements), width)
         # program phases: each phase's pressure over the lanes its green links connect (in, and downstream roads)
         self._phase_mats = {}
         for m in self.maps:
@@ -467,11 +474,12 @@ class TrafficSignalEnv(ParallelEnv):
         lane, veh = self._sim.lane, self._sim.vehicle
         halting = np.array([lane.getLastStepHaltingNumber(ln) for ln in self._lanes], dtype=float)
         lane_idx, pos, speed = [], [], []
+        vehicles, position, velocity = lane.getLastStepVehicleIDs, veh.getLanePosition, veh.getSpeed
         for j, ln in enumerate(self._in_lanes):
-            for vid in lane.getLastStepVehicleIDs(ln):
-                lane_idx.append(j)
-                pos.append(veh.getLanePosition(vid))
-                speed.append(veh.getSpeed(vid))
+            ids = vehicles(ln)
+            lane_idx += [j] * len(ids)
+            pos += [position(v) for v in ids]
+            speed += [velocity(v) for v in ids]
         n_in = len(self._in_lanes)
         running = np.zeros(n_in)
         segs = np.zeros((n_in, N_SEGMENTS, 3))
@@ -529,9 +537,8 @@ class TrafficSignalEnv(ParallelEnv):
                 h = self._halting
                 phase_ep, phase_vp, demand = p_in @ h - p_out @ h, p_in @ h - p_out_sum @ h, p_run @ self._running
             else:  # a movement set: over the movements each phase names
-                phase_mov = self._phase_mov[m.tls_id]
-                phase_ep, phase_vp = [ep[ix].sum() for ix in phase_mov], [vp[ix].sum() for ix in phase_mov]
-                demand = np.array([st.running[ix].sum() for ix in phase_mov])
+                pad = self._phase_mov[m.tls_id]
+                phase_ep, phase_vp, demand = (np.append(v, 0.0)[pad].sum(axis=1) for v in (ep, vp, st.running))
             infos[m.tls_id] = {
                 "time": self.t,
                 "phase": st.phase,
