@@ -118,6 +118,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "profile's, 128): GODA's condition projections cost emb-dim x width per block and gate")
     p.add_argument("--batch-size", type=int, default=None)
     p.add_argument("--lr", type=float, default=None, help="Adam learning rate (default 3e-4)")
+    p.add_argument("--adam", default="fused", choices=("fused", "loop"), help="Adam's kernel: one fused update of "
+                   "every parameter (default), or the per-parameter loop of 0.2.0 (the same steps to float rounding, "
+                   "~3x the optimiser's time on a CPU)")
     p.add_argument("--sample-batch-size", type=int, default=4096)
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads (default: torch's choice)")
     p.add_argument("--no-quality", action="store_true", help="skip quality.json / quality.png")
@@ -224,7 +227,8 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np
     elif args.method == "goda":
         mcfg.goal_ranking = args.goal_ranking
     tcfg = TrainConfig(steps=prof["steps"], batch_size=prof["batch_size"], lr=args.lr, ema_decay=prof["ema_decay"],
-                       checkpoint_every=prof["checkpoint_every"], inject_nan_at_step=args.inject_nan_at_step)
+                       checkpoint_every=prof["checkpoint_every"], fused_adam=args.adam == "fused",
+                       inject_nan_at_step=args.inject_nan_at_step)
     return mcfg, tcfg, prof
 
 

@@ -114,6 +114,8 @@ class TransitionDiffusion:
             self.net.load_state_dict(state["net"])
             self.ema.load_state_dict(state["ema"])
             opt.load_state_dict(state["optimizer"])
+            for g in opt.param_groups:  # the kernel asked for now, not the one the checkpoint was written with
+                g["fused"], g["foreach"] = (True, None) if tcfg.fused_adam else (None, False)
             sched.load_state_dict(state["scheduler"])
             gen.set_state(state["generator"])
             self.step = int(state["step"])
