@@ -5,10 +5,11 @@ EDM loss, NaN check, gradient clipping, Adam, cosine schedule, EMA), sampling th
 sample` at augment's batch size (4096) with per-sample noise and 128 Heun steps, peak memory. Each
 measurement runs in its own process so that peak memory is its own. Usage:
 `python benchmarks/bench_diffusion.py [--device cpu|cuda] [--width 512] [--blocks 4] [--threads N]
-[--agc-emb-dim 32]`.
+[--agc-emb-dim 32] [--bf16]`.
 Ends with `agc_vs_plain_train_step=<ratio>`, `agc_train_steps_per_s=<x>`, `agc_samples_per_s=<x>`; with
 `--agc-emb-dim E` also AGC with a conditioning embedding of E instead of 128 (the plain network keeps 128), timed in
-the same alternation: `agc_emb<E>_vs_plain_train_step=`, `agc_emb<E>_vs_plain_linear_macs=`.
+the same alternation: `agc_emb<E>_vs_plain_train_step=`, `agc_emb<E>_vs_plain_linear_macs=`; with `--bf16` also
+AGC trained under bf16 autocast (`augment --precision bf16`): `agc_bf16_vs_fp32_train_step=` (below 1: faster).
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples: int, heun: int,
-            threads: int | None, emb_dim: int = 128) -> dict:
+            threads: int | None, emb_dim: int = 128, precision: str = "fp32") -> dict:
     import torch
 
     if threads:
@@ -46,7 +47,7 @@ def measure(kind: str, device: str, width: int, blocks: int, steps: int, samples
                          architecture="agc" if kind == "agc" else "residual_mlp")
     model = TransitionDiffusion(ModelConfig(method, cfg, EDMConfig(num_steps=heun)), codec, device)
     net = model.net
-    tcfg = TrainConfig(steps=steps + 10, batch_size=256)
+    tcfg = TrainConfig(steps=steps + 10, batch_size=256, precision=precision)
     opt, sched = model.optimiser(tcfg)
     gen = torch.Generator().manual_seed(0)
     x = torch.randn(256, dim, device=device)
@@ -100,14 +101,16 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--repeats", type=int, default=3, help="alternating runs of each; the best is kept")
     p.add_argument("--agc-emb-dim", type=int, default=None, help="also time AGC with this embedding size")
+    p.add_argument("--bf16", action="store_true", help="also time AGC trained under bf16 autocast")
     p.add_argument("--emb-dim", type=int, default=128, help=argparse.SUPPRESS)  # of one --part
+    p.add_argument("--precision", default="fp32", help=argparse.SUPPRESS)  # of one --part
     p.add_argument("--part", default=None, help=argparse.SUPPRESS)
     a = p.parse_args()
     steps = a.steps or (100 if a.device == "cpu" else 1000)
     samples = a.samples or (1024 if a.device == "cpu" else 20_000)
     if a.part:
         print(json.dumps(measure(a.part, a.device, a.width, a.blocks, steps, samples, a.heun_steps, a.threads,
-                                 a.emb_dim)))
+                                 a.emb_dim, a.precision)))
         return
     if a.agc_emb_dim is not None:
         from tsc_goda.diffusion.denoiser import check_emb_dim
@@ -115,15 +118,17 @@ def main() -> None:
             check_emb_dim(a.agc_emb_dim)
         except ValueError as exc:
             p.error(f"--agc-emb-dim: {exc}")
-    variants = {"plain": ("plain", 128), "agc": ("agc", 128)}
+    variants = {"plain": ("plain", 128, "fp32"), "agc": ("agc", 128, "fp32")}
     if a.agc_emb_dim is not None:
-        variants[f"agc_emb{a.agc_emb_dim}"] = ("agc", a.agc_emb_dim)
+        variants[f"agc_emb{a.agc_emb_dim}"] = ("agc", a.agc_emb_dim, "fp32")
+    if a.bf16:
+        variants["agc_bf16"] = ("agc", 128, "bf16")
     res: dict[str, dict] = {}
     for _ in range(a.repeats):  # alternate them, keep each one's best run
-        for name, (kind, emb) in variants.items():
+        for name, (kind, emb, precision) in variants.items():
             cmd = [sys.executable, __file__, "--part", kind, "--device", a.device, "--width", str(a.width),
                    "--blocks", str(a.blocks), "--steps", str(steps), "--samples", str(samples), "--heun-steps",
-                   str(a.heun_steps), "--emb-dim", str(emb)]
+                   str(a.heun_steps), "--emb-dim", str(emb), "--precision", precision]
             if a.threads:
                 cmd += ["--threads", str(a.threads)]
             out = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=ROOT)
@@ -153,6 +158,8 @@ def main() -> None:
         print(f"{name}_vs_plain_linear_macs={r['linear_macs_per_sample'] / plain['linear_macs_per_sample']:.3f} "
               f"({r['linear_macs_per_sample'] / 1e3:.0f} K per sample)")
         print(f"{name}_vs_plain_sample={plain['samples_per_s'] / r['samples_per_s']:.3f}")
+    if a.bf16:
+        print(f"agc_bf16_vs_fp32_train_step={agc['train_steps_per_s'] / res['agc_bf16']['train_steps_per_s']:.3f}")
 
 
 if __name__ == "__main__":

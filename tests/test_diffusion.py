@@ -168,6 +168,36 @@ def test_the_trainers_step_is_adam_then_the_ema_whichever_kernel_runs_it():
         torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-5)
 
 
+def test_bf16_precision_runs_the_denoisers_products_in_bf16_and_keeps_the_training_float32():
+    """TrainConfig.precision bf16: inside the step the network's linear layers compute in bfloat16, while the
+    weights, Adam's state and the EMA stay float32, and the steps follow fp32's to bf16's rounding; fp32 computes in
+    float32."""
+    from tsc_goda.diffusion.model import TrainConfig
+
+    rtg, ts = np.linspace(-5, 0, 64).astype(np.float32), np.arange(64)
+    x = torch.randn(64, _toy_model().codec.dim, generator=torch.Generator().manual_seed(1))
+    runs = {}
+    for precision, dtype in (("bf16", torch.bfloat16), ("fp32", torch.float32)):
+        m = _toy_model()
+        seen = set()
+        hooks = [mod.register_forward_hook(lambda _m, _i, out, seen=seen: seen.add(out.dtype))
+                 for mod in m.net.modules() if isinstance(mod, torch.nn.Linear)]
+        tcfg = TrainConfig(steps=30, batch_size=64, lr=1e-2, ema_decay=0.9, precision=precision)
+        opt, sched = m.optimiser(tcfg)
+        gen = torch.Generator().manual_seed(2)
+        losses = [m.train_step(x, m.goal(rtg, ts), opt, sched, tcfg, gen) for _ in range(30)]
+        for h in hooks:
+            h.remove()
+        assert seen == {dtype}, precision
+        assert all(v.dtype == torch.float32 for v in losses)
+        assert all(p.dtype == torch.float32 for p in [*m.net.parameters(), *m.ema.parameters()])
+        assert all(v.dtype == torch.float32 for st in opt.state.values() for v in st.values() if v.is_floating_point())
+        runs[precision] = torch.cat([p.detach().flatten() for p in m.net.parameters()])
+    start = torch.cat([p.detach().flatten() for p in _toy_model().net.parameters()])
+    moved, apart = (runs["fp32"] - start).norm(), (runs["bf16"] - runs["fp32"]).norm()
+    assert moved > 0.1 and 0 < apart < 0.2 * moved, (moved, apart)
+
+
 def test_generated_set_does_not_depend_on_batch_size():
     m = _toy_model()
     rtg = np.linspace(-5, 0, 50).astype(np.float32)

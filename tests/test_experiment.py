@@ -282,6 +282,14 @@ def test_variants_run_goda_once_each_and_keep_old_cache_keys(tmp_path):
     assert all(t.key["heun_steps"] == 16 and t.args[t.args.index("--heun-steps") + 1] == "16" for t in augs)
     assert not {t.hash for t in augs} & {t.hash for t in waves_p[1]}
     assert all("--heun-steps" not in t.args for t in waves_p[1] if t.stage == "augment")
+    # [augment] precision: bf16 enters the key and the command line; fp32 (the default) leaves both as they were
+    for precision, changed in (("bf16", True), ("fp32", False)):
+        g = load_grid(plain)
+        g["augment"] = dict(g["augment"], precision=precision)
+        augs = [t for t in plan(g, tmp_path / "c")[0][1] if t.stage == "augment"]
+        assert bool({t.hash for t in augs} & {t.hash for t in waves_p[1]}) is not changed
+        assert all(("--precision" in t.args) is changed for t in augs)
+        assert all(t.args[t.args.index("--precision") + 1] == "bf16" for t in augs if changed)
     # one collection per (scenario, controller) records both observations its learners read
     collects = [t for t in waves_p[0] if t.stage == "collect"]
     assert len(collects) == 1 and collects[0].args[collects[0].args.index("--also-observations") + 1] == "datalight"

@@ -121,6 +121,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--adam", default="fused", choices=("fused", "loop"), help="Adam's kernel: one fused update of "
                    "every parameter (default), or the per-parameter loop of 0.2.0 (the same steps to float rounding, "
                    "~3x the optimiser's time on a CPU)")
+    p.add_argument("--precision", default="fp32", choices=("fp32", "bf16"), help="diffusion training's arithmetic: "
+                   "fp32, or bf16 autocast of the denoiser's matrix products (weights, optimiser, loss and sampling "
+                   "stay float32; for a GPU with bf16 support)")
     p.add_argument("--sample-batch-size", type=int, default=4096)
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads (default: torch's choice)")
     p.add_argument("--no-quality", action="store_true", help="skip quality.json / quality.png")
@@ -228,7 +231,7 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np
         mcfg.goal_ranking = args.goal_ranking
     tcfg = TrainConfig(steps=prof["steps"], batch_size=prof["batch_size"], lr=args.lr, ema_decay=prof["ema_decay"],
                        checkpoint_every=prof["checkpoint_every"], fused_adam=args.adam == "fused",
-                       inject_nan_at_step=args.inject_nan_at_step)
+                       precision=args.precision, inject_nan_at_step=args.inject_nan_at_step)
     return mcfg, tcfg, prof
 
 
@@ -301,6 +304,10 @@ def run(args: argparse.Namespace) -> Path | None:
         raise UsageError("the dataset holds a single trajectory; return-prior goal selection needs several")
     check_goal_args(args, real)
     device = cli.resolve_device(args.device)
+    if args.precision == "bf16" and device == "cuda":
+        if not torch.cuda.is_bf16_supported():
+            raise UsageError(f"--precision bf16: {torch.cuda.get_device_name(0)} has no bfloat16 support "
+                             "(use --precision fp32)")
     n_actions = len(meta.get("action_phases") or []) or int(real["actions"].max()) + 1
     spec = meta.get("observation_spec") or [dict(name=f"obs_{i}", kind="signed", low=-np.inf, high=np.inf)
                                             for i in range(real["observations"].shape[1])]

@@ -82,7 +82,7 @@ class Task:
 SECTION_KEYS = {
     "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
     "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "steps",
-                "heun_steps", "synther_config", *GATE_SWITCHES),
+                "heun_steps", "precision", "synther_config", *GATE_SWITCHES),
     "evaluate": ("episodes", "seed"),
 }
 """what each stage's table of a grid may set ([train] takes any of train's options: its parser checks them)"""
@@ -396,6 +396,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                       "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
                 if augv.get("heun_steps") is not None:  # only when set: grids from before keep their caches
                     ak["heun_steps"] = int(augv["heun_steps"])
+                if augv.get("precision") not in (None, "fp32"):  # likewise: fp32 is the default and keeps the key
+                    ak["precision"] = str(augv["precision"])
                 for k in GODA_CHOICES:  # only when set
                     if augv.get(k) is not None and ak["method"] == "goda":
                         ak[k] = augv[k]
@@ -425,6 +427,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += ["--steps", str(ak["steps"])]
                 if "heun_steps" in ak:
                     a.args += ["--heun-steps", str(ak["heun_steps"])]
+                if "precision" in ak:
+                    a.args += ["--precision", ak["precision"]]
                 a = add(1, a)
                 datasets.append(str(out(a) / "aug" / "dataset.npz"))
             for seed in grid["seeds"]:

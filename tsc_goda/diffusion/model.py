@@ -38,6 +38,10 @@ class TrainConfig:
     fused_adam: bool = True
     """Adam's one fused kernel over all parameters (0.36 of the per-parameter loop's time on a CPU; the same update
     up to float rounding, benchmarks/bench_diffusion_stages.py); False: the loop"""
+    precision: str = "fp32"
+    """bf16: the loss's forward and backward under bfloat16 autocast (matrix products in bf16; the weights, Adam's
+    state, the EDM preconditioning, the loss and the EMA stay float32, so no loss scaling is needed); sampling is
+    always float32. Meant for a GPU with bf16 tensor cores; on a CPU without bf16 units it is slower."""
     inject_nan_at_step: int | None = None
     """testing aid: make the loss NaN at this step to exercise the divergence path"""
 
@@ -155,7 +159,9 @@ class TransitionDiffusion:
     def train_step(self, x: torch.Tensor, goal, opt, sched, tcfg: TrainConfig, gen=None) -> torch.Tensor:
         """One optimiser step exactly as training runs it: EDM loss, NaN check (FloatingPointError), backward,
         gradient clipping at 1, Adam, cosine schedule, EMA update. Also what the benchmark times."""
-        loss = training_loss(self.net, x, goal, self.cfg.edm, generator=gen if self.device.type == "cpu" else None)
+        with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=tcfg.precision == "bf16"):
+            loss = training_loss(self.net, x, goal, self.cfg.edm,
+                                 generator=gen if self.device.type == "cpu" else None).float()
         if tcfg.inject_nan_at_step is not None and self.step == tcfg.inject_nan_at_step:
             loss = loss * float("nan")
         if not torch.isfinite(loss):
