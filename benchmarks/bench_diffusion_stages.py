@@ -1,13 +1,13 @@
 """Where a diffusion run's time goes, stage by stage, at augment's cpu profile (issue "Speed", item 2).
 
-Training: one optimiser step of `TransitionDiffusion.train_step` split into its parts, each timed over the same
-steps — drawing the batch and its goal, the EDM loss's forward pass, backward, gradient clipping, Adam + the cosine
-schedule, the EMA update — and the whole step timed alone beside them; then the Adam and EMA variants torch offers
-(the per-parameter loop the trainer uses, `foreach`, `fused`; the EMA as a Python loop of `lerp_` or one
-`torch._foreach_lerp_`). Sampling: drawing the per-sample noise, and the Heun sampler at 16 / 32 / 64 / 128 steps
-(2 N - 1 denoiser evaluations each) for the same samples. GODA's AGC denoiser and SynthER's residual MLP at the cpu
-profile's width 256 and 4 blocks, batch 256, on an amp transition of jinan_1 (73 numbers). Usage:
-`python benchmarks/bench_diffusion_stages.py [--threads 1] [--steps 200] [--samples 4096]`.
+Training: one optimiser step of `TransitionDiffusion.train_step` split into its parts, each timed over the same steps —
+drawing the batch and its goal, the EDM loss's forward pass, backward, gradient clipping, Adam + the cosine schedule,
+the EMA update — and the whole step timed alone beside them; then the Adam and EMA variants torch offers (the
+per-parameter loop of `augment --adam loop`, `foreach`, `fused`, the trainer's; the EMA as a Python loop of `lerp_` or
+one `torch._foreach_lerp_`, the trainer's). Sampling: drawing the per-sample noise, and the Heun sampler at 16 / 32 / 64
+/ 128 steps (2 N - 1 denoiser evaluations each) for the same samples. GODA's AGC denoiser and SynthER's residual MLP at
+the cpu profile's width 256 and 4 blocks, batch 256, on an amp transition of jinan_1 (73 numbers). Usage: `python
+benchmarks/bench_diffusion_stages.py [--threads 1] [--steps 200] [--samples 4096]`.
 
 Prints a table per denoiser and `<denoiser>_<stage>_ms=` lines; shares are of the parts' sum.
 """
@@ -17,8 +17,8 @@ from __future__ import annotations
 import argparse
 import time
 
-ADAM_LOOP, ADAM_FUSED = "Adam, per-parameter loop (the trainer's)", "Adam, fused"
-EMA_LOOP, EMA_FOREACH = "EMA, loop of lerp_ (the trainer's)", "EMA, one _foreach_lerp_"
+ADAM_LOOP, ADAM_FUSED = "Adam, per-parameter loop (--adam loop)", "Adam, fused (the trainer's)"
+EMA_LOOP, EMA_FOREACH = "EMA, loop of lerp_", "EMA, one _foreach_lerp_ (the trainer's)"
 
 
 def build(kind: str, width: int, blocks: int):
@@ -83,8 +83,7 @@ def train_parts(kind: str, width: int, blocks: int, steps: int) -> dict:
         sched.step()
         t = tick("Adam + schedule", t)
         with torch.no_grad():
-            for pe, p in zip(ema, params, strict=True):
-                pe.lerp_(p, 1 - tcfg.ema_decay)
+            torch._foreach_lerp_(ema, params, 1 - tcfg.ema_decay)
         tick("EMA", t)
     parts = {k: 1e3 * v / steps for k, v in parts.items()}
 
