@@ -21,7 +21,8 @@ from tsc_goda.experiment import run_grid, validate_grid
 from tsc_goda.report import make_report
 
 PROFILES = {
-    "quick": {  # ~22 minutes on 2 CPU cores (1 243 s measured with CQL at 5 000 steps; DataLight's trainings most)
+    "quick": {  # 655 s from a fresh clone on 2 cores (24 tasks; DataLight's 3 trainings 549 of 1 273 task-seconds)
+        # DataLight keeps 5 000 steps: its mean curve over 3 seeds still falls there (results/throughput/quick_budgets)
         "learners": ["bcq", "cql", "datalight"], "seeds": [0],
         # two SUMOs: the collection gates every other task but the controller's evaluation (it holds both slots)
         "collect": {"samples": 24000, "workers": 2},
