@@ -61,13 +61,15 @@ def test_a_terminated_evaluate_many_stops_its_running_job_and_starts_no_more(tmp
     script = tmp_path / "batch.py"
     script.write_text(
         "from tsc_goda import cli\nfrom tsc_goda.evaluate import evaluate_many\n"
-        f"jobs = [{{'json': f'{out}/j{{i:02d}}.json', 'scenario': 'single_intersection', 'controller': 'fixed_time'}}"
+        f"jobs = [{{'json': f'{out}/j{{i:02d}}.json', 'scenario': 'jinan_1', 'controller': 'fixed_time'}}"
         " for i in range(40)]\n"
         "raise SystemExit(cli.run_main(lambda argv: evaluate_many(jobs, 100, episodes=1, workers=1, quiet=True) and 0,"
         " interrupted=cli.PARTIAL_FILES))\n")
     log, seen = out / "logs" / "j01" / "stdout.log", []
 
-    def second_running() -> bool:  # its log opened a second ago (an evaluation here takes several)
+    def second_running() -> bool:  # its log opened a second ago (a jinan_1 episode takes 4.5 s or more: SUMO alone
+        # runs it in 4.6 s on the fastest machine measured, results/throughput/bench_env.json; single_intersection's
+        # ended within the second there)
         if log.exists() and not seen:
             seen.append(time.time())
         return bool(seen) and time.time() > seen[0] + 1.0
