@@ -7,7 +7,7 @@ per-parameter loop of `augment --adam loop`, `foreach`, `fused`, the trainer's; 
 one `torch._foreach_lerp_`, the trainer's). Sampling: drawing the per-sample noise, and the Heun sampler at 16 / 32 / 64
 / 128 steps (2 N - 1 denoiser evaluations each) for the same samples. GODA's AGC denoiser and SynthER's residual MLP at
 the cpu profile's width 256 and 4 blocks, batch 256, on an amp transition of jinan_1 (73 numbers). Usage: `python
-benchmarks/bench_diffusion_stages.py [--threads 1] [--steps 200] [--samples 4096]`.
+benchmarks/bench_diffusion_stages.py [--threads 1] [--steps 200] [--samples 4096] [--batch-sizes 128,256,512]`.
 
 Prints a table per denoiser and `<denoiser>_<stage>_ms=` lines; shares are of the parts' sum.
 """
@@ -124,6 +124,27 @@ def train_parts(kind: str, width: int, blocks: int, steps: int) -> dict:
             "params": sum(p.numel() for p in params)}
 
 
+def step_at_batch(kind: str, width: int, blocks: int, steps: int, batch: int) -> float:
+    """Milliseconds of one whole `train_step` at this batch size (the same network and data as above)."""
+    import numpy as np
+    import torch
+
+    from tsc_goda.diffusion.model import TrainConfig
+
+    model = build(kind, width, blocks)
+    tcfg = TrainConfig(steps=10 * steps, batch_size=batch)
+    opt, sched = model.optimiser(tcfg)
+    gen = torch.Generator().manual_seed(0)
+    x = torch.randn(batch, model.codec.dim, generator=gen)
+    goal = model.goal(np.random.default_rng(0).normal(size=batch).astype(np.float32),
+                      np.random.default_rng(1).integers(0, 240, batch), None)
+    for i in range(steps + 10):
+        if i == 10:
+            t0 = time.perf_counter()
+        model.train_step(x, goal, opt, sched, tcfg, gen)
+    return 1e3 * (time.perf_counter() - t0) / steps
+
+
 def sample_parts(kind: str, width: int, blocks: int, samples: int, heun: tuple[int, ...]) -> dict:
     import numpy as np
 
@@ -151,6 +172,8 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=200, help="timed training steps per measurement")
     p.add_argument("--samples", type=int, default=4096, help="samples per sampler measurement")
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--batch-sizes", default="", help="also time GODA's whole step at these batch sizes, e.g. "
+                   "128,256,512 (a row's cost at each: is a larger batch cheaper per transition seen?)")
     a = p.parse_args()
     import torch
 
@@ -180,6 +203,10 @@ def main() -> None:
               ", ".join(f"{n} steps {s:.2f} s" for n, s in sa["heun_s_per_1k"].items()))
         for n, s in sa["heun_s_per_1k"].items():
             print(f"{kind}_heun{n}_s_per_1k={s:.3f}")
+    for batch in [int(b) for b in a.batch_sizes.split(",") if b.strip()]:
+        ms = step_at_batch("goda", a.width, a.blocks, a.steps, batch)
+        print(f"goda_batch{batch}_step_ms={ms:.3f}")
+        print(f"goda_batch{batch}_us_per_row={1e3 * ms / batch:.2f}")
 
 
 if __name__ == "__main__":

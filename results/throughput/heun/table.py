@@ -1,14 +1,14 @@
-"""Heun steps and Adam's kernel against the samples' quality and CQL's travel time:
+"""Heun steps, Adam's kernel and the batch size against the samples' quality and CQL's travel time:
 `python results/throughput/heun/table.py RAW [--out DIR]`.
 
-RAW is what `run.py` wrote (aug/<variant>_s<S>/{quality.json, metadata.json}, down/<variant>_s<S>/m.json; variants
-h16, h32, h64 and fused_h32). Writes DIR/heun.md and DIR/heun.csv (default DIR: beside this file): per variant and
+RAW is what `run.py` wrote (aug/<variant>_s<S>/{quality.json, metadata.json}, down/<variant>_s<S>/m.json; variants h16,
+h32, h64, fused_h32 and b512_h32). Writes DIR/heun.md and DIR/heun.csv (default DIR: beside this file): per variant and
 measure the mean ± std over the model seeds 0-2, and the difference to h32 (32 Heun steps, Adam's loop: the models
-all variants but fused_h32 sample from) with a 95 % t interval, Bonferroni-corrected over the three comparisons.
-h16 and h64 sample from the same three models as h32, so their difference is paired by model seed (the interval
-resamples the model and its sample draw together, 2 degrees of freedom); fused_h32 trains its own models (Adam's
-fused kernel rounds differently), so its interval is Welch's over the two sets of seeds.
-CQL: one training seed per model seed (seed S on the log + that model's samples), evaluated on SUMO seeds 100-102.
+h16 and h64 sample from) with a 95 % t interval, Bonferroni-corrected over the four comparisons. h16 and h64
+sample from the same three models as h32, so their difference is paired by model seed (the interval resamples the model
+and its sample draw together, 2 degrees of freedom); fused_h32 and b512_h32 train their own models (Adam's fused kernel
+rounds differently; b512 trains otherwise), so their interval is Welch's over the two sets of seeds. CQL: one training
+seed per model seed (seed S on the log + that model's samples), evaluated on SUMO seeds 100-102.
 """
 
 from __future__ import annotations
@@ -27,9 +27,9 @@ sys.path.insert(0, str(HERE.parents[2]))
 from tsc_goda.report import t_quantile, welch_diff  # noqa: E402
 
 VARIANTS = {"h32": "32 Heun steps (the cpu profile's)", "h16": "16 Heun steps", "h64": "64 Heun steps",
-            "fused_h32": "32 steps, fused Adam"}
+            "fused_h32": "32 steps, fused Adam", "b512_h32": "fused Adam, batch 512 x 5 000 steps"}
 PAIRED = {"h16", "h64"}
-COMPARISONS = 3
+COMPARISONS = 4
 MEASURES = (  # (column, path in quality.json / metadata.json, what it is)
     ("mean_rhat", ("goda", "mean_rhat"), "mean r-hat(s') of the samples (higher: closer to the goal)"),
     ("min_l2", ("goda", "min_l2"), "mean L2 of a sample's (s, a) to the nearest real one (standardised)"),
