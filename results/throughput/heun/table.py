@@ -38,7 +38,7 @@ MEASURES = (  # (column, path in quality.json / metadata.json, what it is)
     ("raw_dynamics_error_vs_real", ("goda", "before_projection", "dynamics_error_vs_real"),
      "the same before the validity projection"),
     ("needed_projection", ("validity", "needed_projection"), "share of samples the projection changed"),
-    ("train_seconds", ("timings", "train_seconds"), "diffusion training s (10 000 steps; two jobs on 2 cores)"),
+    ("train_seconds", ("timings", "train_seconds"), "diffusion training s (two jobs on 2 cores)"),
     ("sample_seconds", ("timings", "sample_seconds"), "sampling s (20 000 samples; two jobs on 2 cores)"),
 )
 
