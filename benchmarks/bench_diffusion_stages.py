@@ -37,6 +37,15 @@ def build(kind: str, width: int, blocks: int):
     return TransitionDiffusion(ModelConfig(kind, cfg, EDMConfig(num_steps=32)), codec, "cpu")
 
 
+def whole_step_ms(model, x, goal, opt, sched, tcfg, gen, steps: int) -> float:
+    """Milliseconds of one `train_step` call, over `steps` steps after 10 warm-up ones."""
+    for i in range(steps + 10):
+        if i == 10:
+            t0 = time.perf_counter()
+        model.train_step(x, goal, opt, sched, tcfg, gen)
+    return 1e3 * (time.perf_counter() - t0) / steps
+
+
 def train_parts(kind: str, width: int, blocks: int, steps: int) -> dict:
     import numpy as np
     import torch
@@ -90,11 +99,7 @@ def train_parts(kind: str, width: int, blocks: int, steps: int) -> dict:
     # the whole step as the trainer runs it (one call), for a check that the parts add up
     idx = torch.randint(0, n, (256,), generator=gen)
     goal, x = model.goal(rtg_all[idx.numpy()], t_all[idx.numpy()], None), x_all[idx]
-    for i in range(steps + 10):
-        if i == 10:
-            t0 = time.perf_counter()
-        model.train_step(x, goal, opt, sched, tcfg, gen)
-    whole = 1e3 * (time.perf_counter() - t0) / steps
+    whole = whole_step_ms(model, x, goal, opt, sched, tcfg, gen, steps)
 
     # Adam and EMA variants on the same gradients
     loss = training_loss(model.net, x, goal, model.cfg.edm, generator=gen)
@@ -138,11 +143,7 @@ def step_at_batch(kind: str, width: int, blocks: int, steps: int, batch: int) ->
     x = torch.randn(batch, model.codec.dim, generator=gen)
     goal = model.goal(np.random.default_rng(0).normal(size=batch).astype(np.float32),
                       np.random.default_rng(1).integers(0, 240, batch), None)
-    for i in range(steps + 10):
-        if i == 10:
-            t0 = time.perf_counter()
-        model.train_step(x, goal, opt, sched, tcfg, gen)
-    return 1e3 * (time.perf_counter() - t0) / steps
+    return whole_step_ms(model, x, goal, opt, sched, tcfg, gen, steps)
 
 
 def sample_parts(kind: str, width: int, blocks: int, samples: int, heun: tuple[int, ...]) -> dict:
