@@ -705,3 +705,46 @@ def test_only_names_a_sumocfg_scenario_by_its_path_or_label(tmp_path, monkeypatc
     assert slice_grid(both, f"scenarios={tmp_path.name}/corridor")["scenarios"] == [twin]  # the report's label
     with pytest.raises(UsageError, match="not in the grid"):
         slice_grid(grid, "scenarios=star")
+
+
+def test_synther_paper_trains_on_synthers_samples_alone_and_shares_synthers_augment_task(tmp_path):
+    from tsc_goda.experiment import plan
+
+    grid = validate_grid(dict(_grid(seeds=(0, 1)), augmentations=["none", "synther", "synther_paper"]))
+    waves, rows = plan(grid, tmp_path)
+    tasks = {t.hash: t for wave in waves for t in wave}
+    by_aug = {}
+    for r in rows:
+        by_aug.setdefault(r["augmentation"], []).append(r)
+    assert len(by_aug["synther_paper"]) == len(by_aug["synther"]) == 2
+    # one SynthER run serves both columns; only the paper protocol's learners drop the real rows
+    paper, mixed = by_aug["synther_paper"], by_aug["synther"]
+    assert {r["tasks"]["augment"] for r in paper} == {r["tasks"]["augment"] for r in mixed}
+    assert tasks[by_aug["synther"][0]["tasks"]["augment"]].key["method"] == "synther"
+    assert all("--synthetic-only" in tasks[r["tasks"]["train"]].args for r in by_aug["synther_paper"])
+    assert not any("--synthetic-only" in tasks[r["tasks"]["train"]].args for r in by_aug["synther"] + by_aug["none"])
+    assert {r["tasks"]["train"] for r in paper}.isdisjoint(r["tasks"]["train"] for r in mixed)
+
+
+def test_augment_seeds_give_each_augmented_set_one_draw_per_seed_and_the_log_alone_one(tmp_path):
+    from tsc_goda.experiment import plan
+
+    base = _grid(seeds=(0, 1, 2))
+    one = {r["augmentation"]: r for r in plan(base, tmp_path)[1]}
+    assert one["goda"]["augment_seed"] == 0 and one["none"]["augment_seed"] is None
+    grid = validate_grid(dict(base, augment=dict({k: v for k, v in base["augment"].items() if k != "seed"},
+                                                 seeds=[0, 1])))
+    waves, rows = plan(grid, tmp_path)
+    augments = [t for wave in waves for t in wave if t.stage == "augment"]
+    assert sorted(t.key["seed"] for t in augments) == [0, 1]
+    assert all(t.args[t.args.index("--seed") + 1] == str(t.key["seed"]) for t in augments)
+    goda = [r for r in rows if r["augmentation"] == "goda"]
+    assert sorted((r["augment_seed"], r["seed"]) for r in goda) == [(d, s) for d in (0, 1) for s in (0, 1, 2)]
+    assert {r["augment_seed"] for r in rows if r["augmentation"] == "none"} == {None}
+    assert len([r for r in rows if r["augmentation"] == "none"]) == 3
+    # draw 0 is the same task (and cache entry) as a grid with seed = 0
+    assert {t.hash for t in augments if t.key["seed"] == 0} == {one["goda"]["tasks"]["augment"]}
+    with pytest.raises(UsageError, match="both seed and seeds"):
+        validate_grid(dict(base, augment=dict(base["augment"], seed=0, seeds=[0, 1])))
+    with pytest.raises(UsageError, match="distinct integers"):
+        validate_grid(dict(base, augment=dict(base["augment"], seeds=[1, 1])))

@@ -39,12 +39,16 @@ from tsc_goda import cli
 from tsc_goda.data import atomic_write_bytes, atomic_write_json
 from tsc_goda.errors import StageFailed, UsageError, unknown
 
-AUGMENTATIONS = ("none", "synther", "goda", "goda_paper")
+AUGMENTATIONS = ("none", "synther", "goda", "goda_paper", "synther_paper")
 PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale": 1.2, "top_n": 0.1,
               "count_transform": "none", "validity": "none"}
 """`goda_paper`: GODA as the paper has it -- its goals (return-prior, global ranking, lambda 1.2, top 10 %) and its
 samples used as they come out of the denoiser (no count transform, no validity projection): the column beside our
 default GODA, so readers see what this project's changes to the paper's method do"""
+SYNTHETIC_ONLY = ("synther_paper",)
+"""the paper's protocol for its baselines (Section 5): `synther_paper` is SynthER's samples (the same augment task as
+`synther`) with the learners trained on them alone, no real rows; `goda_paper` stays mixed, as the paper trains GODA's
+learners on original + synthetic data"""
 GATE_SWITCHES = ("no_gated_skip", "no_gated_residual", "skip_without_gate", "residual_without_gate")
 """the AGC denoiser's gate ablations (augment's --no-gated-skip ...): a variant sets one to true"""
 GODA_CHOICES = ("goal_ranking", "conditioning", "count_transform", "validity")
@@ -57,7 +61,8 @@ RESULT_METRICS = ("average_travel_time", "delay_inclusive_travel_time", "full_tr
                   "inserted", "insertion_backlog", "throughput", "teleports", "collisions", "episode_return",
                   "mean_queue", "time_loss", "mean_waiting_time")
 BEHAVIOR_COLUMNS = ("scenario", "controller", *RESULT_METRICS)
-RESULT_COLUMNS = ("scenario", "controller", "log_fraction", "augmentation", "variant", "learner", "seed",
+RESULT_COLUMNS = ("scenario", "controller", "log_fraction", "augmentation", "variant", "augment_seed", "learner",
+                  "seed",
                   *RESULT_METRICS,
                   "collect_seconds", "augment_seconds", "train_seconds", "evaluate_seconds", "transitions", "dataset",
                   "augmented_dataset", "policy", "evaluation")
@@ -81,8 +86,8 @@ class Task:
 
 SECTION_KEYS = {
     "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
-    "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "steps",
-                "heun_steps", "precision", "synther_config", *GATE_SWITCHES),
+    "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "seeds",
+                "steps", "heun_steps", "precision", "synther_config", *GATE_SWITCHES),
     "evaluate": ("episodes", "seed"),
 }
 """what each stage's table of a grid may set ([train] takes any of train's options: its parser checks them)"""
@@ -185,6 +190,13 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         for k in grid[section]:
             if k not in keys:
                 raise _not_a_setting(name, f"[{section}]", k, keys)
+    draws = grid["augment"].get("seeds")
+    if draws is not None:  # augmentation draws: every augmented training set generated once per seed
+        if "seed" in grid["augment"]:
+            raise UsageError(f"{name}: [augment] sets both seed and seeds; seeds = [0] is seed = 0")
+        if (not isinstance(draws, list) or not draws or any(isinstance(d, bool) or not isinstance(d, int)
+                                                              for d in draws) or len(set(draws)) != len(draws)):
+            raise UsageError(f"{name}: [augment] seeds must be a non-empty list of distinct integers; got {draws!r}")
     from tsc_goda.env.observations import OBSERVATIONS
 
     for k, v in grid["observations"].items():
@@ -380,20 +392,25 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 if a_ != "goda" or not grid["variants"]]
         if "goda" in grid["augmentations"]:
             runs += [("goda", v) for v in grid["variants"]]
-        for augmentation, variant in runs:
+        draws = [int(d) for d in aug["seeds"]] if "seeds" in aug else [int(aug.get("seed", 0))]
+        runs = [(a_, v, d) for a_, v in runs for d in (draws if a_ != "none" else [None])]
+        for augmentation, variant, draw in runs:
             over = {k: v for k, v in variant.items() if k != "name"}
             trn_over = {k: over.pop(k) for k in ("synthetic_weight",) if k in over}
+            if augmentation in SYNTHETIC_ONLY:
+                trn_over["synthetic_only"] = True
             augv = dict(aug, **over, **(PAPER_GODA if augmentation == "goda_paper" else {}))
             datasets, a = [str(log)], None
             if augmentation != "none":
+                method = {"goda_paper": "goda", "synther_paper": "synther"}.get(augmentation, augmentation)
                 ak = {"dataset": src.hash, **({"observation": obs} if len(views) > 1 else {}),
-                      "method": "goda" if augmentation == "goda_paper" else augmentation,
+                      "method": method,
                       "profile": augv.get("profile", "cpu"),
                       "samples": int(augv.get("samples", 20000)),
                       "goal_scale": float(augv.get("goal_scale", 1.2)),
                       "top_n": augv.get("top_n", 0.1),
                       "goal_selection": augv.get("goal_selection", "return"),
-                      "seed": int(augv.get("seed", 0)), "steps": augv.get("steps")}
+                      "seed": draw, "steps": augv.get("steps")}
                 if augv.get("heun_steps") is not None:  # only when set: grids from before keep their caches
                     ak["heun_steps"] = int(augv["heun_steps"])
                 if augv.get("precision") not in (None, "fp32"):  # likewise: fp32 is the default and keeps the key
@@ -404,7 +421,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 for k in GATE_SWITCHES:  # likewise: only a switch that is on enters the key
                     if augv.get(k) and ak["method"] == "goda":
                         ak[k] = True
-                if augmentation == "synther":  # no goals; its own denoiser configuration
+                if method == "synther":  # no goals; its own denoiser configuration
                     for k in ("goal_scale", "top_n", "goal_selection"):
                         ak.pop(k)
                     ak["synther_config"] = aug.get("synther_config",
@@ -454,7 +471,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                           "--json", str(out(e) / "m.json")]
                 e = add(3, e)
                 rows.append({"scenario": scenario, "controller": controller, "log_fraction": fraction,
-                             "augmentation": augmentation, "variant": variant["name"], "learner": learner,
+                             "augmentation": augmentation, "variant": variant["name"], "augment_seed": draw,
+                             "learner": learner,
                              "log": str(log), "seed": seed, "tasks": {
                                  "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
                                  "evaluate": e.hash, "behavior": behavior[controller]}})
