@@ -1,6 +1,7 @@
 import csv
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from tests.conftest import ROOT, write_csv
@@ -210,7 +211,9 @@ def test_statistics_give_differences_with_intervals_cities_and_the_best_controll
 
     d, lo, hi, sig = parse(cols[4])  # GODA - Original: -10 on every seed, seeds resampled independently
     assert d == -10.0 and -12.0 < lo < -10.0 < hi < -8.0 and sig
-    assert cols[4].endswith("*†")  # Welch's interval (spread 1 a side, 4 df: +-2.3) excludes 0 too
+    # Welch's test (spread 1 a side, 4 df) survives Benjamini-Hochberg over the table's 8 per-cell tests
+    assert cols[4].endswith("*‡")
+    assert "8 per-cell tests: 4 have p < 0.05 unadjusted, 4 survive Benjamini-Hochberg, 4 survive Holm" in st
     assert parse(cols[5])[0] == -8.0 and parse(cols[5])[3]
     d, lo, hi, sig = parse(cols[6])  # GODA-paper - Original: noise around the original
     assert d == 0.0 and lo < 0 < hi and not sig
@@ -537,3 +540,63 @@ def test_two_networks_with_one_file_name_keep_apart_in_a_report():
     assert labels["/c/corridor.sumocfg"] == "corridor" and labels["jinan_1"] == "jinan_1"
     assert labels["/d/jinan_1.sumocfg"] == "d/jinan_1"
     assert len(set(scenario_labels(["/x/m/osm.sumocfg", "/y/m/osm.sumocfg"]).values())) == 2  # the whole paths
+
+
+def test_benjamini_hochberg_and_holm_reject_what_their_step_rules_reject():
+    from tsc_goda.report import benjamini_hochberg, holm
+
+    p = [0.01, 0.04, 0.045, 0.005, float("nan"), 0.5]  # 5 tests; sorted 0.005 0.01 0.04 0.045 0.5
+    # BH at 5 %: thresholds 0.01 0.02 0.03 0.04 0.05; the largest k with p_(k) under its threshold is 2
+    assert benjamini_hochberg(p).tolist() == [True, False, False, True, False, False]
+    # step-up: 0.02 is above its own threshold (0.0125) but rejected, as the 4th (0.04 <= 0.05) is
+    assert benjamini_hochberg([0.02, 0.024, 0.024, 0.04]).all()
+    # Holm: 0.005 <= 0.05/5, 0.01 <= 0.05/4, 0.04 > 0.05/3: stops there
+    assert holm(p).tolist() == [True, False, False, True, False, False]
+    assert holm([0.02, 0.024, 0.024, 0.04]).tolist() == [False] * 4
+    assert benjamini_hochberg([0.2, 0.3]).tolist() == [False, False]
+    assert not benjamini_hochberg([float("nan")]).any()
+
+
+def test_welch_p_is_the_two_sided_t_tail_of_the_welch_interval():
+    from tsc_goda.report import welch_diff, welch_p
+
+    a, b = np.array([10.0, 11.0, 12.0]), np.array([13.0, 14.0, 15.0])  # d = -3, se sqrt(2/3), 4 df
+    assert welch_p([a], [b]) == pytest.approx(0.0213, abs=5e-4)  # t = 3.674 on 4 df
+    # the p-value is 0.05 exactly where the 95 % interval's bound touches 0
+    lo, hi = welch_diff([a], [b])[1:]
+    assert welch_p([a - lo], [b]) == pytest.approx(0.05, abs=1e-3)
+    assert welch_p([a - hi], [b]) == pytest.approx(0.05, abs=1e-3)
+    assert np.isnan(welch_p([np.array([1.0])], [b]))
+
+
+def test_a_cell_with_several_augmentation_draws_resamples_the_draws_then_their_seeds(tmp_path):
+    from tsc_goda.report import Draws, cell_runs, welch_diff
+
+    rows = []
+    for seed, noise in enumerate((-1.0, 0.0, 1.0)):
+        rows.append(("jinan_1", "fixed_time", "none", "cql", seed, 300.0 + noise, ""))
+        for draw, shift in ((0, -20.0), (1, 0.0)):  # two draws of GODA: -20 s and 0 s from the log alone
+            rows.append(("jinan_1", "fixed_time", "goda", "cql", seed, 300.0 + shift + noise, draw))
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows, [*HEADER, "augment_seed"])
+    df = pd.read_csv(res / "results.csv")
+    goda = cell_runs(df[df.augmentation == "goda"], "average_travel_time")
+    assert isinstance(goda, Draws) and len(goda) == 6 and goda.mean() == pytest.approx(290.0)
+    assert isinstance(cell_runs(df[df.augmentation == "none"], "average_travel_time"), np.ndarray)
+    base = df[df.augmentation == "none"]["average_travel_time"].to_numpy(float)
+    # the draws' means are the units: their spread (20 s) on 1 degree of freedom, not the seeds' (1 s) on 5
+    d, lo, hi = welch_diff([goda], [base])
+    flat = welch_diff([df[df.augmentation == "goda"]["average_travel_time"].to_numpy(float)], [base])
+    assert d == pytest.approx(-10.0) and lo < -10.0 - 50 and hi > 0  # the draw could have been either
+    assert hi - lo > 3 * (flat[2] - flat[1])  # six runs taken for independent seeds: a far narrower interval
+    make_report(res, tmp_path / "rep")
+    st = (tmp_path / "rep" / "statistics.md").read_text()
+    cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
+    g_o = cell.split("|")[5].strip()
+    lo_b, hi_b = (float(x) for x in g_o.split("[")[1].split("]")[0].split(","))
+    assert lo_b <= -19.0 and hi_b >= -1.0  # the bootstrap resamples the draws: both draws' effects inside
+    assert "its draws and then each drawn draw's seeds" in st
+    head = pd.read_csv(tmp_path / "rep" / "headline.csv")
+    head = head[(head["log"] == "all") & (head["comparison"] == "GODA − Original")].iloc[0]
+    assert head["low_pct"] <= -6.0 and head["high_pct"] >= -0.5  # one cell: its draws (-6.7 %, 0 %) resampled

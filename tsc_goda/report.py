@@ -18,7 +18,10 @@ import pandas as pd
 from tsc_goda import cli
 from tsc_goda.errors import UsageError
 
-AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_paper": "GODA-paper"}
+AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_paper": "GODA-paper",
+              "synther_paper": "SynthER-paper"}
+"""`synther_paper`: SynthER's samples alone (the paper's protocol for its baselines), `goda_paper`: GODA as the paper
+has it, on the log + its samples"""
 LEARNER_LABELS = {"bc": "BC", "bcq": "BCQ", "cql": "CQL", "datalight": "DataLight"}
 """how the report spells the learners: tsc_goda.algos.ALGOS's class names (a test keeps the two equal; spelled out
 here so that the report does not import torch); a grid's [learner_variants] keep their suffix as written"""
@@ -34,9 +37,9 @@ DELAY_TOLERANCE = 0.01
 HEADLINE_NOTE = ("Difference in average travel time, in % of the second training set's, of the policies trained on "
                  "the log + GODA's samples: the mean over (scenario, log) cells of each cell's difference of seed "
                  "means, with a nominal 95 % hierarchical percentile-bootstrap interval (cells resampled, then "
-                 "the training seeds within each cell; none where one cell of one seed leaves nothing to "
-                 "resample). Negative: GODA's policies are faster. `cells`: how many cells each comparison "
-                 "covers.")
+                 "a cell's augmentation draws where it has several, then the training seeds; none where one cell "
+                 "of one seed leaves nothing to resample). Negative: GODA's policies are faster. `cells`: how many "
+                 "cells each comparison covers.")
 REFERENCES = {"max_pressure": "Max pressure", "advanced_max_pressure": "Advanced-MP",
               "advanced_colight": "Advanced-CoLight"}
 """controllers shown beside the behaviour log's own in every row, where behavior.csv has them"""
@@ -651,9 +654,46 @@ def plot_log_size(table: pd.DataFrame, out: Path) -> list[Path]:
     return paths
 
 
-def _cell_draws(cells: list[np.ndarray], rng, n_boot: int) -> np.ndarray:
-    """Bootstrap draws of the mean over cells of each cell's seed mean (seeds resampled within each cell)."""
-    return np.mean([c[rng.integers(0, len(c), (n_boot, len(c)))].mean(1) for c in cells], axis=0)
+class Draws:
+    """One cell's runs of one training set over several augmentation draws: per draw (a generated set of synthetic
+    rows), the values of the training seeds trained on it. The cell's mean is the mean of the draws' means; a
+    resample draws the draws with replacement, then each drawn draw's seeds with replacement."""
+
+    def __init__(self, draws: list[np.ndarray]):
+        self.draws = [np.asarray(d, float) for d in draws]
+
+    def __len__(self) -> int:  # runs
+        return sum(len(d) for d in self.draws)
+
+    def mean(self) -> float:
+        return float(np.mean([d.mean() for d in self.draws]))
+
+    def resample(self, rng, n_boot: int) -> np.ndarray:
+        pick = rng.integers(0, len(self.draws), (n_boot, len(self.draws)))
+        means = np.stack([d[rng.integers(0, len(d), (n_boot, len(d)))].mean(1) for d in self.draws], axis=1)
+        return np.take_along_axis(means, pick, axis=1).mean(1)
+
+
+def cell_runs(g: pd.DataFrame, metric: str) -> np.ndarray | Draws:
+    """A cell's values of `metric` for one training set: an array over training seeds, or, where the rows come
+    from several augmentation draws (`augment_seed`), a `Draws` of them."""
+    g = g.dropna(subset=[metric])
+    if "augment_seed" not in g or g["augment_seed"].nunique() < 2:
+        return g[metric].to_numpy(float)
+    return Draws([d[metric].to_numpy(float) for _, d in g.groupby("augment_seed", sort=True)])
+
+
+def _resample(c, rng, n_boot: int) -> np.ndarray:
+    """Bootstrap draws of one cell's mean: its seeds resampled, or its draws then their seeds (`Draws`)."""
+    if isinstance(c, Draws):
+        return c.resample(rng, n_boot)
+    return c[rng.integers(0, len(c), (n_boot, len(c)))].mean(1)
+
+
+def _cell_draws(cells: list, rng, n_boot: int) -> np.ndarray:
+    """Bootstrap draws of the mean over cells of each cell's mean (seeds, or draws then seeds, resampled within each
+    cell)."""
+    return np.mean([_resample(c, rng, n_boot) for c in cells], axis=0)
 
 
 def _diff(a_cells, b_cells, n_boot: int = 10_000, level: float = 0.95,
@@ -690,17 +730,73 @@ def welch_diff(a_cells, b_cells, level: float = 0.95) -> tuple[float, float, flo
     variance over its seeds, the degrees of freedom Welch-Satterthwaite's. NaN bounds where a cell has fewer than two
     seeds or no seed differs. Beside the percentile bootstrap, which with 3 seeds a side covers a true difference
     ~80 % of the time, not 95 % (results/statistics/coverage.py), this interval is the conservative check."""
-    k = len(a_cells)
-    d = float(np.mean([a.mean() for a in a_cells]) - np.mean([b.mean() for b in b_cells]))
-    parts = [(c.var(ddof=1) / len(c) / k ** 2, len(c) - 1) for c in (*a_cells, *b_cells)]
-    if any(n < 1 for _, n in parts):
+    d, var, df = _welch_parts(a_cells, b_cells)
+    if np.isnan(var):
         return d, float("nan"), float("nan")
-    if all(np.ptp(c) == 0 for c in (*a_cells, *b_cells)):  # every seed alike: no spread measured, no interval
-        return d, float("nan"), float("nan")
-    var = sum(v for v, _ in parts)
-    df = var ** 2 / sum(v ** 2 / n for v, n in parts)
     half = t_quantile(1 - (1 - level) / 2, df) * math.sqrt(var)
     return d, d - half, d + half
+
+
+def _welch_parts(a_cells, b_cells) -> tuple[float, float, float]:
+    """(mean over cells of a - b, the variance of that estimate, its Welch-Satterthwaite degrees of freedom); NaN
+    variance where it cannot be measured. A `Draws` cell's units are its draws' means (their sample variance holds
+    the seeds' noise and the draws'), with one degree of freedom fewer than it has draws."""
+    k = len(a_cells)
+    d = float(np.mean([a.mean() for a in a_cells]) - np.mean([b.mean() for b in b_cells]))
+    units = [np.array([x.mean() for x in c.draws]) if isinstance(c, Draws) else c for c in (*a_cells, *b_cells)]
+    parts = [(u.var(ddof=1) / len(u) / k ** 2 if len(u) > 1 else 0.0, len(u) - 1) for u in units]
+    if any(n < 1 for _, n in parts) or all(np.ptp(u) == 0 for u in units):  # no spread measured, no interval
+        return d, float("nan"), float("nan")
+    var = sum(v for v, _ in parts)
+    return d, var, var ** 2 / sum(v ** 2 / n for v, n in parts if v > 0)
+
+
+def t_cdf(x: float, df: float) -> float:
+    """Student's t distribution function at x with df degrees of freedom (the trapezoid rule, as `t_quantile`)."""
+    logc = math.lgamma((df + 1) / 2) - math.lgamma(df / 2) - 0.5 * math.log(df * math.pi)
+    t = np.linspace(0.0, abs(x), 20_001)
+    f = np.exp(logc - (df + 1) / 2 * np.log1p(t * t / df))
+    half = min(0.5, float(((f[1:] + f[:-1]) / 2).sum() * (t[1] - t[0])))
+    return 0.5 + half if x >= 0 else 0.5 - half
+
+
+def welch_p(a_cells, b_cells) -> float:
+    """Two-sided p-value of Welch's t test of the difference `welch_diff` gives an interval for (NaN where it gives
+    none)."""
+    d, var, df = _welch_parts(a_cells, b_cells)
+    if np.isnan(var):
+        return float("nan")
+    return 2 * (1 - t_cdf(abs(d) / math.sqrt(var), df))
+
+
+def benjamini_hochberg(p, level: float = 0.05) -> np.ndarray:
+    """Which of the p-values the Benjamini-Hochberg step-up procedure rejects at false discovery rate `level` (NaN
+    p-values are not tests: never rejected, not counted)."""
+    p = np.asarray(p, float)
+    ok = ~np.isnan(p)
+    out = np.zeros(len(p), bool)
+    m = int(ok.sum())
+    if not m:
+        return out
+    order = np.argsort(p[ok])
+    below = p[ok][order] <= level * np.arange(1, m + 1) / m
+    if below.any():
+        idx = np.flatnonzero(ok)[order[: int(np.flatnonzero(below).max()) + 1]]
+        out[idx] = True
+    return out
+
+
+def holm(p, level: float = 0.05) -> np.ndarray:
+    """Which of the p-values Holm's step-down procedure rejects at family-wise error rate `level` (NaN: not tests)."""
+    p = np.asarray(p, float)
+    ok = ~np.isnan(p)
+    out = np.zeros(len(p), bool)
+    m = int(ok.sum())
+    for rank, i in enumerate(np.flatnonzero(ok)[np.argsort(p[ok])]):
+        if p[i] > level / (m - rank):
+            break
+        out[i] = True
+    return out
 
 
 def significance_mark(boot: tuple[float, float], welch: tuple[float, float]) -> str:
@@ -710,15 +806,20 @@ def significance_mark(boot: tuple[float, float], welch: tuple[float, float]) -> 
     return " *†" if welch[0] > 0 or welch[1] < 0 else " *"
 
 
-def _ci(a_cells, b_cells) -> str:
+def _ci(a_cells, b_cells, bh: bool | None = None) -> str:
     """The mean over cells of a - b as "d [lo, hi] (pct %)": * where the bootstrap interval excludes 0, † where
-    Welch's t interval of the same cells does too. A cell with one seed has no spread to resample: its difference is
-    shown without an interval or a mark (a one-seed bootstrap interval has zero width and would always "exclude" 0)."""
+    Welch's t interval of the same cells does too; for one of many per-cell tests (`bh` given), ‡ in place of † where
+    its Welch p-value survives Benjamini-Hochberg over them all (`bh` true). A cell with one seed has no spread to
+    resample: its difference is shown without an interval or a mark (a one-seed bootstrap interval has zero width and
+    would always "exclude" 0)."""
     d = _diff(a_cells, b_cells)
     if any(len(c) < 2 for c in (*a_cells, *b_cells)):
         return f"{d[0]:+.1f} ({d[3]:+.1f} %) (one seed: no interval)"
-    mark = significance_mark(d[1:3], welch_diff(a_cells, b_cells)[1:])
-    return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark}"
+    if bh is None:
+        mark = significance_mark(d[1:3], welch_diff(a_cells, b_cells)[1:])
+    else:  # a per-cell test among many: ‡ where its Welch p-value survives Benjamini-Hochberg over all of them
+        mark = (" *" if d[1] > 0 or d[2] < 0 else " ") + ("‡" if bh else "")
+    return f"{d[0]:+.1f} [{d[1]:+.1f}, {d[2]:+.1f}] ({d[3]:+.1f} %){mark.rstrip()}"
 
 
 def _pooled_rows(groups: dict, pairs, what: str, count: str, learners: list[str]) -> list[str]:
@@ -791,14 +892,16 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
                                  ("goda", "goda_paper")) if a in augs and b in augs]
     head = ["scenario", "log", "learner", "best"] + [f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    rows: list[list[str]] = []
     cells: dict[tuple, dict[str, list]] = {}
     logs: dict[tuple, dict[str, list]] = {}  # the same, per behaviour log over every scenario
     across: dict[tuple, list[float]] = {}  # per (learner, a, b): each cell's difference of seed means
     n_best = n_cells = 0
     learners = list(dict.fromkeys(df["learner"]))
     kept = city_logs(dict.fromkeys(zip(df["scenario"], df["controller"], strict=True)))  # as travel_time.md's
+    tests = []  # per-cell tests: (row, column, a's runs, b's runs), marked once every p-value is known
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
-        by = {a: g[metric].dropna().to_numpy(float) for a, g in sub.groupby("augmentation")}
+        by = {a: cell_runs(g, metric) for a, g in sub.groupby("augmentation")}
         by = {a: x for a, x in by.items() if len(x)}
         if "goda" not in by:
             continue
@@ -806,8 +909,11 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
         n_cells += 1
         n_best += best == "goda"
         row = [scen, ctrl, learner_label(ln), AUG_LABELS.get(best, best)]
+        rows.append(row)
         for a, b in pairs:
-            row.append(_ci([by[a]], [by[b]]) if a in by and b in by else "")
+            row.append("")
+            if a in by and b in by:
+                tests.append((row, len(row) - 1, by[a], by[b]))
             groups = [logs.setdefault((ctrl, ln, a, b), {"a": [], "b": []})]
             if ctrl in kept[city(scen)]:
                 groups.append(cells.setdefault((city(scen), ln, a, b), {"a": [], "b": []}))
@@ -816,13 +922,25 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
                     group["a"].append(by[a])
                     group["b"].append(by[b])
                 across.setdefault((ln, a, b), []).append(float(by[a].mean() - by[b].mean()))
-        lines.append("| " + " | ".join(row) + " |")
-    out = [f"Differences in {metric.replace('_', ' ')} (s; negative = the first is better), mean over training "
-           "seeds with a 95 % percentile bootstrap interval (seeds resampled within each cell) and the difference "
-           "in % of the second; * = the interval excludes 0; † = Welch's t interval (the cells' seed variances, "
-           "Welch-Satterthwaite degrees of freedom) excludes 0 too. With 3 seeds a side the percentile bootstrap "
-           "covers a true difference about 80 % of the time, not 95 % (results/statistics/coverage.py): a * "
-           "without † is a weak claim.", "", *lines, "",
+    p = np.array([welch_p([x], [y]) for *_, x, y in tests])
+    bh, fwer = benjamini_hochberg(p), holm(p)
+    for (row, col, x, y), keep in zip(tests, bh, strict=True):
+        row[col] = _ci([x], [y], bh=bool(keep))
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    n_draws = int(df["augment_seed"].nunique()) if "augment_seed" in df else 0
+    resampled = ("the training seeds within each cell, and where a training set has several augmentation draws "
+                 "(here up to " + str(n_draws) + "), its draws and then each drawn draw's seeds"
+                 if n_draws > 1 else "the training seeds within each cell (one augmentation draw per cell: the "
+                 "interval leaves the generator's draw out)")
+    out = [f"Differences in {metric.replace('_', ' ')} (s; negative = the first is better), the cell's mean with a "
+           f"95 % percentile bootstrap interval resampling {resampled}, and the difference in % of the second; "
+           "* = the interval excludes 0. ‡ = Welch's t test of the cell (units: the seeds, or a training set's "
+           "draw means where it has several draws; Welch-Satterthwaite degrees of freedom) survives "
+           f"Benjamini-Hochberg at a 5 % false discovery rate over the table's {int((~np.isnan(p)).sum())} "
+           f"per-cell tests: {int((p < 0.05).sum())} have p < 0.05 unadjusted, {int(bh.sum())} survive "
+           f"Benjamini-Hochberg, {int(fwer.sum())} survive Holm at 5 % family-wise. With 3 seeds a side the "
+           "percentile bootstrap covers a true difference about 80 % of the time, not 95 % "
+           "(results/statistics/coverage.py): a * without ‡ is a weak claim.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
     left = left_out_of_city_averages(zip(df["scenario"], df["controller"], strict=True))
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "
@@ -869,14 +987,15 @@ def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int 
              seed: int = 0) -> pd.DataFrame:
     """GODA - Original and GODA - SynthER in % of the second's travel time, per learner and kind of log and over
     every log ("all"): the mean over (scenario, log) cells of each cell's relative difference of seed means, with a
-    hierarchical percentile bootstrap interval (the cells resampled, then the training seeds within each drawn cell),
-    so the interval says how far the average would move over other cells and seeds like these. Whole logs without an
-    ablation variant only; a cell counts where both training sets ran."""
+    hierarchical percentile bootstrap interval (the cells resampled, then the augmentation draws of a training set
+    that has several, then the training seeds), so the interval says how far the average would move over other
+    cells, draws and seeds like these. Whole logs without an ablation variant only; a cell counts where both training
+    sets ran."""
     runs = headline_runs(df)
     rng = np.random.default_rng(seed)
     rows = []
     keys = ["learner", "controller", "scenario", "augmentation"]
-    cells = {k: g[metric].to_numpy(float) for k, g in runs.groupby(keys)}
+    cells = {k: cell_runs(g, metric) for k, g in runs.groupby(keys)}
     learners = list(dict.fromkeys(runs["learner"]))
     logs = [c for c in (*LOG_LABELS, *dict.fromkeys(runs["controller"])) if c in set(runs["controller"])]
     for ln in learners:
@@ -898,16 +1017,16 @@ def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int 
 
 
 def hierarchical_draws(pairs: list[tuple[np.ndarray, np.ndarray]], rng, n_boot: int) -> np.ndarray:
-    """Bootstrap draws of the mean over cells of 100 (mean a - mean b) / mean b, `pairs` holding each cell's seeds
+    """Bootstrap draws of the mean over cells of 100 (mean a - mean b) / mean b, `pairs` holding each cell's runs
     (a, b): each draw picks as many cells as there are with replacement, and each picked cell its seeds of a and of
-    b with replacement, independently of every other pick."""
+    b with replacement (a `Draws` side: its augmentation draws, then their seeds), independently of every other
+    pick."""
     pick = rng.integers(0, len(pairs), (n_boot, len(pairs)))
     rel = np.empty(pick.shape)
     for c, (a, b) in enumerate(pairs):
         where = pick == c
         m = int(where.sum())
-        ma = a[rng.integers(0, len(a), (m, len(a)))].mean(1)
-        mb = b[rng.integers(0, len(b), (m, len(b)))].mean(1)
+        ma, mb = _resample(a, rng, m), _resample(b, rng, m)
         rel[where] = 100 * (ma - mb) / mb
     return rel.mean(1)
 
