@@ -539,3 +539,28 @@ def test_emb_dim_summary_compares_the_two_embeddings_over_augmentation_seeds(tmp
     assert "CQL on the log alone: 271 s over 1 seeds." in md
     rows = list(csv.DictReader(open(tmp_path / "out" / "emb_dim.csv")))
     assert len(rows) == 6 and {r["cql_seeds"] for r in rows} == {"3"}
+
+
+def test_why_counts_an_action_as_advanced_mp_s_where_its_own_rule_with_ties_would_take_it(tmp_path):
+    """analyse.py's `advanced_mp_rule_tol*`: on a log Advanced-MP wrote without exploration, (nearly) every action is
+    its rule's, while the argmax-first share of max-pressure actions misses its keeps and its ties."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("why_analyse", ROOT / "results" / "tsc_cpu" / "why" / "analyse.py")
+    why = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(why)
+    pressure = np.array([[2.0, 2.0], [1.0, 3.0], [1.0, 3.0], [1.0, 1.2]])
+    demand = np.array([[0.0, 0.0], [4.0, 0.0], [0.5, 0.0], [0.0, 0.0]])
+    cur, act = np.array([1, 0, 0, 0]), np.array([1, 0, 0, 0])
+    # a tie kept (row 0); a keep the demand allows (1); a keep it does not (2); within 0.5 of the max (3)
+    assert why.rule_shares(act, cur, pressure, demand, 0.0) == {"max_pressure_action": 0.25, "advanced_mp_rule": 0.5}
+    assert why.rule_shares(act, cur, pressure, demand, 0.5) == {"max_pressure_action": 0.5, "advanced_mp_rule": 0.75}
+    log = tmp_path / "log"
+    run_cli("tsc_goda.collect", "--scenario", "jinan_1", "--controller", "advanced_max_pressure", "--observation",
+            "amp", "--samples", "600", "--epsilon", "0", "--seed", "0", "--quiet", "--out", log, "--no-travel-time",
+            check=True)
+    from tsc_goda import data
+
+    d, meta = data.load(log / "dataset.npz")
+    got = why.describe(d, meta)
+    assert got["advanced_mp_rule_tol0"] >= 0.98 > got["max_pressure_action"] + 0.2

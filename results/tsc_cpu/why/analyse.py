@@ -4,7 +4,9 @@ For the real log and each synthetic set (amp observation: phase one-hot, efficie
 movement): the reward (mean, quartiles), the demand in the state (running vehicles, summed pressure), the action
 distribution (entropy; share of actions the fixed-time cycle allows from the state's phase -- keep it or move to
 the next main phase; share of the max-pressure phase -- the phase whose movements' efficient pressures sum
-highest). No SUMO, no training: it reads the datasets.
+highest, argmax's first on a tie; the same with ties counted as either phase, exact (`_tol0`) and within half a
+vehicle (`_tol0.5`); and the share consistent with Advanced-MP's own keep-or-switch rule, `advanced_mp_rule_tol*`).
+No SUMO, no training: it reads the datasets.
 
 Usage: python results/tsc_cpu/why/analyse.py --real LOG/dataset.npz --synthetic SynthER=AUG/dataset.npz
        --synthetic GODA=AUG2/dataset.npz [--out results/tsc_cpu/why] [--name synthetic_data]
@@ -45,7 +47,9 @@ def describe(d: dict, meta: dict) -> dict:
     cur = obs[:, ph_cols].argmax(1)
     pres = {n.split("_", 2)[-1]: obs[:, i] for i, n in enumerate(names) if n.startswith("efficient_pressure_")}
     run_cols = [i for i, n in enumerate(names) if n.startswith("running_")]
+    run = {n.split("_", 1)[-1]: obs[:, i] for i, n in enumerate(names) if n.startswith("running_")}
     phase_pressure = np.stack([sum(pres[m] for m in movements_of(p)) for p in phases], 1)
+    phase_demand = np.stack([sum(run[m] for m in movements_of(p)) for p in phases], 1)
     mp = phase_pressure.argmax(1)
     # the fixed-time plan cycles the four main phases, each held two decision steps: from a main phase it keeps the
     # phase or moves to the next one
@@ -59,7 +63,30 @@ def describe(d: dict, meta: dict) -> dict:
             "action_entropy_bits": float(-(nz * np.log2(nz)).sum()),
             "main_phase_share": float(counts[:4].sum()),
             "follows_fixed_cycle": float(plan_ok.mean()),
-            "max_pressure_action": float((act == mp).mean())}
+            "max_pressure_action": float((act == mp).mean()),
+            **{f"{k}_tol{t:g}": v for t in TOLERANCES for k, v in rule_shares(act, cur, phase_pressure,
+                                                                             phase_demand, t).items()}}
+
+
+TOLERANCES = (0.0, 0.5)
+"""tie tolerances (vehicles of summed pressure): 0 counts exact ties only (a real log's counts tie often, e.g. all
+zero, where argmax picks the first phase); 0.5 also forgives a synthetic state's continuous values within half a
+vehicle of the maximum"""
+
+
+def rule_shares(act, cur, pressure, demand, tol: float) -> dict:
+    """Shares of actions the pressure rules would take on the state, ties within `tol` counted as either choice:
+    `max_pressure`: the action's phase pressure is the largest (to `tol`); `advanced_mp`: Advanced-MP's own rule
+    (behavior_policies.AdvancedMaxPressure): keep the current phase while its running-vehicle demand is at least the
+    largest phase pressure, else switch to a max-pressure phase. Its clearance step (vehicles trapped in a cluster's
+    junction) is not in the amp observation, so an action it forced counts as a miss."""
+    top = pressure.max(1)
+    rows = np.arange(len(act))
+    is_max = pressure[rows, act] >= top - tol - 1e-9
+    keep = demand[rows, cur] >= top - tol - 1e-9  # keeping is allowed
+    switch = demand[rows, cur] <= top + tol + 1e-9  # switching is allowed
+    return {"max_pressure_action": float(is_max.mean()),
+            "advanced_mp_rule": float((((act == cur) & keep) | (switch & is_max)).mean())}
 
 
 def rank_correlation(x, y, shuffles: int = 10_000) -> tuple[float, float]:
@@ -163,7 +190,8 @@ def main() -> None:
                                                          "rows": rows}, indent=2) + "\n")
     cols = [("transitions", "{:d}"), ("reward_mean", "{:.2f}"), ("running_vehicles_mean", "{:.1f}"),
             ("pressure_sum_mean", "{:.1f}"), ("action_entropy_bits", "{:.2f}"), ("main_phase_share", "{:.3f}"),
-            ("follows_fixed_cycle", "{:.3f}"), ("max_pressure_action", "{:.3f}")]
+            ("follows_fixed_cycle", "{:.3f}"), ("max_pressure_action", "{:.3f}"),
+            *((f"{k}_tol{t:g}", "{:.3f}") for t in TOLERANCES for k in ("max_pressure_action", "advanced_mp_rule"))]
     lines = ["| data | " + " | ".join(c for c, _ in cols) + " |", "|---|" + "---|" * len(cols)]
     for name, r in rows.items():
         lines.append(f"| {name} | " + " | ".join(f.format(r[c]) for c, f in cols) + " |")
