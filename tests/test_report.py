@@ -600,3 +600,20 @@ def test_a_cell_with_several_augmentation_draws_resamples_the_draws_then_their_s
     head = pd.read_csv(tmp_path / "rep" / "headline.csv")
     head = head[(head["log"] == "all") & (head["comparison"] == "GODA − Original")].iloc[0]
     assert head["low_pct"] <= -6.0 and head["high_pct"] >= -0.5  # one cell: its draws (-6.7 %, 0 %) resampled
+
+
+def test_statistics_compare_the_papers_protocol_where_the_grid_ran_it(tmp_path):
+    rows = []
+    for seed, noise in enumerate((-1.0, 0.0, 1.0)):
+        for aug, tt in (("none", 300.0), ("synther", 290.0), ("goda", 292.0), ("goda_paper", 295.0),
+                        ("synther_paper", 280.0)):
+            rows.append(("jinan_1", "fixed_time", aug, "cql", seed, tt + noise))
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows, HEADER)
+    make_report(res, tmp_path / "rep")
+    st = (tmp_path / "rep" / "statistics.md").read_text()
+    head = next(ln for ln in st.splitlines() if ln.startswith("| scenario | log | learner"))
+    assert "| GODA-paper − SynthER-paper | SynthER-paper − Original |" in head
+    cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
+    assert "| SynthER-paper |" in cell and "| +15.0 [" in cell and "| -20.0 [" in cell

@@ -889,7 +889,8 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
     if "goda" not in augs:
         return ""
     pairs = [(a, b) for a, b in (("goda", "none"), ("goda", "synther"), ("goda_paper", "none"),
-                                 ("goda", "goda_paper")) if a in augs and b in augs]
+                                 ("goda", "goda_paper"), ("goda_paper", "synther_paper"), ("synther_paper", "none"))
+             if a in augs and b in augs]  # the last two: the paper's protocol (GODA mixed, SynthER alone)
     head = ["scenario", "log", "learner", "best"] + [f"{AUG_LABELS[a]} − {AUG_LABELS[b]}" for a, b in pairs]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     rows: list[list[str]] = []
