@@ -278,3 +278,101 @@ def test_goal_rankings_end_to_end(pressure_log, tmp_path, ranking):
     # a relative model samples again from its own file with its own ranking
     run_cli("tsc_goda.augment", "--dataset", pressure_log, "--from-model", tmp_path / "a" / "model.pt", "--samples",
             "50", "--top-n", "2", "--quiet", "--no-quality", "--out", tmp_path / "b", check=True)
+
+
+JINAN_TLS = [f"intersection_{i}_{j}" for i in range(1, 5) for j in range(1, 4)]
+
+
+def _action_log(folder, n_ep=4, T=30, seed=0):
+    """jinan_1's 12 intersections, two phases: phase A serves the pressure (the next pressure is about 1), phase B
+    does not (about 6); r = -|pressure(s')|, the phase one-hot of s' the action, actions uniformly random."""
+    rng = np.random.default_rng(seed)
+    n_int = len(JINAN_TLS)
+    rows = n_ep * n_int * T
+    ep = np.repeat(np.arange(n_ep), n_int * T).astype(np.int32)
+    inter = np.tile(np.repeat(np.arange(n_int), T), n_ep).astype(np.int16)
+    t = np.tile(np.arange(T), n_ep * n_int).astype(np.int32)
+    act = rng.integers(0, 2, rows)
+    obs = np.concatenate([np.eye(2, dtype=np.float32)[rng.integers(0, 2, rows)],
+                          (3 + rng.standard_normal((rows, 1))).astype(np.float32),
+                          rng.poisson(3, (rows, 1)).astype(np.float32)], 1)
+    nxt = obs.copy()
+    nxt[:, :2] = np.eye(2, dtype=np.float32)[act]
+    nxt[:, 2] = np.where(act == 0, 1.0, 6.0) + 0.3 * rng.standard_normal(rows)
+    d = {"observations": obs, "actions": act.astype(np.int64), "rewards": -np.abs(nxt[:, 2]).astype(np.float32),
+         "next_observations": nxt, "terminations": np.zeros(rows, bool), "truncations": t == T - 1,
+         "episode_ids": ep, "timesteps": t, "intersection_ids": inter}
+    d["returns_to_go"] = data.returns_to_go(d["rewards"], ep, inter, t)
+    names = ["phase_A", "phase_B", "efficient_pressure_NT", "running_NT"]
+    spec = [dict(name="phase_A", kind="onehot", group="phase", low=0.0, high=1.0),
+            dict(name="phase_B", kind="onehot", group="phase", low=0.0, high=1.0),
+            dict(name="efficient_pressure_NT", kind="signed", low=-10.0, high=20.0),
+            dict(name="running_NT", kind="count", low=0.0, high=40.0)]
+    data.save(folder, d, {"observation": "amp", "reward": "pressure", "observation_spec": spec,
+                          "observation_features": names, "action_phases": ["A", "B"], "intersections": JINAN_TLS,
+                          "scenario": {"name": "jinan_1"}})
+    return folder / "dataset.npz"
+
+
+@pytest.fixture(scope="module")
+def action_log(tmp_path_factory):
+    return _action_log(tmp_path_factory.mktemp("alog"))
+
+
+def test_counterfactual_context_joins_each_neighbours_state_at_the_same_episode_and_step(action_log):
+    from behavior_policies.advanced_colight import neighbour_graph
+    from tsc_goda.diffusion.dynamics import NEIGHBOURS, Context, log_network
+
+    d, meta = data.load(action_log)
+    ctx = Context.fit(d, meta, 2, log_network(meta))
+    index, _ = neighbour_graph(log_network(meta), JINAN_TLS, NEIGHBOURS)
+    assert ctx.dim == 4 + 2 + 12 + 2 * (NEIGHBOURS - 1)
+    rows = np.array([5, 777, 1400])
+    got = ctx._neighbour_features(d, rows).reshape(len(rows), NEIGHBOURS - 1, 2)
+    for r, g in zip(rows, got, strict=True):
+        for slot, j in enumerate(index[d["intersection_ids"][r], 1:]):
+            same = np.flatnonzero((d["episode_ids"] == d["episode_ids"][r]) & (d["timesteps"] == d["timesteps"][r])
+                                  & (d["intersection_ids"] == j))
+            assert len(same) == 1 and g[slot] == pytest.approx([d["observations"][same[0], 2],
+                                                                d["observations"][same[0], 3]])
+    cond = ctx.rows(d, rows, np.array([1, 0, 1]))
+    assert cond[:, 4:6].tolist() == [[0, 1], [1, 0], [0, 1]]  # the action asked for, not the logged one
+
+
+def test_counterfactual_model_learns_what_each_phase_does_and_writes_every_phase_at_logged_states(action_log,
+                                                                                                  tmp_path):
+    from tsc_goda.diffusion.dynamics import DynamicsDiffusion, draw_next_states
+
+    out = tmp_path / "cf"
+    run_cli("tsc_goda.augment", "--dataset", action_log, "--method", "counterfactual", "--profile", "test",
+            "--steps", "2000", "--samples", "400", "--agreement", "100", "--no-quality", "--quiet", "--out", out,
+            check=True)
+    real, meta = data.load(action_log)
+    syn, smeta = data.load(out / "dataset.npz")
+    src = np.load(out / "sources.npz", allow_pickle=False)
+    assert smeta["settings"]["method"] == "counterfactual" and len(syn["actions"]) == 400
+    assert syn["is_synthetic"].all() and sorted(set(syn["actions"].tolist())) == [0, 1]
+    # each state drawn once per phase, at rows of the log, with the log's own state
+    assert np.array_equal(syn["observations"], real["observations"][src["source_rows"]])
+    assert (np.bincount(src["source_rows"], minlength=len(real["actions"]))[src["source_rows"]] == 2).all()
+    assert (syn["next_observations"][:, :2].argmax(1) == syn["actions"]).all()  # the phase shown is the action
+    assert syn["rewards"] == pytest.approx(-np.abs(syn["next_observations"][:, 2]), abs=1e-5)  # r := r_hat(s')
+    # the model learned what each phase does: serving (A) leaves ~1 vehicle of pressure, not serving (B) ~6
+    model, _ = DynamicsDiffusion.load(out / "model.pt")
+    idx = np.arange(0, len(real["actions"]), 7)
+    arrays = {a: draw_next_states(model, real, idx, np.full(len(idx), a), meta["observation_spec"],
+                                  {"form": "neg_abs_sum", "features": ["efficient_pressure_NT"]}, seed=0,
+                                  num_steps=16)[0] for a in (0, 1)}
+    assert np.median(arrays[0]["next_observations"][:, 2]) == pytest.approx(1.0, abs=0.8)
+    assert np.median(arrays[1]["next_observations"][:, 2]) == pytest.approx(6.0, abs=0.8)
+    assert (arrays[0]["rewards"] > arrays[1]["rewards"]).mean() > 0.9
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--method", "counterfactual", "--goal-scale", "2"], "--goal-scale does not apply to --method counterfactual"),
+    (["--method", "counterfactual", "--validity", "none"], "--validity does not apply to --method counterfactual"),
+    (["--method", "goda", "--agreement", "1"], "--agreement applies to --method counterfactual"),
+])
+def test_counterfactual_options_are_scoped(action_log, tmp_path, extra, message):
+    res = run_cli("tsc_goda.augment", "--dataset", action_log, *extra, "--profile", "test", "--out", tmp_path / "x")
+    assert res.returncode == 2 and message in res.stderr

@@ -72,7 +72,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = cli.parser("python -m tsc_goda.augment", __doc__.splitlines()[0])
     p.add_argument("--dataset", default=None, help="offline log (dataset.npz from tsc_goda.collect); default: the "
                    "most recent log under runs/collect/")
-    p.add_argument("--method", default="goda", choices=("goda", "synther"))
+    p.add_argument("--method", default="goda", choices=METHODS, help="goda (goal-conditioned transitions), "
+                   "synther (unconditional ones), counterfactual (a model of the log's dynamics p(s' | s, a, "
+                   "context) asked what every phase would have done at logged states: tsc_goda.diffusion.dynamics)")
+    p.add_argument("--agreement", type=float, default=None, help="counterfactual: largest spread of the rewards of "
+                   f"two independent draws of a (state, phase) kept, in reward units (default {AGREEMENT})")
     p.add_argument("--synther-config", default=None, choices=SYNTHER_CONFIGS,
                    help="SynthER's denoiser: as published (width 2048, 6 ReLU blocks without LayerNorm, batch 1024; "
                         "the default with --profile paper) or matched to GODA's width and depth (the default "
@@ -138,6 +142,11 @@ def parse_args(argv=None) -> argparse.Namespace:
 
 
 GOAL_DEFAULTS = {"goal_selection": "return", "top_n": 0.1, "goal_scale": 1.2, "goal_ranking": "global"}
+METHODS = ("goda", "synther", "counterfactual")
+AGREEMENT = 2.0
+"""counterfactual: two draws of a (state, phase) whose rewards (r_hat(s'), vehicles of pressure) differ by more are
+dropped; a choice, about a fifth of the spread of a log's rewards on jinan_1 (std 11 on the fixed-time log): the
+fidelity check (results/counterfactual/) measures what the kept rows are worth"""
 TRAIN_OPTIONS = {"steps": "--steps", "width": "--width", "blocks": "--blocks", "batch_size": "--batch-size",
                  "emb_dim": "--emb-dim", "lr": "--lr", "conditioning": "--conditioning",
                  "count_transform": "--count-transform"}
@@ -173,6 +182,20 @@ def check_option_scope(args) -> None:
     goal_given = [f"--{k.replace('_', '-')}" for k in GOAL_DEFAULTS if getattr(args, k) is not None]
     args.goal_ranking_given = args.goal_ranking is not None
     ablations = [flag for k, flag in ABLATION_FLAGS.items() if getattr(args, k)]
+    if args.agreement is not None and args.method != "counterfactual":
+        raise UsageError("--agreement applies to --method counterfactual")
+    if args.method == "counterfactual":
+        scoped = goal_given + ablations + [f for f, v in (("--conditioning", args.conditioning),
+                                                          ("--count-transform", args.count_transform),
+                                                          ("--from-model", args.from_model)) if v is not None]
+        if args.validity != "project":
+            scoped.append("--validity")
+        if scoped:
+            raise UsageError(f"{scoped[0]} does not apply to --method counterfactual (no goals; its samples are "
+                             "always projected, r := r_hat(s'))")
+        args.agreement = AGREEMENT if args.agreement is None else args.agreement
+        if args.agreement < 0:
+            raise UsageError(f"--agreement must be >= 0; got {args.agreement}")
     if args.method == "synther":
         if goal_given:
             raise UsageError(f"{goal_given[0]} applies to --method goda; SynthER samples without goals")
@@ -202,6 +225,36 @@ def check_option_scope(args) -> None:
     args.lr = 3e-4 if args.lr is None else args.lr
 
 
+OUT_FILES = ("dataset.npz", "model.pt", "metadata.json", "quality.json", "quality.png", "checkpoint.pt")
+"""what a fresh augment run removes from its --out first"""
+LOG_META_KEYS = ("scenario", "observation", "observation_features", "observation_spec", "action_phases", "reward",
+                 "intersections", "delta_time", "yellow_time", "phases", "n_phases", "tls_phases", "num_seconds")
+"""the log's metadata a synthetic dataset carries over"""
+
+
+def override_profile(prof: dict, args) -> dict:
+    """The profile's settings with the command line's --steps, --heun-steps, --width, --blocks, --batch-size and
+    --emb-dim in place (in place, and returned)."""
+    for key, val in (("steps", args.steps), ("heun_steps", args.heun_steps), ("width", args.width),
+                     ("n_blocks", args.blocks), ("batch_size", args.batch_size), ("emb_dim", args.emb_dim)):
+        if val is not None:
+            prof[key] = val
+    return prof
+
+
+def start_out(args, settings: dict, files=OUT_FILES) -> Path | None:
+    """--dry-run: print the settings, None; else the run folder (resumable), without the files of an earlier run."""
+    if args.dry_run:
+        print(json.dumps(settings, indent=2, default=str))
+        return None
+    out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
+    print(f"augmenting into {out}", flush=True)
+    if not args.resume:
+        for f in files:
+            (out / f).unlink(missing_ok=True)
+    return out
+
+
 def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np.ndarray | None = None):
     prof = dict(PROFILES[args.profile])
     published = args.method == "synther" and args.synther_config == "published"
@@ -209,11 +262,7 @@ def build_configs(args, data_dim: int, rtg: np.ndarray, max_t: int, baseline: np
         prof.update(SYNTHER_PUBLISHED[args.profile])
     elif args.method == "synther" and args.profile == "cpu":
         prof["steps"] = SYNTHER_MATCHED_CPU_STEPS
-    for key, val in (("steps", args.steps), ("heun_steps", args.heun_steps), ("width", args.width),
-                     ("n_blocks", args.blocks), ("batch_size", args.batch_size),
-                     ("emb_dim", args.emb_dim)):
-        if val is not None:
-            prof[key] = val
+    override_profile(prof, args)
     synther = args.method == "synther"
     dcfg = DenoiserConfig(data_dim=data_dim, width=prof["width"], n_blocks=prof["n_blocks"], emb_dim=prof["emb_dim"],
                           conditioning="none" if synther else args.conditioning,
@@ -304,6 +353,10 @@ def run(args: argparse.Namespace) -> Path | None:
         raise UsageError("the dataset holds a single trajectory; return-prior goal selection needs several")
     check_goal_args(args, real)
     device = cli.resolve_device(args.device)
+    if args.method == "counterfactual":
+        from tsc_goda.diffusion.dynamics import run as run_counterfactual
+
+        return run_counterfactual(args, real, meta, device)
     if args.precision == "bf16" and device == "cuda":
         if not torch.cuda.is_bf16_supported():
             raise UsageError(f"--precision bf16: {torch.cuda.get_device_name(0)} has no bfloat16 support "
@@ -329,14 +382,9 @@ def run(args: argparse.Namespace) -> Path | None:
                 "validity": args.validity, "reward_tolerance": args.reward_tolerance,
                 "count_transform": args.count_transform, "reward_spec": rspec, "device": device, "seed": args.seed,
                 "model": mcfg.to_dict(), "train": asdict(tcfg), "from_model": args.from_model}
-    if args.dry_run:
-        print(json.dumps(settings, indent=2, default=str))
+    out = start_out(args, settings)
+    if out is None:
         return None
-    out = cli.resumable_out_dir(args.out, args.resume, args.overwrite)
-    print(f"augmenting into {out}", flush=True)
-    if not args.resume:
-        for f in ("dataset.npz", "model.pt", "metadata.json", "quality.json", "quality.png", "checkpoint.pt"):
-            (out / f).unlink(missing_ok=True)
     t0 = time.perf_counter()
     timings: dict = {}
     if args.from_model:
@@ -387,10 +435,7 @@ def run(args: argparse.Namespace) -> Path | None:
                 "source_sha256": _sha256(args.dataset), "settings": settings, "goals": goal_info,
                 "validity": vreport, "timings": timings, "parameters": count_parameters(model.net),
                 "training_history": history,
-                **{k: meta[k] for k in ("scenario", "observation", "observation_features", "observation_spec",
-                                        "action_phases", "reward", "intersections", "delta_time", "yellow_time",
-                                        "phases", "n_phases", "tls_phases", "num_seconds")
-                   if k in meta}}
+                **{k: meta[k] for k in LOG_META_KEYS if k in meta}}
     data.save(out, syn, syn_meta)
     if not args.no_quality:
         from tsc_goda.quality import plot_quality, quality_report

@@ -76,6 +76,9 @@ class ModelConfig:
 class TransitionDiffusion:
     """Denoiser + its EMA + codec, with training, sampling, save and load."""
 
+    codec_class = TransitionCodec
+    """what `load` rebuilds the codec as (a subclass generating other vectors names its own)"""
+
     def __init__(self, cfg: ModelConfig, codec: TransitionCodec, device: str = "cpu", seed: int = 0):
         self.cfg, self.codec, self.device = cfg, codec, torch.device(device)
         torch.manual_seed(seed)
@@ -100,14 +103,17 @@ class TransitionDiffusion:
             rtg = torch.stack([rtg, (b - self.cfg.baseline_mean) / self.cfg.baseline_std], dim=-1)
         return {"rtg": rtg, "timestep": t}
 
+    def goal_inputs(self, data: dict) -> tuple:
+        """The per-row arrays `goal` takes (indexed by the batch's rows): RTG, timestep, baseline (or None)."""
+        return data["returns_to_go"], data["timesteps"], data.get("goal_baseline")
+
     # --- training ------------------------------------------------------------------------------------------------
     def train(self, data: dict, tcfg: TrainConfig, out_dir: Path, seed: int, resume: bool = False,
               quiet: bool = False) -> dict:
         from tsc_goda.cli import progress
 
         x_all = torch.from_numpy(self.codec.encode(data)).to(self.device)
-        rtg_all, t_all = data["returns_to_go"], data["timesteps"]
-        base_all = data.get("goal_baseline")
+        inputs = self.goal_inputs(data)
         opt, sched = self.optimiser(tcfg)
         gen = torch.Generator().manual_seed(seed)
         ckpt = out_dir / "checkpoint.pt"
@@ -131,7 +137,7 @@ class TransitionDiffusion:
         while self.step < tcfg.steps:
             idx = torch.randint(0, len(x_all), (tcfg.batch_size,), generator=gen)
             rows = idx.numpy()
-            goal = self.goal(rtg_all[rows], t_all[rows], None if base_all is None else base_all[rows])
+            goal = self.goal(*(None if a is None else a[rows] for a in inputs))
             try:
                 loss = self.train_step(x_all[idx.to(self.device)], goal, opt, sched, tcfg, gen)
             except FloatingPointError:
@@ -221,7 +227,7 @@ class TransitionDiffusion:
             state = torch.load(path, map_location=device, weights_only=True)
         except Exception as exc:  # noqa: BLE001 - unpickling refusal or corrupt zip
             raise UsageError(f"model file '{path}' cannot be loaded safely: {exc}") from exc
-        model = cls(ModelConfig.from_dict(state["config"]), TransitionCodec.from_state(state["codec"]), device)
+        model = cls(ModelConfig.from_dict(state["config"]), cls.codec_class.from_state(state["codec"]), device)
         model.net.load_state_dict(state["net"])
         model.ema.load_state_dict(state["ema"])
         model.step = int(state["step"])
