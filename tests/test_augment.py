@@ -376,3 +376,11 @@ def test_counterfactual_model_learns_what_each_phase_does_and_writes_every_phase
 def test_counterfactual_options_are_scoped(action_log, tmp_path, extra, message):
     res = run_cli("tsc_goda.augment", "--dataset", action_log, *extra, "--profile", "test", "--out", tmp_path / "x")
     assert res.returncode == 2 and message in res.stderr
+
+
+def test_counterfactual_samples_only_the_phases_a_tls_has():
+    from tsc_goda.diffusion.dynamics import available_phases
+
+    meta = {"intersections": ["a", "b", "c"],
+            "tls_phases": {"a": {"states": ["GGrr", "rrGG"]}, "b": {"states": ["Grrr", "rrrr", "rrgG"]}}}
+    assert available_phases(meta, 3).tolist() == [[True, True, False], [True, False, True], [True, True, True]]

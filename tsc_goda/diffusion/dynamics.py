@@ -259,14 +259,16 @@ def log_network(meta: dict) -> Path:
 
 
 def available_phases(meta: dict, n_actions: int) -> np.ndarray:
-    """[intersections, n_actions]: the phases each TLS has (a partial TLS's missing ones are not sampled)."""
+    """[intersections, n_actions]: the phases each TLS has, from the log's `tls_phases` (a program with fewer green
+    phases than the action space, or a phase whose signal state turns nothing green, is not sampled); all of them
+    where the log does not say."""
     tls = list(meta.get("intersections") or [])
     phases = meta.get("tls_phases") or {}
     out = np.ones((len(tls), n_actions), bool)
     for i, t in enumerate(tls):
-        avail = (phases.get(t) or {}).get("available")
-        if avail is not None:
-            out[i, :len(avail)] = np.asarray(avail, bool)[:n_actions]
+        states = (phases.get(t) or {}).get("states")
+        if states is not None:
+            out[i] = [k < len(states) and any(c in "Gg" for c in states[k]) for k in range(n_actions)]
     return out
 
 
