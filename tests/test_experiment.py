@@ -748,3 +748,15 @@ def test_augment_seeds_give_each_augmented_set_one_draw_per_seed_and_the_log_alo
         validate_grid(dict(base, augment=dict(base["augment"], seed=0, seeds=[0, 1])))
     with pytest.raises(UsageError, match="distinct integers"):
         validate_grid(dict(base, augment=dict(base["augment"], seeds=[1, 1])))
+
+
+def test_counterfactual_is_an_augmentation_of_the_grid_without_goals(tmp_path):
+    from tsc_goda.experiment import plan
+
+    grid = validate_grid(dict(_grid(), augmentations=["none", "counterfactual"]))
+    augments = [t for wave in plan(grid, tmp_path)[0] for t in wave if t.stage == "augment"]
+    assert len(augments) == 1 and augments[0].key["method"] == "counterfactual"
+    assert not {"goal_scale", "top_n", "goal_selection", "synther_config"} & set(augments[0].key)
+    args = augments[0].args
+    assert args[args.index("--method") + 1] == "counterfactual" and "--goal-scale" not in args
+    assert "--synther-config" not in args

@@ -39,7 +39,7 @@ from tsc_goda import cli
 from tsc_goda.data import atomic_write_bytes, atomic_write_json
 from tsc_goda.errors import StageFailed, UsageError, unknown
 
-AUGMENTATIONS = ("none", "synther", "goda", "goda_paper", "synther_paper")
+AUGMENTATIONS = ("none", "synther", "goda", "goda_paper", "synther_paper", "counterfactual")
 PAPER_GODA = {"goal_selection": "return", "goal_ranking": "global", "goal_scale": 1.2, "top_n": 0.1,
               "count_transform": "none", "validity": "none"}
 """`goda_paper`: GODA as the paper has it -- its goals (return-prior, global ranking, lambda 1.2, top 10 %) and its
@@ -421,9 +421,10 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 for k in GATE_SWITCHES:  # likewise: only a switch that is on enters the key
                     if augv.get(k) and ak["method"] == "goda":
                         ak[k] = True
-                if method == "synther":  # no goals; its own denoiser configuration
+                if method in ("synther", "counterfactual"):  # no goals
                     for k in ("goal_scale", "top_n", "goal_selection"):
                         ak.pop(k)
+                if method == "synther":  # its own denoiser configuration
                     ak["synther_config"] = aug.get("synther_config",
                                                    "published" if ak["profile"] == "paper" else "matched")
                 a = Task("augment", ak, [], [src.hash], uses_torch=True, origin="[augment]" + (
@@ -438,7 +439,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                         if k in ak:
                             a.args += [f"--{k.replace('_', '-')}", str(ak[k])]
                     a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
-                else:
+                elif method == "synther":
                     a.args += ["--synther-config", ak["synther_config"]]
                 if ak["steps"] is not None:
                     a.args += ["--steps", str(ak["steps"])]
