@@ -37,6 +37,7 @@ def test_grid_results_have_one_row_per_run(local_run):
     out, stats = local_run
     rows = _rows(out / "results.csv")
     assert len(rows) == 2 and {r["augmentation"] for r in rows} == {"none", "goda"}
+    assert {r["augmentation"]: r["augment_seed"] for r in rows} == {"none": "", "goda": "0"}  # the draw
     for r in rows:
         assert float(r["average_travel_time"]) > 0 and float(r["train_seconds"]) > 0
         assert r["policy"].endswith("policy.pt")

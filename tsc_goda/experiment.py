@@ -707,7 +707,8 @@ def collect_results(rows: list[dict], cache: Path, finished_only: bool = False) 
         out.append({
             "scenario": r["scenario"], "controller": r["controller"], "log_fraction": r["log_fraction"],
             "augmentation": r["augmentation"],
-            "variant": r["variant"], "learner": r["learner"], "seed": r["seed"],
+            "variant": r["variant"], "augment_seed": r.get("augment_seed"), "learner": r["learner"],
+            "seed": r["seed"],
             **{k: m.get(k) for k in RESULT_METRICS},
             "collect_seconds": info("collect", tk["collect"]).get("wall_seconds"),
             "augment_seconds": info("augment", tk["augment"]).get("wall_seconds"),
