@@ -49,7 +49,8 @@ def describe(d: dict, meta: dict) -> dict:
     run_cols = [i for i, n in enumerate(names) if n.startswith("running_")]
     run = {n.split("_", 1)[-1]: obs[:, i] for i, n in enumerate(names) if n.startswith("running_")}
     phase_pressure = np.stack([sum(pres[m] for m in movements_of(p)) for p in phases], 1)
-    phase_demand = np.stack([sum(run[m] for m in movements_of(p)) for p in phases], 1)
+    none = np.zeros(len(obs))  # a movement the observation has no running count for
+    phase_demand = np.stack([sum(run.get(m, none) for m in movements_of(p)) for p in phases], 1)
     mp = phase_pressure.argmax(1)
     # the fixed-time plan cycles the four main phases, each held two decision steps: from a main phase it keeps the
     # phase or moves to the next one
