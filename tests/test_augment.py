@@ -381,6 +381,9 @@ def test_counterfactual_options_are_scoped(action_log, tmp_path, extra, message)
 def test_counterfactual_samples_only_the_phases_a_tls_has():
     from tsc_goda.diffusion.dynamics import available_phases
 
+    # a: a program of 2 green phases; b: a partial TLS whose 2nd phase is missing (its state still shows a
+    # permissive right turn, g); c: nothing said
     meta = {"intersections": ["a", "b", "c"],
-            "tls_phases": {"a": {"states": ["GGrr", "rrGG"]}, "b": {"states": ["Grrr", "rrrr", "rrgG"]}}}
+            "tls_phases": {"a": {"states": ["GGrr", "rrGG"]},
+                           "b": {"states": ["Grrr", "rrrg", "rrgG"], "available": [True, False, True]}}}
     assert available_phases(meta, 3).tolist() == [[True, True, False], [True, False, True], [True, True, True]]

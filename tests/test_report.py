@@ -617,3 +617,13 @@ def test_statistics_compare_the_papers_protocol_where_the_grid_ran_it(tmp_path):
     assert "| GODA-paper − SynthER-paper | SynthER-paper − Original |" in head
     cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
     assert "| SynthER-paper |" in cell and "| +15.0 [" in cell and "| -20.0 [" in cell
+
+
+def test_a_draw_picked_twice_gets_its_seeds_resampled_twice():
+    from tsc_goda.report import Draws
+
+    a = np.array([0.0, 10.0, 20.0])  # a seed-resampled mean varies by var(a) / 3 = 22.2
+    boot = Draws([a, a.copy()]).resample(np.random.default_rng(0), 40_000)
+    # the draws alike: the mean of two independent seed resamples, 11.1 (reusing one resample for a draw picked
+    # twice would give 16.7)
+    assert boot.var() == pytest.approx(a.var() / 3 / 2, rel=0.05)

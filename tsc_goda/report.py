@@ -19,7 +19,7 @@ from tsc_goda import cli
 from tsc_goda.errors import UsageError
 
 AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_paper": "GODA-paper",
-              "synther_paper": "SynthER-paper"}
+              "synther_paper": "SynthER-paper", "counterfactual": "Counterfactual"}
 """`synther_paper`: SynthER's samples alone (the paper's protocol for its baselines), `goda_paper`: GODA as the paper
 has it, on the log + its samples"""
 LEARNER_LABELS = {"bc": "BC", "bcq": "BCQ", "cql": "CQL", "datalight": "DataLight"}
@@ -669,9 +669,13 @@ class Draws:
         return float(np.mean([d.mean() for d in self.draws]))
 
     def resample(self, rng, n_boot: int) -> np.ndarray:
-        pick = rng.integers(0, len(self.draws), (n_boot, len(self.draws)))
-        means = np.stack([d[rng.integers(0, len(d), (n_boot, len(d)))].mean(1) for d in self.draws], axis=1)
-        return np.take_along_axis(means, pick, axis=1).mean(1)
+        k = len(self.draws)
+        pick = rng.integers(0, k, (n_boot, k))
+        total = np.zeros(n_boot)
+        for j in range(k):  # each slot's draw gets its own seed resample, also where a draw is picked twice
+            means = np.stack([d[rng.integers(0, len(d), (n_boot, len(d)))].mean(1) for d in self.draws], axis=1)
+            total += np.take_along_axis(means, pick[:, j:j + 1], axis=1)[:, 0]
+        return total / k
 
 
 def cell_runs(g: pd.DataFrame, metric: str) -> np.ndarray | Draws:
@@ -941,7 +945,8 @@ def statistics(df: pd.DataFrame, beh: pd.DataFrame | None = None, metric: str = 
            f"per-cell tests: {int((p < 0.05).sum())} have p < 0.05 unadjusted, {int(bh.sum())} survive "
            f"Benjamini-Hochberg, {int(fwer.sum())} survive Holm at 5 % family-wise. With 3 seeds a side the "
            "percentile bootstrap covers a true difference about 80 % of the time, not 95 % "
-           "(results/statistics/coverage.py): a * without ‡ is a weak claim.", "", *lines, "",
+           "(results/statistics/coverage.py): a * without ‡ is a weak claim. In the pooled rows below, † = "
+           "Welch's t interval of the pooled difference excludes 0 too.", "", *lines, "",
            f"GODA is best in **{n_best} of {n_cells}** (scenario, log, learner) cells.", ""]
     left = left_out_of_city_averages(zip(df["scenario"], df["controller"], strict=True))
     out += ["City averages (the mean over the city's (scenario, log) cells, as the paper's average rows; the "

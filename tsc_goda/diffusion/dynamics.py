@@ -220,8 +220,8 @@ def counterfactuals(model: DynamicsDiffusion, data: dict, idx: np.ndarray, avail
                     batch_size: int = 4096, quiet: bool = True) -> tuple[dict, np.ndarray, dict]:
     """Every available phase at each state row `idx` (`available`: [n_intersections, n_actions] bool), `draws`
     independent draws each; rows whose draws' rewards span more than `agreement` are dropped. Returns (the first
-    draw's arrays for the kept rows with their source rows as `source_rows`, the keep mask over all (row, phase)
-    pairs, a report)."""
+    draw's arrays for the kept rows with their source rows as `source_rows`, the keep mask over the available
+    (row, phase) pairs, a report)."""
     n_actions = model.context.n_actions
     rows = np.repeat(idx, n_actions)
     acts = np.tile(np.arange(n_actions), len(idx))
@@ -259,16 +259,19 @@ def log_network(meta: dict) -> Path:
 
 
 def available_phases(meta: dict, n_actions: int) -> np.ndarray:
-    """[intersections, n_actions]: the phases each TLS has, from the log's `tls_phases` (a program with fewer green
-    phases than the action space, or a phase whose signal state turns nothing green, is not sampled); all of them
-    where the log does not say."""
+    """[intersections, n_actions]: the phases each TLS has, from the log's `tls_phases`: its `available` flags (a
+    partial TLS's missing phases, which the env answers by holding the current one), else its states (a program with
+    fewer green phases than the action space); all of them where the log does not say."""
     tls = list(meta.get("intersections") or [])
     phases = meta.get("tls_phases") or {}
     out = np.ones((len(tls), n_actions), bool)
     for i, t in enumerate(tls):
-        states = (phases.get(t) or {}).get("states")
-        if states is not None:
-            out[i] = [k < len(states) and any(c in "Gg" for c in states[k]) for k in range(n_actions)]
+        info = phases.get(t) or {}
+        if info.get("available") is not None:
+            avail = list(info["available"])
+            out[i] = [k < len(avail) and bool(avail[k]) for k in range(n_actions)]
+        elif info.get("states") is not None:
+            out[i] = [k < len(info["states"]) for k in range(n_actions)]
     return out
 
 

@@ -142,6 +142,7 @@ class TrafficSignalEnv(ParallelEnv):
         """Per TLS, what each action shows: its signal state and the movements it serves (a program's phases differ
         between TLSs; a movement set's are the same everywhere), and the all-red clearance."""
         return {m.tls_id: {"states": list(m.green_states), "red_time": m.red_time,
+                           "available": [bool(x) for x in m.available[:len(m.green_states)]],
                            "movements": [[MOVEMENTS[i] for i in mv] for mv in m.phase_movements[:len(m.green_states)]],
                            **({"program": m.program["id"]} if m.program else {})} for m in self.maps}
 
