@@ -54,17 +54,23 @@ def _pressure_log(folder, n_ep=8, n_int=4, T=24, seed=0):
     traj = np.repeat(np.arange(n_traj), T)
     ep, inter = (traj // n_int).astype(np.int32), (traj % n_int).astype(np.int16)
     t = np.tile(np.arange(T), n_traj).astype(np.int32)
+    return _save_pressure_log(folder, obs, actions, rew, nxt, ep, inter, t, running_high=20.0)
+
+
+def _save_pressure_log(folder, obs, actions, rew, nxt, ep, inter, t, running_high: float, **meta):
+    """An amp-like log of features [phase_A, phase_B, efficient_pressure_NT, running_NT], actions A / B and the
+    reward a function of s', saved with its spec (`meta`: more metadata)."""
     d = {"observations": obs, "actions": actions.astype(np.int64), "rewards": rew.astype(np.float32),
-         "next_observations": nxt, "terminations": np.zeros(len(t), bool), "truncations": t == T - 1,
+         "next_observations": nxt, "terminations": np.zeros(len(t), bool), "truncations": t == t.max(),
          "episode_ids": ep, "timesteps": t, "intersection_ids": inter}
     d["returns_to_go"] = data.returns_to_go(d["rewards"], ep, inter, t)
     names = ["phase_A", "phase_B", "efficient_pressure_NT", "running_NT"]
     spec = [dict(name="phase_A", kind="onehot", group="phase", low=0.0, high=1.0),
             dict(name="phase_B", kind="onehot", group="phase", low=0.0, high=1.0),
             dict(name="efficient_pressure_NT", kind="signed", low=-10.0, high=20.0),
-            dict(name="running_NT", kind="count", low=0.0, high=20.0)]
+            dict(name="running_NT", kind="count", low=0.0, high=running_high)]
     data.save(folder, d, {"observation": "amp", "reward": "pressure", "observation_spec": spec,
-                          "observation_features": names, "action_phases": ["A", "B"]})
+                          "observation_features": names, "action_phases": ["A", "B"], **meta})
     return folder / "dataset.npz"
 
 
@@ -299,19 +305,8 @@ def _action_log(folder, n_ep=4, T=30, seed=0):
     nxt = obs.copy()
     nxt[:, :2] = np.eye(2, dtype=np.float32)[act]
     nxt[:, 2] = np.where(act == 0, 1.0, 6.0) + 0.3 * rng.standard_normal(rows)
-    d = {"observations": obs, "actions": act.astype(np.int64), "rewards": -np.abs(nxt[:, 2]).astype(np.float32),
-         "next_observations": nxt, "terminations": np.zeros(rows, bool), "truncations": t == T - 1,
-         "episode_ids": ep, "timesteps": t, "intersection_ids": inter}
-    d["returns_to_go"] = data.returns_to_go(d["rewards"], ep, inter, t)
-    names = ["phase_A", "phase_B", "efficient_pressure_NT", "running_NT"]
-    spec = [dict(name="phase_A", kind="onehot", group="phase", low=0.0, high=1.0),
-            dict(name="phase_B", kind="onehot", group="phase", low=0.0, high=1.0),
-            dict(name="efficient_pressure_NT", kind="signed", low=-10.0, high=20.0),
-            dict(name="running_NT", kind="count", low=0.0, high=40.0)]
-    data.save(folder, d, {"observation": "amp", "reward": "pressure", "observation_spec": spec,
-                          "observation_features": names, "action_phases": ["A", "B"], "intersections": JINAN_TLS,
-                          "scenario": {"name": "jinan_1"}})
-    return folder / "dataset.npz"
+    return _save_pressure_log(folder, obs, act, -np.abs(nxt[:, 2]), nxt, ep, inter, t, running_high=40.0,
+                              intersections=JINAN_TLS, scenario={"name": "jinan_1"})
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,15 @@ from tests.conftest import ROOT, write_csv
 from tsc_goda.report import make_report
 
 HEADER = ["scenario", "controller", "augmentation", "learner", "seed", "average_travel_time"]
+
+
+def _statistics(tmp_path, rows, header=HEADER) -> str:
+    """statistics.md of a report on `rows` written as a results.csv."""
+    res = tmp_path / "res"
+    res.mkdir()
+    write_csv(res / "results.csv", rows, header)
+    make_report(res, tmp_path / "rep")
+    return (tmp_path / "rep" / "statistics.md").read_text()
 ROWS = [
     # scenario, controller, augmentation, learner, seed, att
     ("jinan_1", "fixed_time", "none", "cql", 0, 300.0), ("jinan_1", "fixed_time", "none", "cql", 1, 310.0),
@@ -140,11 +149,7 @@ def test_one_seed_gets_no_interval_and_no_star(tmp_path):
     """The quick pipeline trains one seed: a bootstrap of one value has zero width and would "exclude" 0."""
     rows = [("jinan_1", "fixed_time", a, "cql", 0, t) for a, t in (("none", 300.0), ("synther", 290.0),
                                                                     ("goda", 280.0))]
-    res = tmp_path / "res"
-    res.mkdir()
-    write_csv(res / "results.csv", rows, HEADER)
-    make_report(res, tmp_path / "rep")
-    st = (tmp_path / "rep" / "statistics.md").read_text()
+    st = _statistics(tmp_path, rows)
     cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
     assert "-20.0 (-6.7 %) (one seed: no interval)" in cell and "*" not in cell and "[" not in cell
     city_row = next(ln for ln in st.splitlines() if ln.startswith("| Jinan | CQL"))
@@ -608,11 +613,7 @@ def test_statistics_compare_the_papers_protocol_where_the_grid_ran_it(tmp_path):
         for aug, tt in (("none", 300.0), ("synther", 290.0), ("goda", 292.0), ("goda_paper", 295.0),
                         ("synther_paper", 280.0)):
             rows.append(("jinan_1", "fixed_time", aug, "cql", seed, tt + noise))
-    res = tmp_path / "res"
-    res.mkdir()
-    write_csv(res / "results.csv", rows, HEADER)
-    make_report(res, tmp_path / "rep")
-    st = (tmp_path / "rep" / "statistics.md").read_text()
+    st = _statistics(tmp_path, rows)
     head = next(ln for ln in st.splitlines() if ln.startswith("| scenario | log | learner"))
     assert "| GODA-paper − SynthER-paper | SynthER-paper − Original |" in head
     cell = next(ln for ln in st.splitlines() if ln.startswith("| jinan_1 | fixed_time | CQL"))
