@@ -761,3 +761,29 @@ def test_counterfactual_is_an_augmentation_of_the_grid_without_goals(tmp_path):
     args = augments[0].args
     assert args[args.index("--method") + 1] == "counterfactual" and "--goal-scale" not in args
     assert "--synther-config" not in args
+
+
+def test_an_augment_method_table_sets_that_generator_alone(tmp_path):
+    from tsc_goda.experiment import plan
+
+    base = _grid()
+    grid = validate_grid(dict(base, augmentations=["none", "synther", "synther_paper", "counterfactual"],
+                              augment=dict(base["augment"], agreement=3.0,
+                                           counterfactual={"steps": 400}, synther={"samples": 64})))
+    augments = {t.key["method"]: t for wave in plan(grid, tmp_path)[0] for t in wave if t.stage == "augment"}
+    assert set(augments) == {"synther", "counterfactual"}  # synther_paper shares synther's task
+    cf, sy = augments["counterfactual"], augments["synther"]
+    assert (cf.key["steps"], cf.key["samples"], cf.key["agreement"]) == (400, 128, 3.0)
+    assert cf.args[cf.args.index("--steps") + 1] == "400" and cf.args[cf.args.index("--agreement") + 1] == "3.0"
+    assert (sy.key["steps"], sy.key["samples"]) == (100, 64) and "agreement" not in sy.key
+    assert "--agreement" not in sy.args and sy.args[sy.args.index("--samples") + 1] == "64"
+    # without the tables the keys are those grids had before tables existed: their caches stay valid
+    plain = validate_grid(dict(base, augmentations=["none", "counterfactual"]))
+    (old,) = [t for wave in plan(plain, tmp_path)[0] for t in wave if t.stage == "augment"]
+    assert set(old.key) == {"dataset", "method", "profile", "samples", "seed", "steps"}
+    with pytest.raises(UsageError, match=r"\[augment.counterfactual\]"):
+        validate_grid(dict(base, augment=dict(base["augment"], counterfactual={"seeds": [0, 1]})))
+    with pytest.raises(UsageError, match="counterfactual method"):
+        validate_grid(dict(base, augment=dict(base["augment"], goda={"agreement": 1.0})))
+    with pytest.raises(UsageError, match="must be a table"):
+        validate_grid(dict(base, augment=dict(base["augment"], synther=3)))

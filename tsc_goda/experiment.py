@@ -87,10 +87,14 @@ class Task:
 SECTION_KEYS = {
     "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
     "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "seeds",
-                "steps", "heun_steps", "precision", "synther_config", *GATE_SWITCHES),
+                "steps", "heun_steps", "precision", "synther_config", "agreement", *GATE_SWITCHES,
+                *("synther", "goda", "counterfactual")),
     "evaluate": ("episodes", "seed"),
 }
 """what each stage's table of a grid may set ([train] takes any of train's options: its parser checks them)"""
+AUGMENT_METHOD_TABLES = ("synther", "goda", "counterfactual")
+"""[augment.<method>]: settings for one generator alone (`steps = 20000` for the counterfactual dynamics model while
+SynthER and GODA keep the profile's budget); goda's table serves goda_paper too, synther's synther_paper"""
 GRID_KEYS = ("scenarios", "controllers", "augmentations", "learners", "seeds", "log_fractions",
              "reference_controllers", "view_learners", "learner_variants", "variants", *SECTION_KEYS, "train",
              "observations")
@@ -190,6 +194,17 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
         for k in grid[section]:
             if k not in keys:
                 raise _not_a_setting(name, f"[{section}]", k, keys)
+            if section == "augment" and k in AUGMENT_METHOD_TABLES:
+                table, allowed = grid[section][k], [x for x in keys if x not in (*AUGMENT_METHOD_TABLES, "seed",
+                                                                                  "seeds")]
+                if not isinstance(table, dict):
+                    raise UsageError(f"{name}: [augment] {k} must be a table ([augment.{k}])")
+                for kk in table:
+                    if kk not in allowed:
+                        raise _not_a_setting(name, f"[augment.{k}]", kk, allowed)
+    for k in ("synther", "goda"):
+        if "agreement" in grid["augment"].get(k, {}):
+            raise UsageError(f"{name}: [augment.{k}] agreement: agreement applies to the counterfactual method")
     draws = grid["augment"].get("seeds")
     if draws is not None:  # augmentation draws: every augmented training set generated once per seed
         if "seed" in grid["augment"]:
@@ -399,10 +414,12 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
             trn_over = {k: over.pop(k) for k in ("synthetic_weight",) if k in over}
             if augmentation in SYNTHETIC_ONLY:
                 trn_over["synthetic_only"] = True
-            augv = dict(aug, **over, **(PAPER_GODA if augmentation == "goda_paper" else {}))
+            method = {"goda_paper": "goda", "synther_paper": "synther"}.get(augmentation, augmentation)
+            own = aug.get(method, {}) if method in AUGMENT_METHOD_TABLES else {}
+            augv = dict({k: v for k, v in aug.items() if k not in AUGMENT_METHOD_TABLES}, **own, **over,
+                        **(PAPER_GODA if augmentation == "goda_paper" else {}))
             datasets, a = [str(log)], None
             if augmentation != "none":
-                method = {"goda_paper": "goda", "synther_paper": "synther"}.get(augmentation, augmentation)
                 ak = {"dataset": src.hash, **({"observation": obs} if len(views) > 1 else {}),
                       "method": method,
                       "profile": augv.get("profile", "cpu"),
@@ -424,8 +441,10 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 if method in ("synther", "counterfactual"):  # no goals
                     for k in ("goal_scale", "top_n", "goal_selection"):
                         ak.pop(k)
+                if method == "counterfactual" and augv.get("agreement") is not None:  # only when set
+                    ak["agreement"] = float(augv["agreement"])
                 if method == "synther":  # its own denoiser configuration
-                    ak["synther_config"] = aug.get("synther_config",
+                    ak["synther_config"] = augv.get("synther_config",
                                                    "published" if ak["profile"] == "paper" else "matched")
                 a = Task("augment", ak, [], [src.hash], uses_torch=True, origin="[augment]" + (
                     f" with [[variants]] '{variant['name']}'" if variant["name"] else ""))
@@ -441,6 +460,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += [f"--{k.replace('_', '-')}" for k in GATE_SWITCHES if k in ak]
                 elif method == "synther":
                     a.args += ["--synther-config", ak["synther_config"]]
+                if "agreement" in ak:
+                    a.args += ["--agreement", str(ak["agreement"])]
                 if ak["steps"] is not None:
                     a.args += ["--steps", str(ak["steps"])]
                 if "heun_steps" in ak:
