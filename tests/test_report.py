@@ -532,6 +532,9 @@ def test_headline_is_the_mean_over_cells_of_relative_differences_with_a_hierarch
                                                                               ("synther", 290.0))], columns=HEADER)
     single = headline(one)
     assert single["low_pct"].isna().all() and "(no interval)" in headline_markdown(single)
+    other = headline(one, comparisons=(("synther", "none"),))  # a study's own pairs (results/counterfactual/)
+    assert other["comparison"].unique().tolist() == ["SynthER − Original"]
+    assert other["difference_pct"].iloc[0] == pytest.approx(100 * (290 - 300) / 300, abs=0.005)
 
 
 def test_two_networks_with_one_file_name_keep_apart_in_a_report():

@@ -990,8 +990,8 @@ LOG_LABELS = {"fixed_time": "fixed time", "max_pressure": "max pressure", "advan
 
 
 def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int = 10_000, level: float = 0.95,
-             seed: int = 0) -> pd.DataFrame:
-    """GODA - Original and GODA - SynthER in % of the second's travel time, per learner and kind of log and over
+             seed: int = 0, comparisons=HEADLINE_PAIRS) -> pd.DataFrame:
+    """GODA - Original and GODA - SynthER (or the (a, b) `comparisons` given) in % of the second's travel time, per learner and kind of log and over
     every log ("all"): the mean over (scenario, log) cells of each cell's relative difference of seed means, with a
     hierarchical percentile bootstrap interval (the cells resampled, then the augmentation draws of a training set
     that has several, then the training seeds), so the interval says how far the average would move over other
@@ -1005,7 +1005,7 @@ def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int 
     learners = list(dict.fromkeys(runs["learner"]))
     logs = [c for c in (*LOG_LABELS, *dict.fromkeys(runs["controller"])) if c in set(runs["controller"])]
     for ln in learners:
-        for a, b in HEADLINE_PAIRS:
+        for a, b in comparisons:
             for log in (*dict.fromkeys(logs), "all"):
                 pairs = [(cells[(ln, c, sc, a)], cells[(ln, c, sc, b)]) for (l2, c, sc, aug) in cells
                          if l2 == ln and aug == a and (log == "all" or c == log) and (ln, c, sc, b) in cells]

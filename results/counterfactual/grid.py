@@ -1,0 +1,165 @@
+"""The counterfactual augmentation's grid (issue 50, item 4): log + counterfactual against the log alone and against
+log + SynthER, per (scenario, log, epsilon) cell and pooled over cells.
+
+    python results/counterfactual/grid.py --eps0 GRID0/results.csv --eps01 GRID01/results.csv \
+        --evidence results/tsc_cpu/results.csv --out results/counterfactual
+
+GRID0 is `experiments/counterfactual_grid_eps0.toml`'s folder (the log alone, SynthER and counterfactual on the
+epsilon-0 logs), GRID01 `experiments/counterfactual_grid.toml`'s (counterfactual on the evidence grid's epsilon-0.1
+logs); the epsilon-0.1 logs' Original and SynthER rows are the evidence grid's (`--evidence`: the same collections,
+whose datasets' sha256 the grid reproduces, the same training budgets and evaluation seeds). Writes
+`grid_results.csv` (the rows used, with an `epsilon` column and without the cache paths), `grid.md` (per-cell
+table, per-cell Welch tests with Benjamini-Hochberg over them, pooled hierarchical intervals) and `grid.json`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from tsc_goda import report
+
+LEARNERS = ("cql", "bcq_tau0.1")
+SETS = ("none", "synther", "counterfactual")
+PAIRS = (("counterfactual", "synther"), ("counterfactual", "none"), ("synther", "none"))
+KEEP = ["epsilon", "scenario", "controller", "augmentation", "augment_seed", "learner", "seed", "average_travel_time",
+        "delay_inclusive_travel_time", "throughput", "teleports", "transitions", "augment_seconds", "train_seconds"]
+TARGET_PCT = -1.5
+"""issue 50's target: log + counterfactual at least 1.5 % faster than log + SynthER, on average over the logs"""
+
+
+def load(eps0: Path | None, eps01: Path | None, evidence: Path | None) -> pd.DataFrame:
+    parts = []
+    if eps0 is not None:
+        parts.append(pd.read_csv(eps0).assign(epsilon=0.0))
+    if eps01 is not None:
+        cf = pd.read_csv(eps01).assign(epsilon=0.1)
+        parts.append(cf)
+        if evidence is not None:
+            ev = report.headline_runs(pd.read_csv(evidence))
+            cells = set(zip(cf["scenario"], cf["controller"]))
+            ev = ev[np.array([c in cells for c in zip(ev["scenario"], ev["controller"])])
+                    & ev["augmentation"].isin(["none", "synther"]) & ev["learner"].isin(cf["learner"].unique())
+                    & ev["seed"].isin(cf["seed"].unique())]
+            parts.append(ev.assign(epsilon=0.1, augment_seed=np.where(ev["augmentation"] == "none", np.nan, 0)))
+    df = pd.concat(parts, ignore_index=True)
+    df = df[df["learner"].isin(LEARNERS) & df["augmentation"].isin(SETS)]
+    df.loc[df["augmentation"] == "none", "augment_seed"] = np.nan
+    return df[[c for c in KEEP if c in df]].sort_values(["epsilon", "scenario", "controller", "learner",
+                                                         "augmentation", "seed"]).reset_index(drop=True)
+
+
+def cell_key(row) -> str:
+    return f"{row['scenario']}/{row['controller']}/eps{row['epsilon']:g}"
+
+
+def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFrame:
+    """One row per (cell, learner): each set's mean ± std over its runs, and counterfactual - SynthER and
+    counterfactual - Original with Welch intervals over training seeds and their p-values."""
+    rows = []
+    for (eps, sc, ctl, ln), g in df.groupby(["epsilon", "scenario", "controller", "learner"], sort=True):
+        runs = {a: report.cell_runs(g[g["augmentation"] == a], metric) for a in SETS}
+        if any(len(r) == 0 for r in runs.values()):
+            continue
+        row = {"epsilon": eps, "scenario": sc, "controller": ctl, "learner": ln}
+        for a, r in runs.items():
+            v = np.asarray(r.draws if isinstance(r, report.Draws) else r, float).ravel()
+            row[a] = float(r.mean())
+            row[f"{a}_sd"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
+            row[f"{a}_n"] = len(v)
+        for a, b in PAIRS[:2]:
+            d, lo, hi = report.welch_diff([runs[a]], [runs[b]])
+            row[f"{a}-{b}"], row[f"{a}-{b}_lo"], row[f"{a}-{b}_hi"] = d, lo, hi
+            row[f"{a}-{b}_pct"] = 100 * d / runs[b].mean()
+            row[f"{a}-{b}_p"] = report.welch_p([runs[a]], [runs[b]])
+        rows.append(row)
+    t = pd.DataFrame(rows)
+    for a, b in PAIRS[:2]:  # Benjamini-Hochberg over each comparison's per-cell tests
+        t[f"{a}-{b}_bh"] = report.benjamini_hochberg(t[f"{a}-{b}_p"].to_numpy())
+    return t
+
+
+def pooled(df: pd.DataFrame, n_boot: int = 10_000) -> pd.DataFrame:
+    """The mean over cells of each cell's relative difference, with a hierarchical bootstrap interval (cells, then
+    the training seeds; one draw per augmented set here), per learner, over every cell and per epsilon; the
+    `controller` column of the report's headline carries the cell so that `log` groups by epsilon."""
+    out = []
+    for label, sub in (("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))):
+        h = report.headline(sub.assign(controller=[f"eps{e:g}" for e in sub["epsilon"]],
+                                       scenario=[f"{s}/{c}" for s, c in zip(sub["scenario"], sub["controller"])]),
+                            n_boot=n_boot, comparisons=PAIRS)
+        h = h[h["log"] == "all"].assign(logs=label)
+        out.append(h)
+    both = []  # the two learners together: cells are (log, learner) pairs
+    for label, sub in (("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))):
+        h = report.headline(sub.assign(controller=[f"eps{e:g}" for e in sub["epsilon"]],
+                                       scenario=[f"{s}/{c}/{ln}" for s, c, ln in
+                                                 zip(sub["scenario"], sub["controller"], sub["learner"])],
+                                       learner="both"), n_boot=n_boot, comparisons=PAIRS)
+        both.append(h[h["log"] == "all"].assign(logs=label))
+    return pd.concat(out + both, ignore_index=True).drop(columns="log")
+
+
+def _fmt(x: float, sd: float) -> str:
+    return f"{x:.1f} ± {sd:.1f}" if np.isfinite(sd) else f"{x:.1f}"
+
+
+def markdown(cells: pd.DataFrame, pool: pd.DataFrame) -> str:
+    lines = ["Per cell: mean ± std over the training seeds, s; differences with Welch's 95 % interval over training "
+             "seeds; `‡`: survives Benjamini-Hochberg at 5 % over the "
+             f"{len(cells)} cells of that comparison; `*`: p < 0.05 unadjusted.", "",
+             "| log | learner | Original | SynthER | Counterfactual | CF − SynthER | CF − Original |",
+             "|---|---|---|---|---|---|---|"]
+    for _, r in cells.iterrows():
+        diffs = []
+        for a, b in PAIRS[:2]:
+            k = f"{a}-{b}"
+            mark = "‡" if r[f"{k}_bh"] else "*" if r[f"{k}_p"] < 0.05 else ""
+            diffs.append(f"{r[k]:+.1f} [{r[k + '_lo']:+.1f}, {r[k + '_hi']:+.1f}] ({r[k + '_pct']:+.1f} %){mark}")
+        lines.append(f"| {r['scenario']} {report.LOG_LABELS.get(r['controller'], r['controller'])} ε {r['epsilon']:g} "
+                     f"| {report.learner_label(r['learner'])} | {_fmt(r['none'], r['none_sd'])} | "
+                     f"{_fmt(r['synther'], r['synther_sd'])} | {_fmt(r['counterfactual'], r['counterfactual_sd'])} | "
+                     f"{diffs[0]} | {diffs[1]} |")
+    lines += ["", "Pooled: the mean over cells of each cell's difference in % of the second set's travel time, with a "
+              "95 % hierarchical percentile-bootstrap interval (cells resampled, then each picked cell's training "
+              "seeds); `both`: the cells are (log, learner) pairs. Negative: the first set's policies are faster.", "",
+              "| learner | logs | comparison | cells | difference | 95 % interval |", "|---|---|---|---|---|---|"]
+    for _, r in pool.iterrows():
+        ln = "both" if r["learner"] == "both" else report.learner_label(r["learner"])
+        lines.append(f"| {ln} | {r['logs']} | {r['comparison']} | {r['cells']} | {r['difference_pct']:+.2f} % | "
+                     f"[{r['low_pct']:+.2f}, {r['high_pct']:+.2f}] |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--eps0", type=Path, help="results.csv of experiments/counterfactual_grid_eps0.toml")
+    p.add_argument("--eps01", type=Path, help="results.csv of experiments/counterfactual_grid.toml")
+    p.add_argument("--evidence", type=Path, help="the evidence grid's results.csv (epsilon-0.1 Original, SynthER)")
+    p.add_argument("--rows", type=Path, help="a grid_results.csv written before, in place of the three above")
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--n-boot", type=int, default=10_000)
+    a = p.parse_args(argv)
+    df = pd.read_csv(a.rows) if a.rows else load(a.eps0, a.eps01, a.evidence)
+    a.out.mkdir(parents=True, exist_ok=True)
+    if not a.rows:
+        df.to_csv(a.out / "grid_results.csv", index=False)
+    cells = per_cell(df)
+    pool = pooled(df, a.n_boot)
+    (a.out / "grid.md").write_text(markdown(cells, pool))
+    cf_syn = pool[(pool["learner"] == "both") & (pool["logs"] == "all")
+                  & (pool["comparison"] == "Counterfactual − SynthER")]
+    summary = {"cells": cells.to_dict("records"), "pooled": pool.to_dict("records"),
+               "target_pct": TARGET_PCT,
+               "target_met": bool(len(cf_syn) and cf_syn["difference_pct"].iloc[0] <= TARGET_PCT
+                                  and cf_syn["high_pct"].iloc[0] < 0)}
+    (a.out / "grid.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
+    print((a.out / "grid.md").read_text())
+
+
+if __name__ == "__main__":
+    main()
