@@ -10,13 +10,13 @@ from tsc_goda import data
 
 minari = pytest.importorskip("minari")
 
-DATASET_ID = "tsc_goda/single_intersection_fixed_time-v0"
+DATASET_ID = "tsc_goda/single_intersection/fixed_time-v0"
 
 
 def test_export_then_import_gives_the_same_arrays(single_log, tmp_path):
     run_cli("tsc_goda.data", "export", "--format", "minari", "--dataset", single_log / "dataset.npz", "--out",
             tmp_path / "root", check=True)
-    ds_dir = tmp_path / "root" / "tsc_goda" / "single_intersection_fixed_time-v0"
+    ds_dir = tmp_path / "root" / "tsc_goda" / "single_intersection" / "fixed_time-v0"
     assert (ds_dir / "data" / "metadata.json").is_file()
     run_cli("tsc_goda.data", "import", "--format", "minari", "--dataset-id", DATASET_ID, "--root", tmp_path / "root",
             "--out", tmp_path / "back", check=True)
@@ -59,11 +59,13 @@ def test_a_foreign_discrete_dataset_imports_with_returns_to_go_and_augments(tmp_
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            minari.create_dataset_from_buffers("other/toy-v0", buffers, observation_space=spaces.Box(-np.inf, np.inf,
-                                               (5,), np.float32), action_space=spaces.Discrete(3))
+            minari.create_dataset_from_buffers("other/toys/toy-random-v0", buffers,
+                                               observation_space=spaces.Box(-np.inf, np.inf, (5,), np.float32),
+                                               action_space=spaces.Discrete(3))
     finally:
         os.environ.pop("MINARI_DATASETS_PATH")
-    run_cli("tsc_goda.data", "import", "--dataset-id", "other/toy-v0", "--root", tmp_path / "root", "--out",
+    # an id Minari accepts with a '/' in its namespace and a '-' in its name
+    run_cli("tsc_goda.data", "import", "--dataset-id", "other/toys/toy-random-v0", "--root", tmp_path / "root", "--out",
             tmp_path / "toy", check=True)
     arr, meta = data.load(tmp_path / "toy")
     assert len(arr["actions"]) == 120 and set(np.unique(arr["episode_ids"])) == set(range(6))
@@ -82,6 +84,8 @@ def test_a_foreign_discrete_dataset_imports_with_returns_to_go_and_augments(tmp_
     (["export", "--format", "parquet", "--dataset", "x", "--out", "y"], "unknown dataset format 'parquet'"),
     (["export", "--dataset", "/nonexistent/dataset.npz", "--out", "y"], "does not exist"),
     (["import", "--dataset-id", "nope/none-v0", "--root", "/tmp", "--out", "z"], "no Minari dataset 'nope/none-v0'"),
+    (["import", "--dataset-id", "nope/none", "--root", "/tmp", "--out", "z"], "is not a Minari dataset id"),
+    (["export", "--dataset", "x", "--out", "y", "--reference-episodes", "-1"], "--reference-episodes must be >= 0"),
 ])
 def test_bad_input_exits_2(argv, message, tmp_path):
     res = run_cli("tsc_goda.data", *argv)
@@ -100,3 +104,125 @@ def test_synthetic_or_broken_datasets_are_refused(single_log, tmp_path):
     data.save(tmp_path / "gap", arrays, meta)
     res = run_cli("tsc_goda.data", "export", "--dataset", tmp_path / "gap", "--out", tmp_path / "r2")
     assert res.returncode == 2 and "not contiguous" in res.stderr
+
+
+def _load(root, dataset_id):
+    import os
+
+    os.environ["MINARI_DATASETS_PATH"] = str(root)
+    try:
+        return minari.load_dataset(dataset_id)
+    finally:
+        os.environ.pop("MINARI_DATASETS_PATH")
+
+
+def test_an_export_carries_what_minari_users_need(single_log, tmp_path):
+    """Per-step infos and per-episode metadata, requirements, an author, no local paths, the env it came from and
+    the one to evaluate in, and reference scores so that get_normalized_score puts fixed time at 0."""
+    import json
+    import warnings
+
+    run_cli("tsc_goda.data", "export", "--dataset", single_log, "--out", tmp_path / "root", "--quiet",
+            "--reference-episodes", "2", check=True)
+    ds = _load(tmp_path / "root", DATASET_ID)
+    raw = ds.storage.metadata
+    a, _ = data.load(single_log)
+    ep = next(ds.iterate_episodes())
+    n = len(ep.actions)
+    assert np.array_equal(ep.infos["timestep"], np.arange(n + 1)) and (ep.infos["intersection"] == 0).all()
+    assert np.allclose(np.diff(ep.infos["sim_time"]), 15.0)
+    (em,) = ds.storage.get_episode_metadata([0])
+    assert em["tls_id"] == "intersection_1_1" and int(em["sumo_seed"]) == 3 and int(em["first_step"]) == 0
+    assert {r.split("==")[0] for r in raw["requirements"]} == {"eclipse-sumo", "libsumo", "tsc_goda"}
+    assert raw["author"] and "epsilon 0.2" in raw["algorithm_name"]
+    text = json.dumps({k: str(v) for k, v in raw.items()})
+    assert str(tmp_path) not in text and str(single_log) not in text and "/work/" not in text  # no local paths
+    refs = json.loads(raw["tsc_goda_reference_scores"])
+    assert refs["returns"]["fixed_time"] == raw["ref_min_score"] and refs["episodes"] == 2
+    assert raw["ref_max_score"] == max(refs["returns"].values()) > raw["ref_min_score"]
+    assert minari.get_normalized_score(ds, np.array([raw["ref_min_score"], raw["ref_max_score"]])).tolist() == [0, 1]
+    # one TLS: the env the data came from is recoverable, and evaluating in it gives the reference scale
+    assert ds.env_spec is not None and ds.env_spec.kwargs["scenario"] == "single_intersection"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        env = ds.recover_environment(eval_env=True)
+    obs, _ = env.reset(seed=refs["seed"])
+    assert env.observation_space.shape == obs.shape == (a["observations"].shape[1],)
+    total, done = 0.0, False
+    while not done:
+        obs, r, term, trunc, info = env.step(0)
+        total, done = total + r, term or trunc
+    env.close()
+    assert info["episode_metrics"]["throughput"] > 0 and total < 0
+
+
+def test_the_gym_view_returns_the_mean_per_intersection_return_of_the_network():
+    """On a 3-TLS corridor: one step per TLS a round, reward 0 inside a round and the mean of the TLSs' rewards when
+    it completes; driven with the same phases, the parallel env's per-TLS returns average to the view's return."""
+    import gymnasium as gym
+
+    from tsc_goda.env import ENV_ID, parallel_env
+
+    cfg = "scenarios/real_shaped/corridor/corridor.sumocfg"
+    env = gym.make(ENV_ID, sumocfg=cfg, num_seconds=150)  # its TLSs' own program phases
+    tls = env.unwrapped.tls_ids
+    assert len(tls) >= 2
+    obs, info = env.reset(seed=5)
+    assert info["tls_id"] == tls[0]
+    rng = np.random.default_rng(0)
+    plan = rng.integers(0, env.action_space.n, (10, len(tls)))
+    total, rewards_inside = 0.0, []
+    for row in plan:
+        for k, act in enumerate(row):
+            obs, r, term, trunc, info = env.step(int(act))
+            if k < len(tls) - 1:
+                rewards_inside.append(r)
+                assert info["tls_id"] == tls[k + 1] and not info["round_complete"]
+            total += r
+    assert trunc and info["round_complete"] and "episode_metrics" in info and rewards_inside == [0.0] * len(
+        rewards_inside)
+    env.close()
+    par = parallel_env(sumocfg=cfg, num_seconds=150)
+    par.reset(seed=5)
+    returns = dict.fromkeys(tls, 0.0)
+    for row in plan:
+        _, rew, _, _, _ = par.step(dict(zip(tls, map(int, row), strict=True)))
+        for a in tls:
+            returns[a] += rew[a]
+    par.close()
+    assert total == pytest.approx(np.mean(list(returns.values())))
+
+
+def test_combined_exports_import_with_their_metadata_restored_and_episodes_apart(single_log, tmp_path):
+    import warnings
+
+    root = tmp_path / "root"
+    for version in (0, 1):
+        run_cli("tsc_goda.data", "export", "--dataset", single_log, "--out", root, "--reference-episodes", "0",
+                "--dataset-id", f"tsc_goda/single_intersection/fixed_time-v{version}", check=True)
+    import os
+
+    os.environ["MINARI_DATASETS_PATH"] = str(root)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            minari.combine_datasets([minari.load_dataset(f"tsc_goda/single_intersection/fixed_time-v{v}")
+                                     for v in (0, 1)], "tsc_goda/single_intersection/both-v0")
+    finally:
+        os.environ.pop("MINARI_DATASETS_PATH")
+    assert "tsc_goda_metadata" not in _load(root, "tsc_goda/single_intersection/both-v0").storage.metadata
+    run_cli("tsc_goda.data", "import", "--dataset-id", "tsc_goda/single_intersection/both-v0", "--root", root,
+            "--out", tmp_path / "both", check=True)
+    a, meta_a = data.load(single_log)
+    b, meta_b = data.load(tmp_path / "both")
+    assert len(b["actions"]) == 2 * len(a["actions"])
+    assert len(np.unique(b["episode_ids"])) == 2 * len(np.unique(a["episode_ids"]))  # the two logs kept apart
+    assert np.array_equal(b["observations"][:len(a["actions"])], a["observations"])
+    assert meta_b["observation_spec"] == meta_a["observation_spec"] and meta_b["reward_spec"] == meta_a["reward_spec"]
+    # without the datasets it was made from, the import says what is missing instead of guessing
+    import shutil
+
+    shutil.rmtree(root / "tsc_goda" / "single_intersection" / "fixed_time-v1")
+    res = run_cli("tsc_goda.data", "import", "--dataset-id", "tsc_goda/single_intersection/both-v0", "--root", root,
+                  "--out", tmp_path / "both2")
+    assert res.returncode == 2 and "tsc_goda_metadata" in res.stderr and "fixed_time-v1" in res.stderr, res.stderr

@@ -991,12 +991,12 @@ LOG_LABELS = {"fixed_time": "fixed time", "max_pressure": "max pressure", "advan
 
 def headline(df: pd.DataFrame, metric: str = "average_travel_time", n_boot: int = 10_000, level: float = 0.95,
              seed: int = 0, comparisons=HEADLINE_PAIRS) -> pd.DataFrame:
-    """GODA - Original and GODA - SynthER (or the (a, b) `comparisons` given) in % of the second's travel time, per learner and kind of log and over
-    every log ("all"): the mean over (scenario, log) cells of each cell's relative difference of seed means, with a
-    hierarchical percentile bootstrap interval (the cells resampled, then the augmentation draws of a training set
-    that has several, then the training seeds), so the interval says how far the average would move over other
-    cells, draws and seeds like these. Whole logs without an ablation variant only; a cell counts where both training
-    sets ran."""
+    """GODA - Original and GODA - SynthER (or the (a, b) `comparisons` given) in % of the second's travel time, per
+    learner and kind of log and over every log ("all"): the mean over (scenario, log) cells of each cell's relative
+    difference of seed means, with a hierarchical percentile bootstrap interval (the cells resampled, then the
+    augmentation draws of a training set that has several, then the training seeds), so the interval says how far the
+    average would move over other cells, draws and seeds like these. Whole logs without an ablation variant only; a
+    cell counts where both training sets ran."""
     runs = headline_runs(df)
     rng = np.random.default_rng(seed)
     rows = []

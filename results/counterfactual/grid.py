@@ -41,8 +41,8 @@ def load(eps0: Path | None, eps01: Path | None, evidence: Path | None) -> pd.Dat
         parts.append(cf)
         if evidence is not None:
             ev = report.headline_runs(pd.read_csv(evidence))
-            cells = set(zip(cf["scenario"], cf["controller"]))
-            ev = ev[np.array([c in cells for c in zip(ev["scenario"], ev["controller"])])
+            cells = set(zip(cf["scenario"], cf["controller"], strict=True))
+            ev = ev[np.array([c in cells for c in zip(ev["scenario"], ev["controller"], strict=True)])
                     & ev["augmentation"].isin(["none", "synther"]) & ev["learner"].isin(cf["learner"].unique())
                     & ev["seed"].isin(cf["seed"].unique())]
             parts.append(ev.assign(epsilon=0.1, augment_seed=np.where(ev["augmentation"] == "none", np.nan, 0)))
@@ -85,23 +85,18 @@ def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFr
 
 def pooled(df: pd.DataFrame, n_boot: int = 10_000) -> pd.DataFrame:
     """The mean over cells of each cell's relative difference, with a hierarchical bootstrap interval (cells, then
-    the training seeds; one draw per augmented set here), per learner, over every cell and per epsilon; the
-    `controller` column of the report's headline carries the cell so that `log` groups by epsilon."""
+    the training seeds; one draw per augmented set here), per learner and for both learners together (`both`: a cell
+    is a (log, learner) pair), over every cell and per epsilon."""
     out = []
-    for label, sub in (("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))):
-        h = report.headline(sub.assign(controller=[f"eps{e:g}" for e in sub["epsilon"]],
-                                       scenario=[f"{s}/{c}" for s, c in zip(sub["scenario"], sub["controller"])]),
-                            n_boot=n_boot, comparisons=PAIRS)
-        h = h[h["log"] == "all"].assign(logs=label)
-        out.append(h)
-    both = []  # the two learners together: cells are (log, learner) pairs
-    for label, sub in (("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))):
-        h = report.headline(sub.assign(controller=[f"eps{e:g}" for e in sub["epsilon"]],
-                                       scenario=[f"{s}/{c}/{ln}" for s, c, ln in
-                                                 zip(sub["scenario"], sub["controller"], sub["learner"])],
-                                       learner="both"), n_boot=n_boot, comparisons=PAIRS)
-        both.append(h[h["log"] == "all"].assign(logs=label))
-    return pd.concat(out + both, ignore_index=True).drop(columns="log")
+    groups = [("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))]
+    for together in (False, True):
+        for label, sub in groups:
+            keys = ["scenario", "controller", "epsilon"] + (["learner"] if together else [])
+            cells = sub.assign(scenario=sub[keys].astype(str).agg("/".join, axis=1), controller="cell",
+                               **({"learner": "both"} if together else {}))
+            h = report.headline(cells, n_boot=n_boot, comparisons=PAIRS)
+            out.append(h[h["log"] == "all"].assign(logs=label))
+    return pd.concat(out, ignore_index=True).drop(columns="log")
 
 
 def _fmt(x: float, sd: float) -> str:

@@ -1,6 +1,6 @@
 """`python -m tsc_goda.data export|import|subset`: exchange offline logs with the Minari ecosystem; smaller logs.
 
-  python -m tsc_goda.data export --format minari --dataset LOG/dataset.npz --out DIR [--dataset-id NS/NAME-v0]
+  python -m tsc_goda.data export --format minari --dataset LOG/dataset.npz --out DIR [--dataset-id NS/ENV/NAME-v0]
   python -m tsc_goda.data import --format minari --dataset-id NS/NAME-v0 [--root DIR] --out LOG2
   python -m tsc_goda.data subset --dataset LOG/dataset.npz --fraction 0.25 [--seed 0] --out LOG3
 
@@ -8,7 +8,8 @@
 of experiment grids' `log_fractions`), and the same rows of every observation view the log has (LOG/views/).
 
 `--out` of export is a Minari datasets root (Minari's MINARI_DATASETS_PATH); the dataset lands in
-DIR/NS/NAME-v0/. Import writes a tsc_goda log (dataset.npz + metadata.json) that augment and train read.
+DIR/NS/ENV/NAME-v0/, with reference scores from --reference-episodes SUMO episodes of the reference controllers.
+Import writes a tsc_goda log (dataset.npz + metadata.json) that augment and train read.
 """
 
 from __future__ import annotations
@@ -31,7 +32,17 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("--format", default="minari", help="minari")
     ex.add_argument("--dataset", required=True, help="LOG/dataset.npz (or its folder)")
     ex.add_argument("--out", required=True, help="Minari datasets root to write into")
-    ex.add_argument("--dataset-id", default=None, help="NAMESPACE/NAME-vN; default tsc_goda/<scenario>_<controller>-v0")
+    ex.add_argument("--dataset-id", default=None,
+                    help="any id Minari accepts ((NAMESPACE/)NAME-vN); default tsc_goda/<scenario>/<controller>-v0")
+    ex.add_argument("--author", default=None, help="the dataset's author (default: the package's authors)")
+    ex.add_argument("--author-email", default=None, help="the author's contact")
+    ex.add_argument("--code-permalink", default=None,
+                    help="URL of the code that wrote the log (default: the package's Source URL, where it has one)")
+    ex.add_argument("--reference-episodes", type=int, default=3,
+                    help="SUMO episodes per reference controller for ref_min_score / ref_max_score (0: none)")
+    ex.add_argument("--reference-seed", type=int, default=100,
+                    help="first SUMO seed of the reference episodes (default 100: apart from the logs' 0..)")
+    ex.add_argument("--quiet", action="store_true")
     im = sub.add_parser("import", help="a Minari dataset -> a tsc_goda log")
     im.add_argument("--format", default="minari", help="minari")
     im.add_argument("--dataset-id", required=True, help="NAMESPACE/NAME-vN")
@@ -87,7 +98,12 @@ def main(argv=None) -> int:
     from tsc_goda.data.minari_io import export_minari, import_minari
 
     if args.command == "export":
-        dataset_id, path = export_minari(args.dataset, args.out, args.dataset_id)
+        if args.reference_episodes < 0:
+            raise UsageError(f"--reference-episodes must be >= 0; got {args.reference_episodes}")
+        dataset_id, path = export_minari(args.dataset, args.out, args.dataset_id, author=args.author,
+                                         author_email=args.author_email, code_permalink=args.code_permalink,
+                                         reference_episodes=args.reference_episodes,
+                                         reference_seed=args.reference_seed, quiet=args.quiet)
         print(f"wrote Minari dataset '{dataset_id}' to {path} (load it with MINARI_DATASETS_PATH={Path(args.out)} "
               f"and minari.load_dataset('{dataset_id}'))")
         return 0

@@ -5,22 +5,40 @@ single-agent, and every learner and augmenter here treats an intersection as the
 network), so this is the unit both sides already use; a per-network episode would need a Dict space per TLS that
 generic Minari tools could not feed to a single-agent learner. Observations are the intersection's feature vector
 (Box with the env's bounds, widened to any measured value outside them: observations are not clipped), actions
-Discrete(phases). The tsc_goda metadata (scenario, controller, observation spec, reward spec, ...) and each
-episode's (SUMO episode, intersection, first timestep) travel in the dataset's metadata as JSON, so import restores
-the dataset exactly.
+Discrete(phases).
 
-Import: any Minari dataset with a 1-D Box observation space and a Discrete action space. A dataset that did not come
-from tsc_goda gets one trajectory per episode (intersection 0), observation features `obs_0..` of kind `signed`
-with the space's bounds (or the data's range where the space is unbounded), and returns-to-go computed from its
-rewards — the goal GODA conditions on.
+What travels with it, so that Minari's own functions work on it:
+- ids `tsc_goda/<scenario>/<controller>-v0` (the exploration rate and the controller in `algorithm_name` and the
+  metadata);
+- per step, `infos` with the SUMO episode, the intersection index, the decision step and the simulation time
+  (numbers: they survive `minari.combine_datasets`); per episode, Minari's episode metadata (SUMO seed, TLS id,
+  intersection, first step) and its `seed`;
+- `eval_env_spec`: `tsc_goda/TrafficSignal-v0` (`tsc_goda.env.gym_env`) on the log's network and settings, one
+  shared policy for every TLS, whose episode return is the mean per-intersection return, the scale of the dataset's
+  episodes; on a network with one TLS it is also the `env_spec` (the env the data came from);
+- `ref_min_score` / `ref_max_score`: the fixed-time controller's and the best reference controller's returns in
+  that env on held-out SUMO seeds, so `minari.get_normalized_score` works;
+- `requirements` (eclipse-sumo, libsumo, tsc_goda at the exporting versions), an author, a code permalink where the
+  package names one, a description without local paths; the tsc_goda metadata (observation spec, reward spec,
+  controller, ...) as JSON in the dataset's metadata, file paths reduced to file names.
+
+Import: any Minari dataset with a 1-D Box observation space and a Discrete action space, under any id Minari
+accepts. A tsc_goda export comes back exactly. A dataset combined from tsc_goda exports (`minari.combine_datasets`
+keeps the steps' infos, drops the rest) gets its metadata restored from the datasets it combines where they are in
+the same root and agree, else the import stops and names what is missing. A dataset from elsewhere gets one
+trajectory per episode (intersection 0), observation features `obs_0..` of kind `signed` with the space's bounds (or
+the data's range where the space is unbounded), and returns-to-go computed from its rewards, the goal GODA
+conditions on.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import re
 import warnings
 from contextlib import contextmanager
+from importlib import metadata as importlib_metadata
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +49,16 @@ from tsc_goda.errors import UsageError
 
 META_KEY = "tsc_goda_metadata"
 EPISODES_KEY = "tsc_goda_episodes"
+"""exports before per-step infos held the (episode, intersection, first step) of each episode here"""
+INFO_KEYS = ("episode", "intersection", "timestep", "sim_time")
+"""per-step infos of an export: SUMO episode, intersection index, decision step, simulation time (s)"""
+REFERENCE_CONTROLLERS = ("fixed_time", "max_pressure", "advanced_max_pressure", "advanced_colight")
+"""the controllers whose returns give ref_min_score (fixed time) and ref_max_score (the best of them)"""
+REQUIREMENTS = ("eclipse-sumo", "libsumo", "tsc_goda")
+PORTABLE_ENV_KEYS = ("scenario", "sumocfg", "net_file", "route_file", "begin", "observation", "reward", "delta_time",
+                     "yellow_time", "num_seconds", "phases", "depart_offset", "time_to_teleport", "partial_tls",
+                     "tls_ids")
+"""the env settings an eval_env_spec carries (files by name only: a user's network is passed again as a keyword)"""
 
 
 def _minari():
@@ -58,18 +86,29 @@ def _datasets_root(root: str | Path | None):
             os.environ["MINARI_DATASETS_PATH"] = old
 
 
+def _slug(text: str) -> str:
+    return "".join(c if c.isalnum() or c == "_" else "_" for c in text)
+
+
 def default_dataset_id(meta: dict) -> str:
+    """`tsc_goda/<scenario>/<controller>-v0` (Minari's namespace/env/name-vN convention)."""
     scen = (meta.get("scenario") or {}).get("name", "dataset")
     ctrl = (meta.get("controller") or {}).get("controller", "log")
-    clean = "".join(c if c.isalnum() or c == "_" else "_" for c in f"{scen}-{ctrl}").replace("-", "_")
-    return f"tsc_goda/{clean}-v0"
+    return f"tsc_goda/{_slug(scen)}/{_slug(ctrl)}-v0"
 
 
 def _check_id(dataset_id: str) -> None:
-    import re
+    """Minari's own id rule ((namespace/)name-vN, the namespace may hold '/')."""
+    _minari()
+    from minari.dataset.minari_dataset import parse_dataset_id
 
-    if not re.fullmatch(r"[A-Za-z0-9_]+/[A-Za-z0-9_]+-v\d+", dataset_id):
-        raise UsageError(f"Minari dataset id '{dataset_id}' must look like NAMESPACE/NAME-vN (letters, digits, _)")
+    try:
+        parse_dataset_id(dataset_id)
+    except ValueError as exc:
+        raise UsageError(f"'{dataset_id}' is not a Minari dataset id: {exc}") from exc
+    except TypeError as exc:  # minari 0.5's parser matches an id without -vN, then fails on the missing version
+        raise UsageError(f"'{dataset_id}' is not a Minari dataset id: it needs a version, e.g. "
+                         f"{dataset_id}-v0") from exc
 
 
 def _exists(dataset_id: str) -> bool:
@@ -80,11 +119,101 @@ def _exists(dataset_id: str) -> bool:
     return (get_dataset_path(dataset_id) / "data" / "metadata.json").is_file()
 
 
-def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None = None) -> tuple[str, Path]:
-    """Write the log `dataset` as a Minari dataset under the datasets root `out`; returns (id, its folder)."""
+def portable_metadata(meta: dict) -> dict:
+    """The log's metadata without local paths (files by name; their sha256 stay) or the host."""
+    def name(v):
+        return Path(v).name if isinstance(v, str) and v else v
+
+    out = {k: v for k, v in meta.items() if k != "host"}
+    if isinstance(out.get("scenario"), dict):
+        out["scenario"] = {k: ([name(x) for x in v] if isinstance(v, list) and k.endswith("files") else
+                               name(v) if k.endswith(("_file", "sumocfg", "folder")) else v)
+                           for k, v in out["scenario"].items()}
+    if isinstance(out.get("env_kwargs"), dict):
+        out["env_kwargs"] = {k: name(v) if k in ("net_file", "route_file", "sumocfg", "scenario_dir",
+                                                 "warnings_log") else v for k, v in out["env_kwargs"].items()}
+    return out
+
+
+def eval_env_kwargs(meta: dict) -> dict:
+    """Keyword arguments of `tsc_goda/TrafficSignal-v0` for the log's network and settings."""
+    kw = meta.get("env_kwargs") or {}
+    out = {k: kw[k] for k in PORTABLE_ENV_KEYS if kw.get(k) is not None}
+    for k in ("sumocfg", "net_file", "route_file"):
+        if k in out:
+            out[k] = Path(out[k]).name
+    if not any(k in out for k in ("scenario", "sumocfg", "net_file")):
+        out["scenario"] = (meta.get("scenario") or {}).get("name", "jinan_1")
+    return out
+
+
+def reference_scores(env_kwargs: dict, episodes: int = 3, seed: int = 100,
+                     controllers=REFERENCE_CONTROLLERS, quiet: bool = True) -> dict:
+    """Each reference controller's mean per-intersection episode return (the eval env's episode return) on SUMO
+    seeds seed .. seed + episodes - 1; a controller that cannot run on the network (Advanced-CoLight without weights
+    for it) is left out and said why."""
+    from tsc_goda.evaluate import evaluate
+
+    returns, skipped = {}, {}
+    for c in controllers:
+        try:
+            returns[c] = float(evaluate(env_kwargs, {"controller": c}, episodes, seed, quiet=quiet)["episode_return"])
+        except UsageError as exc:  # the reason, its file paths by name (a dataset carries no local paths)
+            skipped[c] = re.sub(r"(?:/[^\s'\"]+)+", lambda m: Path(m.group()).name, str(exc))
+    if "fixed_time" not in returns:
+        raise UsageError(f"the fixed-time controller, ref_min_score's, did not run: {skipped.get('fixed_time')}")
+    best = max(returns, key=returns.get)
+    return {"ref_min_score": returns["fixed_time"], "ref_max_score": returns[best], "best": best,
+            "returns": returns, "skipped": skipped, "episodes": episodes, "seed": seed}
+
+
+def _requirements() -> list[str]:
+    out = []
+    for pkg in REQUIREMENTS:
+        try:
+            out.append(f"{pkg}=={importlib_metadata.version(pkg)}")
+        except importlib_metadata.PackageNotFoundError:
+            continue
+    return out
+
+
+def _package_field(field: str) -> str | None:
+    try:
+        md = importlib_metadata.metadata("tsc_goda")
+    except importlib_metadata.PackageNotFoundError:
+        return None
+    if field == "Project-URL":
+        urls = dict(u.split(", ", 1) for u in (md.get_all("Project-URL") or []) if ", " in u)
+        return urls.get("Source") or urls.get("Repository") or urls.get("Homepage")
+    return md.get(field)
+
+
+def _description(meta: dict, n_rows: int, n_episodes: int) -> str:
+    sc, ctl = meta.get("scenario") or {}, meta.get("controller") or {}
+    n_tls = len(meta.get("intersections") or []) or "?"
+    return (f"Offline traffic-signal log of SUMO network '{sc.get('name', '?')}' ({n_tls} signalised "
+            f"intersections, {meta.get('num_seconds', '?')}-s episodes, {meta.get('delta_time', '?')}-s decisions), "
+            f"behaviour controller {ctl.get('controller', '?')} with epsilon {ctl.get('epsilon', '?')}: "
+            f"{n_rows} transitions in {n_episodes} Minari episodes, one per intersection over one SUMO episode. "
+            f"Observation '{meta.get('observation', '?')}', reward '{meta.get('reward', '?')}' (per intersection). "
+            "Evaluate a policy of one intersection's observation with dataset.recover_environment(eval_env=True): "
+            "tsc_goda/TrafficSignal-v0, the policy driving every TLS, episode return = mean per-intersection "
+            "return. Written by tsc_goda " + tsc_goda.__version__ + ".")
+
+
+def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None = None, *,
+                  author: str | None = None, author_email: str | None = None, code_permalink: str | None = None,
+                  references: dict | None = None, reference_episodes: int = 3, reference_seed: int = 100,
+                  quiet: bool = True) -> tuple[str, Path]:
+    """Write the log `dataset` as a Minari dataset under the datasets root `out`; returns (id, its folder).
+    `references`: reference_scores' dict, computed here (SUMO episodes of the reference controllers) if None;
+    `reference_episodes=0` writes none."""
     minari = _minari()
     from gymnasium import spaces
+    from gymnasium.envs.registration import EnvSpec
     from minari.data_collector import EpisodeBuffer
+
+    from tsc_goda.env.gym_env import ENTRY_POINT, ENV_ID
 
     arrays, meta = tdata.load(dataset)
     if "is_synthetic" in arrays and arrays["is_synthetic"].any():
@@ -94,21 +223,30 @@ def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None =
     _check_id(dataset_id)
     traj = tdata.trajectory_keys(arrays)
     obs, nxt = arrays["observations"], arrays["next_observations"]
-    buffers, episodes = [], []
+    tls_ids, sumo_seeds = meta.get("intersections") or [], meta.get("sumo_seeds") or []
+    begin = int((meta.get("env_kwargs") or {}).get("begin") or 0)
+    delta = int(meta.get("delta_time") or 1)
+    buffers, episode_meta = [], []
     for k in range(int(traj.max()) + 1):
         rows = np.flatnonzero(traj == k)
         rows = rows[np.argsort(arrays["timesteps"][rows], kind="stable")]
         ts = arrays["timesteps"][rows]
+        e, i = int(arrays["episode_ids"][rows[0]]), int(arrays["intersection_ids"][rows[0]])
         if np.any(np.diff(ts) != 1) or not np.array_equal(obs[rows[1:]], nxt[rows[:-1]]):
-            raise UsageError(f"'{dataset}': trajectory (episode {int(arrays['episode_ids'][rows[0]])}, intersection "
-                             f"{int(arrays['intersection_ids'][rows[0]])}) is not contiguous (missing steps or "
-                             "next_observations that are not the following observations): it cannot be a Minari "
-                             "episode")
+            raise UsageError(f"'{dataset}': trajectory (episode {e}, intersection {i}) is not contiguous (missing "
+                             "steps or next_observations that are not the following observations): it cannot be a "
+                             "Minari episode")
+        steps = np.arange(int(ts[0]), int(ts[0]) + len(rows) + 1)
+        seed = int(sumo_seeds[e]) if e < len(sumo_seeds) else None
         buffers.append(EpisodeBuffer(
-            id=k, observations=list(np.concatenate([obs[rows], nxt[rows[-1:]]])),
+            id=k, seed=seed, observations=list(np.concatenate([obs[rows], nxt[rows[-1:]]])),
             actions=list(arrays["actions"][rows]), rewards=list(arrays["rewards"][rows].astype(np.float64)),
-            terminations=list(arrays["terminations"][rows]), truncations=list(arrays["truncations"][rows])))
-        episodes.append([int(arrays["episode_ids"][rows[0]]), int(arrays["intersection_ids"][rows[0]]), int(ts[0])])
+            terminations=list(arrays["terminations"][rows]), truncations=list(arrays["truncations"][rows]),
+            infos={"episode": np.full(len(steps), e, np.int64), "intersection": np.full(len(steps), i, np.int64),
+                   "timestep": steps.astype(np.int64), "sim_time": (begin + delta * steps).astype(np.float64)}))
+        episode_meta.append({"episode": e, "intersection": i, "first_step": int(ts[0]),
+                             **({"sumo_seed": seed} if seed is not None else {}),
+                             **({"tls_id": str(tls_ids[i])} if i < len(tls_ids) else {})})
     spec = meta.get("observation_spec")
     if spec and len(spec) == obs.shape[1]:
         low = np.array([f["low"] for f in spec], np.float32)
@@ -118,25 +256,76 @@ def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None =
     both = np.concatenate([obs, nxt])
     low, high = np.minimum(low, both.min(0)), np.maximum(high, both.max(0))
     n_actions = len(meta.get("action_phases") or []) or int(arrays["actions"].max() + 1)
+    env_kwargs = eval_env_kwargs(meta)
+    eval_spec = EnvSpec(id=ENV_ID, entry_point=ENTRY_POINT, kwargs=env_kwargs)
+    if references is None and reference_episodes > 0 and meta.get("env_kwargs"):
+        references = reference_scores(dict(meta["env_kwargs"]), reference_episodes, reference_seed, quiet=quiet)
+    ctl = meta.get("controller") or {}
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    permalink = code_permalink or _package_field("Project-URL")
     with _datasets_root(out):
         if _exists(dataset_id):
             raise UsageError(f"Minari dataset '{dataset_id}' already exists under {out}; choose another --dataset-id "
                              "or --out")
-        with warnings.catch_warnings():  # Minari's advice about permalinks, e-mails and env specs
+        with warnings.catch_warnings():  # Minari's advice about e-mails and permalinks left unset
             warnings.simplefilter("ignore", UserWarning)
             ds = minari.create_dataset_from_buffers(
                 dataset_id=dataset_id, buffer=buffers,
-                algorithm_name=(meta.get("controller") or {}).get("controller") or "unknown",
+                env=eval_spec if len(tls_ids) == 1 else None, eval_env=eval_spec,
+                algorithm_name=f"{ctl.get('controller') or 'unknown'} (epsilon {ctl.get('epsilon', 0.0)})",
                 observation_space=spaces.Box(low, high, dtype=np.float32), action_space=spaces.Discrete(n_actions),
-                author="tsc_goda", code_permalink=f"tsc_goda {tsc_goda.__version__}",
-                description=f"tsc_goda offline traffic-signal log exported from {Path(dataset)}; one episode per "
-                "intersection trajectory", data_format="hdf5")
-        ds.storage.update_metadata({META_KEY: json.dumps(meta, default=tdata._json_default),
-                                    EPISODES_KEY: json.dumps(episodes)})
+                author=author or _package_field("Author") or "the tsc_goda developers", author_email=author_email,
+                code_permalink=permalink, requirements=_requirements(),
+                ref_min_score=None if references is None else references["ref_min_score"],
+                ref_max_score=None if references is None else references["ref_max_score"],
+                num_episodes_average_score=int(references["episodes"]) if references else 100,
+                description=_description(meta, len(arrays["actions"]), len(buffers)), data_format="hdf5")
+        ds.storage.update_episode_metadata(episode_meta)
+        extra = {META_KEY: json.dumps(portable_metadata(meta), default=tdata._json_default)}
+        if references is not None:
+            extra["tsc_goda_reference_scores"] = json.dumps(references)
+        ds.storage.update_metadata(extra)
         path = Path(ds.storage.data_path).parent
     return dataset_id, path
+
+
+def _restored_metadata(dataset_id: str, raw: dict) -> dict:
+    """The tsc_goda metadata of a dataset that lost it (`minari.combine_datasets`): from the datasets it combines,
+    where every one is in this root, carries it and agrees on what a learner reads; else an error naming what is
+    missing."""
+    minari = _minari()
+    parts = list(raw.get("combined_datasets") or [])
+    missing, metas = [], []
+    for pid in parts:
+        if not _exists(pid):
+            missing.append(f"'{pid}' (not in this root)")
+            continue
+        pm = minari.load_dataset(pid).storage.metadata
+        if META_KEY not in pm:
+            missing.append(f"'{pid}' (no {META_KEY})")
+            continue
+        metas.append(json.loads(pm[META_KEY]))
+    if not parts or missing:
+        what = (f"it combines {', '.join(map(repr, parts))}; missing: {', '.join(missing)}" if parts
+                else "it names no datasets it was made from")
+        raise UsageError(f"Minari dataset '{dataset_id}' holds tsc_goda steps but not tsc_goda's metadata "
+                         f"({META_KEY}: observation features and bounds, reward, phases, scenario), so its "
+                         f"observations cannot be read: {what}. Put those datasets in the same root, or import them "
+                         "one by one")
+    for key in ("observation_features", "observation_spec", "reward_spec", "action_phases", "observation"):
+        values = {json.dumps(m.get(key), sort_keys=True) for m in metas}
+        if len(values) > 1:
+            raise UsageError(f"Minari dataset '{dataset_id}' combines tsc_goda datasets that differ in {key} "
+                             f"({', '.join(parts)}): one tsc_goda log cannot hold them")
+    first = metas[0]
+    controllers = [m.get("controller") for m in metas]
+    scenarios = {(m.get("scenario") or {}).get("name") for m in metas}
+    return dict(first, controller=controllers[0] if all(c == controllers[0] for c in controllers)
+                else {"controller": "combined", "parts": controllers},
+                scenario=first.get("scenario") if len(scenarios) == 1 else {"name": "combined",
+                                                                              "parts": sorted(map(str, scenarios))},
+                combined_from=parts)
 
 
 def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict, dict]:
@@ -162,14 +351,27 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
             raise UsageError(f"Minari dataset '{dataset_id}' has action space {ds.action_space}; tsc_goda needs "
                              "Discrete (one phase index per step)")
         raw = ds.storage.metadata
-        meta = json.loads(raw[META_KEY]) if META_KEY in raw else {}
         ep_info = json.loads(raw[EPISODES_KEY]) if EPISODES_KEY in raw else None
         parts = {k: [] for k in ("observations", "actions", "rewards", "next_observations", "terminations",
                                  "truncations", "episode_ids", "timesteps", "intersection_ids")}
+        tagged = False  # steps carry tsc_goda's infos
+        seen, offset = set(), 0
         for k, ep in enumerate(ds.iterate_episodes()):
             o = np.asarray(ep.observations, np.float32)
             n = len(ep.actions)
-            e_id, i_id, t0 = ep_info[k] if ep_info is not None else (k, 0, 0)
+            info = ep.infos or {}
+            if all(key in info for key in INFO_KEYS[:3]):
+                tagged = True
+                e_id, i_id, t0 = (int(np.asarray(info[key])[0]) for key in INFO_KEYS[:3])
+                if (e_id, i_id, t0) in seen:  # the next dataset of a combination starts: keep its episodes apart
+                    offset += max(e for e, _, _ in seen) + 1
+                    seen = set()
+                seen.add((e_id, i_id, t0))
+                e_id += offset
+            elif ep_info is not None:
+                e_id, i_id, t0 = ep_info[k]
+            else:
+                e_id, i_id, t0 = k, 0, 0
             parts["observations"].append(o[:-1])
             parts["next_observations"].append(o[1:])
             parts["actions"].append(np.asarray(ep.actions, np.int64).reshape(n))
@@ -180,12 +382,21 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
             parts["timesteps"].append(np.arange(t0, t0 + n, dtype=np.int32))
             parts["intersection_ids"].append(np.full(n, i_id, np.int16))
         space, n_actions = ds.observation_space, int(ds.action_space.n)
+        if META_KEY in raw:
+            meta = json.loads(raw[META_KEY])
+        elif tagged or raw.get("combined_datasets"):
+            meta = _restored_metadata(dataset_id, raw) if tagged else None
+            if meta is None:
+                raise UsageError(f"Minari dataset '{dataset_id}' combines {raw['combined_datasets']} but its steps "
+                                 "carry no tsc_goda infos: import the datasets one by one")
+        else:
+            meta = {}
     if not parts["actions"]:
         raise UsageError(f"Minari dataset '{dataset_id}' has no episodes")
     arrays = {k: np.concatenate(v) for k, v in parts.items()}
     arrays["returns_to_go"] = tdata.returns_to_go(arrays["rewards"], arrays["episode_ids"],
                                                   arrays["intersection_ids"], arrays["timesteps"])
-    if ep_info is not None:  # a tsc_goda export: restore the original row order (episode, intersection, time)
+    if tagged or ep_info is not None:  # a tsc_goda export: restore the original row order (episode, intersection, time)
         order = np.lexsort((arrays["timesteps"], arrays["intersection_ids"], arrays["episode_ids"]))
         arrays = {k: v[order] for k, v in arrays.items()}
     arrays = {k: arrays[k] for k in tdata.SCHEMA}
