@@ -226,3 +226,30 @@ def test_combined_exports_import_with_their_metadata_restored_and_episodes_apart
     res = run_cli("tsc_goda.data", "import", "--dataset-id", "tsc_goda/single_intersection/both-v0", "--root", root,
                   "--out", tmp_path / "both2")
     assert res.returncode == 2 and "tsc_goda_metadata" in res.stderr and "fixed_time-v1" in res.stderr, res.stderr
+
+
+def test_the_benchmark_builds_datasets_minari_normalises_and_resumes(tmp_path):
+    import json
+
+    out = tmp_path / "bench"
+    args = ["tsc_goda.data", "benchmark", "--out", out, "--scenarios", "single_intersection", "--controllers",
+            "fixed_time,max_pressure", "--samples", "48", "--reference-episodes", "1", "--workers", "1", "--quiet"]
+    run_cli(*args, check=True)
+    rows = json.loads((out / "benchmark.json").read_text())
+    assert [r["dataset_id"] for r in rows] == ["tsc_goda/single_intersection/fixed_time-v0",
+                                               "tsc_goda/single_intersection/max_pressure-v0"]
+    refs = json.loads((out / "references" / "single_intersection.json").read_text())
+    for r in rows:
+        ds = _load(out / "minari", r["dataset_id"])
+        assert ds.total_steps == 48 and ds.storage.metadata["ref_min_score"] == refs["ref_min_score"]
+        assert minari.get_normalized_score(ds, np.array([refs["returns"]["fixed_time"]])).tolist() == [0.0]
+        text = (out / r["card"]).read_text()
+        assert r["dataset_id"] in text and "ref_max_score" in text and str(tmp_path) not in text
+    assert "tsc_goda/single_intersection/max_pressure-v0" in (out / "README.md").read_text()
+    # a second run continues: nothing collected or exported again
+    stamps = {p: p.stat().st_mtime_ns for p in (out / "logs").rglob("dataset.npz")}
+    stamps.update({p: p.stat().st_mtime_ns for p in (out / "minari").rglob("*.hdf5")})
+    run_cli(*args, check=True)
+    assert {p: p.stat().st_mtime_ns for p in stamps} == stamps
+    res = run_cli(*args[:-1], "--epsilon", "0.3")  # another log where one is
+    assert res.returncode == 2 and "holds another log" in res.stderr

@@ -631,3 +631,22 @@ def test_a_draw_picked_twice_gets_its_seeds_resampled_twice():
     # the draws alike: the mean of two independent seed resamples, 11.1 (reusing one resample for a draw picked
     # twice would give 16.7)
     assert boot.var() == pytest.approx(a.var() / 3 / 2, rel=0.05)
+
+
+def test_normalized_scores_put_the_logs_controller_at_0_and_the_best_controller_at_100():
+    import pandas as pd
+
+    from tsc_goda.report import normalized_scores
+
+    beh = pd.DataFrame([("jinan_1", "fixed_time", -200.0), ("jinan_1", "max_pressure", -100.0),
+                        ("jinan_1", "advanced_colight", -120.0)], columns=["scenario", "controller", "episode_return"])
+    runs = [("jinan_1", "fixed_time", a, "cql", s, r)
+            for a, rs in (("none", (-150.0, -160.0)), ("goda", (-90.0, -110.0))) for s, r in enumerate(rs)]
+    runs += [("jinan_1", "max_pressure", "none", "cql", 0, -80.0)]  # its own controller is the best: no scale
+    df = pd.DataFrame(runs, columns=["scenario", "controller", "augmentation", "learner", "seed", "episode_return"])
+    t, md = normalized_scores(df, beh)
+    by = dict(zip(t["augmentation"], t["score"], strict=True))
+    assert by == {"none": pytest.approx(45.0), "goda": pytest.approx(100.0)}  # (-155 + 200) / 100, (-100 + 200) / 100
+    assert set(t["controller"]) == {"fixed_time"} and set(t["best_controller"]) == {"max_pressure"}
+    assert "| CQL | 1 | 45.0 | 100.0 |" in md
+    assert normalized_scores(df, None)[1] == ""  # no controllers evaluated: no scale, no table

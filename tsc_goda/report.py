@@ -495,6 +495,59 @@ def alignment(df: pd.DataFrame, beh: pd.DataFrame | None = None) -> tuple[pd.Dat
                    "has the lower travel time).\n\n" + "\n".join(lines) + "\n")
 
 
+NORMALIZED_NOTE = ("Normalized score (D4RL style) of each policy's **episode return** (the mean per-intersection "
+                   "return of the reward the learners maximise) on the evaluation seeds: 100 (R - R_log) / (R_best - "
+                   "R_log), where R_log is the log's own controller's return (0) and R_best the best return of the "
+                   "controllers evaluated on that network (100). Cells: mean over training seeds (and draws) of each "
+                   "cell's score; the summary is the mean ± std over cells. A cell whose own controller is the best "
+                   "(no headroom) is left out.")
+
+
+def normalized_scores(df: pd.DataFrame, beh: pd.DataFrame | None) -> tuple[pd.DataFrame, str]:
+    """Per (scenario, log, learner, training set), the mean normalized score over seeds (NORMALIZED_NOTE), and the
+    markdown: the mean ± std over cells per learner and training set, then the cells."""
+    if beh is None or "episode_return" not in beh or "episode_return" not in df:
+        return pd.DataFrame(), ""
+    rows = []
+    for (scen, ctrl, ln, aug), g in df.dropna(subset=["episode_return"]).groupby(
+            ["scenario", "controller", "learner", "augmentation"], sort=False):
+        b = beh[beh["scenario"] == scen].dropna(subset=["episode_return"])
+        own = _controller_value(beh, scen, ctrl, "episode_return")
+        if not len(b) or pd.isna(own):
+            continue
+        best_row = b.loc[b["episode_return"].idxmax()]
+        span = float(best_row["episode_return"]) - float(own)
+        if span <= 0:  # the log's own controller is the best one: no scale
+            continue
+        score = 100 * (g["episode_return"].to_numpy(float) - own) / span
+        rows.append({"scenario": scen, "controller": ctrl, "learner": ln, "augmentation": aug,
+                     "best_controller": best_row["controller"], "score": float(score.mean()),
+                     "score_sd": float(score.std(ddof=1)) if len(score) > 1 else float("nan"), "runs": len(score)})
+    t = pd.DataFrame(rows)
+    if t.empty:
+        return t, ""
+    augs = [a for a in AUG_LABELS if a in set(t["augmentation"])]
+    learners = list(dict.fromkeys(t["learner"]))
+    lines = [NORMALIZED_NOTE, "", "| learner | cells | " + " | ".join(AUG_LABELS[a] for a in augs) + " |",
+             "|---|---|" + "---|" * len(augs)]
+    for ln in learners:
+        sub = t[t["learner"] == ln]
+        cells = []
+        for a in augs:
+            x = sub[sub["augmentation"] == a]["score"].to_numpy(float)
+            cells.append(_mean_sd(x) if len(x) else "")
+        lines.append(f"| {learner_label(ln)} | {sub[['scenario', 'controller']].drop_duplicates().shape[0]} | "
+                     + " | ".join(cells) + " |")
+    lines += ["", "Per cell (mean over seeds; `best`: the controller that scores 100 on that network):", "",
+              "| scenario | log | best | learner | " + " | ".join(AUG_LABELS[a] for a in augs) + " |",
+              "|---|---|---|---|" + "---|" * len(augs)]
+    for (scen, ctrl, ln), sub in t.groupby(["scenario", "controller", "learner"], sort=False):
+        by = dict(zip(sub["augmentation"], sub["score"], strict=True))
+        lines.append(f"| {scen} | {ctrl} | {sub['best_controller'].iloc[0]} | {learner_label(ln)} | "
+                     + " | ".join(f"{by[a]:.1f}" if a in by else "" for a in augs) + " |")
+    return t, "\n".join(lines) + "\n"
+
+
 def controllers_table(beh: pd.DataFrame) -> str:
     """Markdown: every behaviour / reference controller the grid evaluated, per scenario (both travel times)."""
     lines = ["| scenario | controller | average travel time (s) | delay-inclusive (s) | throughput |",
@@ -1159,6 +1212,10 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         md += "\n" + stats_md
     if beh is not None and len(beh):
         (out / "controllers.md").write_text("# Controllers on the evaluation seeds\n\n" + controllers_table(beh))
+    norm, norm_md = normalized_scores(df, beh)
+    if norm_md:
+        norm.to_csv(out / "normalized_scores.csv", index=False)
+        (out / "normalized_scores.md").write_text("# Normalized scores\n\n" + norm_md)
     if align_md:
         md += "\n" + align_md
     figs = (head_figs + plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)

@@ -3,6 +3,7 @@
   python -m tsc_goda.data export --format minari --dataset LOG/dataset.npz --out DIR [--dataset-id NS/ENV/NAME-v0]
   python -m tsc_goda.data import --format minari --dataset-id NS/NAME-v0 [--root DIR] --out LOG2
   python -m tsc_goda.data subset --dataset LOG/dataset.npz --fraction 0.25 [--seed 0] --out LOG3
+  python -m tsc_goda.data benchmark --out DIR   # the grid's 20 logs as Minari datasets, cards, reference scores
 
 `subset` keeps a share of the log's whole trajectories (nested across fractions for one --seed; the log-size study
 of experiment grids' `log_fractions`), and the same rows of every observation view the log has (LOG/views/).
@@ -20,6 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from tsc_goda import cli, data
+from tsc_goda.data.benchmark import CONTROLLERS as BENCH_CONTROLLERS
+from tsc_goda.data.benchmark import SCENARIOS as BENCH_SCENARIOS
 from tsc_goda.errors import UsageError
 
 FORMATS = ("minari",)
@@ -43,6 +46,18 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("--reference-seed", type=int, default=100,
                     help="first SUMO seed of the reference episodes (default 100: apart from the logs' 0..)")
     ex.add_argument("--quiet", action="store_true")
+    bm = sub.add_parser("benchmark", help="the grid's behaviour logs as Minari datasets with cards and reference "
+                        "scores")
+    bm.add_argument("--out", required=True, help="benchmark folder (logs/, minari/, cards/, README.md); resumable")
+    bm.add_argument("--scenarios", default=",".join(BENCH_SCENARIOS), help="comma-separated scenario names")
+    bm.add_argument("--controllers", default=",".join(BENCH_CONTROLLERS), help="comma-separated behaviour controllers")
+    bm.add_argument("--samples", type=int, default=24000, help="samples per log (the evidence grid's 24 000)")
+    bm.add_argument("--epsilon", type=float, default=0.1, help="random-phase share of the logs (the grid's 0.1)")
+    bm.add_argument("--seed", type=int, default=0, help="collection seed (the grid's 0)")
+    bm.add_argument("--workers", type=int, default=2, help="collection processes")
+    bm.add_argument("--reference-episodes", type=int, default=3, help="SUMO episodes per reference controller")
+    bm.add_argument("--reference-seed", type=int, default=100, help="first SUMO seed of the reference episodes")
+    bm.add_argument("--quiet", action="store_true")
     im = sub.add_parser("import", help="a Minari dataset -> a tsc_goda log")
     im.add_argument("--format", default="minari", help="minari")
     im.add_argument("--dataset-id", required=True, help="NAMESPACE/NAME-vN")
@@ -89,10 +104,29 @@ def _subset(args) -> int:
     return 0
 
 
+def _benchmark(args) -> int:
+    from tsc_goda.data.benchmark import build
+
+    cli.require_positive(args, "samples", "workers")
+    if args.reference_episodes < 0:
+        raise UsageError(f"--reference-episodes must be >= 0; got {args.reference_episodes}")
+    if not 0 <= args.epsilon <= 1:
+        raise UsageError(f"--epsilon must be in [0, 1]; got {args.epsilon}")
+    scen = [s for s in args.scenarios.split(",") if s]
+    ctrl = [c for c in args.controllers.split(",") if c]
+    rows = build(args.out, scen, ctrl, args.samples, args.epsilon, args.seed, args.workers, args.reference_episodes,
+                 args.reference_seed, args.quiet)
+    print(f"wrote {len(rows)} Minari datasets under {Path(args.out) / 'minari'}, their cards and "
+          f"{Path(args.out) / 'README.md'}")
+    return 0
+
+
 def main(argv=None) -> int:
     args = parse_args(argv)
     if args.command == "subset":
         return _subset(args)
+    if args.command == "benchmark":
+        return _benchmark(args)
     if args.format not in FORMATS:
         raise UsageError(f"unknown dataset format '{args.format}'; valid: {', '.join(FORMATS)}")
     from tsc_goda.data.minari_io import export_minari, import_minari
