@@ -650,3 +650,28 @@ def test_normalized_scores_put_the_logs_controller_at_0_and_the_best_controller_
     assert set(t["controller"]) == {"fixed_time"} and set(t["best_controller"]) == {"max_pressure"}
     assert "| CQL | 1 | 45.0 | 100.0 |" in md
     assert normalized_scores(df, None)[1] == ""  # no controllers evaluated: no scale, no table
+
+
+def test_travel_time_bars_fit_the_data_and_draw_the_reference_controllers(tmp_path, monkeypatch):
+    import pandas as pd
+
+    from tsc_goda import report
+
+    seen = {}
+
+    def keep(fig, path, paths):
+        ax = fig.axes[0]
+        seen[path.name] = (ax.get_ylim(), [t.get_text() for t in ax.get_legend().get_texts()], ax.get_title())
+        paths.append(path)
+
+    monkeypatch.setattr(report, "_save", keep)
+    df = pd.DataFrame([("jinan_1", "fixed_time", a, "cql", s, t + s) for a, t in (("none", 300.0), ("goda", 280.0))
+                       for s in range(3)], columns=["scenario", "controller", "augmentation", "learner", "seed",
+                                                    "average_travel_time"])
+    beh = pd.DataFrame([("jinan_1", "fixed_time", 320.0), ("jinan_1", "max_pressure", 270.0)],
+                       columns=["scenario", "controller", "average_travel_time"])
+    report.plot_travel_times(df, tmp_path, beh)
+    (low, high), labels, title = seen["travel_time_jinan_1_fixed_time.png"]
+    assert 250 < low < 270 and 320 < high < 340  # fitted to bars and lines, not from 0
+    assert "the log's controller (320 s)" in labels and "max pressure (270 s)" in labels
+    assert "3 training seeds" in title and "± 1 std" in title

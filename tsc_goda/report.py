@@ -282,22 +282,48 @@ def spread(groups) -> list[float]:
     return [float(np.std(g, ddof=1)) if len(g) > 1 else float("nan") for g in groups]
 
 
-def plot_travel_times(df: pd.DataFrame, out: Path) -> list[Path]:
+BAR_REFERENCES = (("log", "the log's controller", "black", "--"), ("max_pressure", "max pressure", "tab:gray", ":"))
+"""reference lines on the travel-time bars: the behaviour log's own controller and max pressure, where evaluated"""
+
+
+def plot_travel_times(df: pd.DataFrame, out: Path, beh: pd.DataFrame | None = None) -> list[Path]:
+    """Per (scenario, log): bars of the mean average travel time over seeds per learner and training set, whiskers
+    ± one std over the seeds, the y axis fitted to the bars and the reference lines (it does not start at 0: the
+    differences are tens of seconds on 250-350), and dashed lines for the log's own controller and max pressure on
+    the same evaluation seeds."""
     plt = _plt()
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
         learners = list(dict.fromkeys(sub["learner"]))
         augs = [a for a in AUG_LABELS if a in set(sub["augmentation"])]
-        fig, ax = plt.subplots(figsize=(1.8 + 1.6 * len(learners), 4))
+        fig, ax = plt.subplots(figsize=(4.4 + 1.6 * len(learners), 4.3))
         width = 0.8 / max(len(augs), 1)
+        lows, highs, seeds = [], [], set()
         for j, a in enumerate(augs):
-            m = [sub[(sub.learner == ln) & (sub.augmentation == a)]["average_travel_time"] for ln in learners]
-            ax.bar(np.arange(len(learners)) + j * width, [x.mean() for x in m], width,
-                   yerr=spread(m), capsize=3, label=AUG_LABELS[a])
+            m = [sub[(sub.learner == ln) & (sub.augmentation == a)]["average_travel_time"].dropna() for ln in learners]
+            means, sds = [x.mean() for x in m], spread(m)
+            ax.bar(np.arange(len(learners)) + j * width, means, width, yerr=sds, capsize=3, label=AUG_LABELS[a])
+            lows += [mu - (0 if np.isnan(sd) else sd) for mu, sd in zip(means, sds, strict=True) if not np.isnan(mu)]
+            highs += [mu + (0 if np.isnan(sd) else sd) for mu, sd in zip(means, sds, strict=True) if not np.isnan(mu)]
+            seeds |= {len(x) for x in m if len(x)}
+        if beh is not None and "average_travel_time" in beh:
+            for key, label, color, style in BAR_REFERENCES:
+                value = _controller_value(beh, scen, ctrl if key == "log" else key, "average_travel_time")
+                if key != "log" and key == ctrl:
+                    continue  # the log's controller is drawn already
+                if not np.isnan(value):
+                    ax.axhline(value, color=color, linestyle=style, linewidth=1.2,
+                               label=f"{label} ({value:.0f} s)")
+                    lows.append(value)
+                    highs.append(value)
+        if lows:
+            pad = 0.08 * max(max(highs) - min(lows), 1.0)
+            ax.set_ylim(min(lows) - pad, max(highs) + pad)
         ax.set_xticks(np.arange(len(learners)) + width * (len(augs) - 1) / 2, [learner_label(ln) for ln in learners])
-        ax.set_ylabel("average travel time (s)")
-        ax.set_title(f"{scen}, {ctrl} log")
-        ax.legend(title="training data")
+        ax.set_ylabel("average travel time (s), lower is better")
+        n = "/".join(map(str, sorted(seeds))) or "0"
+        ax.set_title(f"{scen}, {ctrl} log: bars mean over {n} training seeds, whiskers ± 1 std", fontsize=9)
+        ax.legend(title="training data", fontsize=8, title_fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
         _save(fig, out / f"travel_time_{scen}_{ctrl}.png", paths)
     return paths
 
@@ -1218,8 +1244,8 @@ def make_report(results: str | Path, out: str | Path) -> dict:
         (out / "normalized_scores.md").write_text("# Normalized scores\n\n" + norm_md)
     if align_md:
         md += "\n" + align_md
-    figs = (head_figs + plot_travel_times(df, out) + plot_reward_distributions(df, out) + plot_learning_curves(df, out)
-            + plot_delay_maps(df, out) + size_figs)
+    figs = (head_figs + plot_travel_times(df, out, beh) + plot_reward_distributions(df, out)
+            + plot_learning_curves(df, out) + plot_delay_maps(df, out) + size_figs)
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
 
 
