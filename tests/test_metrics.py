@@ -54,3 +54,15 @@ def test_jamming_the_entries_scores_worse_not_better(tmp_path):
     assert jam["insertion_backlog"] == 2 and jam["scheduled"] == open_m["scheduled"] == 3
     assert jam["average_travel_time"] < open_m["average_travel_time"]
     assert jam["delay_inclusive_travel_time"] > open_m["delay_inclusive_travel_time"]
+
+
+def test_delay_per_intersection_is_the_time_on_its_roads_beyond_free_flow(tmp_path):
+    for name, text in (("v.xml", VEHROUTE), ("t.xml", TRIPINFO), ("s.xml", STATS)):
+        (tmp_path / name).write_text(text)
+    m = episode_metrics(tmp_path / "v.xml", tmp_path / "t.xml", tmp_path / "s.xml", end_time=300.0,
+                        controlled_edges={"in1", "mid"}, approaches={"in1": ("A", 30.0), "mid": ("B", 25.0)})
+    # A (in1, 30 s free): a 40 s -> 10, b 100 s -> 70; B (mid, 25 s free): a 50 s -> 25, b 20 s -> 0 (not negative)
+    assert m["per_intersection_delay"] == {"A": {"delay": pytest.approx(40.0), "vehicles": 2},
+                                           "B": {"delay": pytest.approx(12.5), "vehicles": 2}}
+    assert m["average_travel_time"] == pytest.approx(105.0)  # the other metrics as without approaches
+    assert "per_intersection_delay" not in _metrics(tmp_path)

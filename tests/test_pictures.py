@@ -564,3 +564,39 @@ def test_why_counts_an_action_as_advanced_mp_s_where_its_own_rule_with_ties_woul
     d, meta = data.load(log / "dataset.npz")
     got = why.describe(d, meta)
     assert got["advanced_mp_rule_tol0"] >= 0.98 > got["max_pressure_action"] + 0.2
+
+
+def test_evaluation_records_delay_per_intersection_and_the_network_over_time(evals):
+    m = json.loads(evals["ft"].read_text())
+    per = m["per_intersection"]
+    assert all(v["delay"] >= 0 and v["vehicles"] > 0 for v in per.values())
+    series = m["series"]
+    assert series["time"] == [15.0 * (k + 1) for k in range(20)]  # 300 s in 15-s decisions
+    assert len(series["queue"]) == len(series["arrived"]) == 20
+    assert np.all(np.diff(series["arrived"]) >= 0) and series["arrived"][-1] == pytest.approx(m["throughput"])
+    assert json.loads(evals["mp"].read_text())["series"]["queue"][-1] < series["queue"][-1]  # MP queues less
+
+
+def test_pictures_of_a_grid_cell_delay_maps_and_the_network_over_time(single_log, tmp_path):
+    rows = []
+    for seed in (0, 1):
+        run = tmp_path / f"cql{seed}"
+        run_cli("tsc_goda.train", "--algo", "cql", "--dataset", single_log / "dataset.npz", "--steps", "20",
+                "--seed", str(seed), "--out", run, "--quiet", check=True)
+        rows.append({"scenario": "single_intersection", "controller": "fixed_time", "augmentation": "none",
+                     "learner": "cql", "seed": seed, "average_travel_time": 80.0, "policy": str(run / "policy.pt")})
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    write_csv(grid / "results.csv", rows)
+    out = tmp_path / "pics"
+    run_cli("tsc_goda.pictures", grid, "--scenario", "single_intersection", "--log", "fixed_time", "--learner", "cql",
+            "--episodes", "1", "--out", out, check=True)
+    summary = json.loads((out / "pictures_single_intersection_fixed_time_cql.json").read_text())
+    assert summary["best"] == "none" and summary["sets"]["none"]["policies"] == 2
+    assert set(summary["sets"]["none"]["delay_per_intersection"]) == {"intersection_1_1"}
+    for name in summary["figures"]:
+        assert (out / name).stat().st_size > 10_000
+    assert len(list((out / "evaluations").glob("*.json"))) == 3  # the controller and the two policies, kept
+    res = run_cli("tsc_goda.pictures", grid, "--scenario", "jinan_1", "--log", "fixed_time", "--learner", "cql",
+                  "--out", out)
+    assert res.returncode == 2 and "no rows" in res.stderr

@@ -17,7 +17,10 @@ import numpy as np
 from tsc_goda import cli
 from tsc_goda.errors import UsageError
 
-FIELDS = {"mean_queue": "mean queue (halting vehicles)", "return": "episode return (env reward)"}
+FIELDS = {"mean_queue": "mean queue (halting vehicles)", "return": "episode return (env reward)",
+          "delay": "mean delay per vehicle (s/veh)"}
+"""per-intersection values an evaluation records; `delay`: the time on the intersection's incoming roads beyond
+free flow, per vehicle that drove one (tsc_goda.env.metrics)"""
 
 
 def network_geometry(net_file: str | Path, tls_ids: list[str] | None = None):
@@ -36,7 +39,21 @@ def network_geometry(net_file: str | Path, tls_ids: list[str] | None = None):
     return lines, where
 
 
-def draw(ax, net_file, values: dict[str, float], label: str, diverging: bool = False, vmax: float | None = None):
+def common_prefix(names: list[str]) -> str:
+    """The prefix every TLS id shares, up to its last '_' (intersection_1_1, intersection_1_2 -> 'intersection_')."""
+    if len(names) < 2:
+        return ""
+    first, last = min(names), max(names)
+    k = 0
+    while k < min(len(first), len(last)) and first[k] == last[k]:
+        k += 1
+    return first[:first.rfind("_", 0, k) + 1] if "_" in first[:k] else ""
+
+
+def draw(ax, net_file, values: dict[str, float], label: str, diverging: bool = False, vmax: float | None = None,
+         cmap: str | None = None, ids: bool = False):
+    """The network's roads in grey, each TLS a dot coloured by its value (written below it); `ids`: its TLS id above
+    it, without the prefix all ids share."""
     from matplotlib.collections import LineCollection
 
     lines, where = network_geometry(net_file, list(values))
@@ -47,14 +64,21 @@ def draw(ax, net_file, values: dict[str, float], label: str, diverging: bool = F
     ids = list(values)
     xy = np.array([where[a] for a in ids])
     v = np.array([values[a] for a in ids], float)
+    finite = v[np.isfinite(v)]
     if diverging:
-        lim = vmax or max(float(np.abs(v).max()), 1e-9)
-        sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap="RdBu_r", vmin=-lim, vmax=lim, s=160, edgecolors="k", zorder=3)
-    else:
-        sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap="viridis", vmin=0, vmax=vmax or None, s=160, edgecolors="k",
+        lim = vmax or max(float(np.abs(finite).max()) if len(finite) else 0.0, 1e-9)
+        sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap=cmap or "RdBu_r", vmin=-lim, vmax=lim, s=160, edgecolors="k",
                         zorder=3)
-    for (x, y), val in zip(xy, v, strict=True):
-        ax.annotate(f"{val:.1f}", (x, y), textcoords="offset points", xytext=(0, 10), ha="center", fontsize=7)
+    else:
+        sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap=cmap or "viridis", vmin=0, vmax=vmax or None, s=160,
+                        edgecolors="k", zorder=3)
+    prefix = common_prefix(ids_ := list(values)) if ids else ""
+    for (x, y), val, a in zip(xy, v, ids_ if ids else values, strict=True):
+        if np.isfinite(val):
+            ax.annotate(f"{val:.1f}", (x, y), textcoords="offset points", xytext=(0, -15 if ids else 10),
+                        ha="center", fontsize=7)
+        if ids:
+            ax.annotate(a[len(prefix):], (x, y), textcoords="offset points", xytext=(0, 9), ha="center", fontsize=7)
     ax.autoscale()
     ax.set_aspect("equal")
     ax.set_xticks([])
@@ -126,7 +150,7 @@ def main(argv=None) -> int:
     p = cli.parser("python -m tsc_goda.netmap", __doc__.splitlines()[0])
     p.add_argument("evaluation", help="metrics JSON from `python -m tsc_goda.evaluate --json`")
     p.add_argument("--versus", default=None, help="a second evaluation of the same network: draw the difference")
-    p.add_argument("--field", default="mean_queue", help="mean_queue or return")
+    p.add_argument("--field", default="mean_queue", help=", ".join(FIELDS))
     p.add_argument("--out", required=True, help="PNG file")
     args = p.parse_args(argv)
     out = make_map(args.evaluation, args.out, args.versus, args.field)

@@ -74,6 +74,7 @@ def _play(env, controller: dict, seed: int, record: bool, on_step, views: tuple[
     view_rows = {v: [view_obs(v)] for v in views if record}  # per view: step t's next observation is entry t + 1
     returns = dict.fromkeys(agents, 0.0)
     queues = dict.fromkeys(agents, 0.0)
+    series = {"time": [], "queue": [], "arrived": []}  # the network over simulated time, per decision step
     step = 0
     while env.agents:
         actions = ctrl.act(obs, infos)
@@ -83,6 +84,9 @@ def _play(env, controller: dict, seed: int, record: bool, on_step, views: tuple[
         for a in agents:
             returns[a] += rewards[a]
             queues[a] += infos[a]["queue"]
+        series["time"].append(float(env.begin + env.t))
+        series["queue"].append(float(sum(infos[a]["queue"] for a in agents)))
+        series["arrived"].append(int(env.arrived))
         if record:
             rows["obs"].append(np.stack([obs[a] for a in agents]))
             # the phase the env executed (a partial TLS holds its phase when an unavailable one is asked for)
@@ -99,8 +103,11 @@ def _play(env, controller: dict, seed: int, record: bool, on_step, views: tuple[
     metrics["reward"] = env.reward_name
     metrics["episode_return"] = float(np.mean([returns[a] for a in agents]))
     metrics["mean_queue"] = float(np.mean([queues[a] for a in agents]) / max(step, 1))
-    metrics["per_intersection"] = {a: {"return": returns[a], "mean_queue": queues[a] / max(step, 1)}
-                                   for a in agents}
+    delay = metrics.pop("per_intersection_delay", {})
+    metrics["per_intersection"] = {a: {"return": returns[a], "mean_queue": queues[a] / max(step, 1),
+                                       **({"delay": delay[a]["delay"], "vehicles": delay[a]["vehicles"]}
+                                          if a in delay else {})} for a in agents}
+    metrics["series"] = series  # time (s), total halting vehicles, vehicles arrived so far
     out = {"metrics": metrics, "transitions": None, "steps": step}
     if record:
         n_steps, n_agents = len(rows["act"]), len(agents)

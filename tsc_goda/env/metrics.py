@@ -52,9 +52,14 @@ def _tripinfos(tripinfo: Path, end_time: float) -> tuple[dict[str, dict], list[f
 
 
 def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: float,
-                    controlled_edges: set[str]) -> dict:
+                    controlled_edges: set[str], approaches: dict[str, tuple[str, float]] | None = None) -> dict:
+    """The metrics above; with `approaches` (incoming road -> (its TLS, free-flow seconds on it)) also
+    `per_intersection_delay`: per TLS, the mean over the vehicles that drove one of its incoming roads of the time
+    on that road beyond its free-flow time (s/veh; a vehicle still there at the end counts up to the end), and how
+    many vehicles that is."""
     departed, undeparted = _tripinfos(tripinfo, end_time)
     per_vehicle_tt, delay_tt, full_tt, arrived = [], [], [], 0
+    delay_sum, delay_n = {}, {}
     for _, el in ET.iterparse(vehroute):
         if el.tag != "vehicle":
             continue
@@ -74,6 +79,10 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
             leave = ex if ex >= 0 else end_time
             if edge in controlled_edges:
                 tt += leave - entry
+            if approaches is not None and edge in approaches:
+                tls, free = approaches[edge]
+                delay_sum[tls] = delay_sum.get(tls, 0.0) + max(leave - entry - free, 0.0)
+                delay_n[tls] = delay_n.get(tls, 0) + 1
             if ex < 0:
                 break
             entry = ex
@@ -88,7 +97,7 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
     inserted = len(per_vehicle_tt)
     waiting = [t["waiting"] for t in departed.values()]
     time_loss = [t["time_loss"] for t in departed.values()]
-    return {
+    out = {
         "average_travel_time": float(np.mean(per_vehicle_tt)) if per_vehicle_tt else 0.0,
         "delay_inclusive_travel_time": float(np.mean(delay_tt)) if delay_tt else 0.0,
         "full_trip_travel_time": float(np.mean(full_tt)) if full_tt else 0.0,
@@ -102,6 +111,11 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
         "throughput": int(arrived),
         "time_loss": float(np.mean(time_loss)) if time_loss else 0.0,
     }
+    if approaches is not None:
+        out["per_intersection_delay"] = {
+            tls: {"delay": delay_sum.get(tls, 0.0) / delay_n[tls] if delay_n.get(tls) else 0.0,
+                  "vehicles": int(delay_n.get(tls, 0))} for tls in dict.fromkeys(t for t, _ in approaches.values())}
+    return out
 
 
 ROLLOUT_METRICS = ("episode_return", "mean_queue")
@@ -129,7 +143,13 @@ def mean_metrics(episodes: list[dict]) -> dict:
     if all("per_intersection" in e for e in episodes):
         tls = list(episodes[0]["per_intersection"])
         out["per_intersection"] = {a: {f: float(np.mean([e["per_intersection"][a][f] for e in episodes]))
-                                       for f in episodes[0]["per_intersection"][a]} for a in tls}
+                                       for f in episodes[0]["per_intersection"][a]
+                                       if all(f in e["per_intersection"][a] for e in episodes)} for a in tls}
+    if episodes and all("series" in e for e in episodes):  # the same decision times in every episode
+        times = episodes[0]["series"]["time"]
+        if all(e["series"]["time"] == times for e in episodes):
+            out["series"] = {"time": times, **{k: np.mean([e["series"][k] for e in episodes], axis=0).tolist()
+                                               for k in episodes[0]["series"] if k != "time"}}
     if episodes and "reward" in episodes[0]:
         out["reward"] = episodes[0]["reward"]
     out["episodes"] = episodes

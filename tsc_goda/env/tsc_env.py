@@ -119,6 +119,13 @@ class TrafficSignalEnv(ParallelEnv):
             high = np.array([f["high"] for f in spec], dtype=np.float32)
             self._spaces[a] = spaces.Box(low, high, dtype=np.float32)
         self._controlled_edges = {ln.rsplit("_", 1)[0] for m in self.maps for ln in m.incoming_lanes}
+        # incoming road -> (its TLS, free-flow seconds on it: its longest lane at the speed limit), for the delay per
+        # vehicle and intersection (metrics' per_intersection_delay)
+        self._approaches = {}
+        for m in self.maps:
+            for ln in m.incoming_lanes:
+                edge, free = ln.rsplit("_", 1)[0], m.lane_length[ln] / max(m.speed_limit, 0.1)
+                self._approaches[edge] = (m.tls_id, max(free, self._approaches.get(edge, ("", 0.0))[1]))
         self._index_lanes()
         self._sim = None
         self._outdir: Path | None = None
@@ -251,7 +258,7 @@ class TrafficSignalEnv(ParallelEnv):
         self._sim = None
         if self.travel_time_outputs:
             metrics = episode_metrics(outdir / "vehroute.xml", outdir / "tripinfo.xml", outdir / "statistics.xml",
-                                      sim_time, self._controlled_edges)
+                                      sim_time, self._controlled_edges, self._approaches)
         else:  # no outputs were written: the counts read every second (the same numbers SUMO's files would give)
             metrics = {"inserted": int(self.departed), "arrived": int(self.arrived),
                        "throughput": int(self.arrived), "teleports": int(self.teleports)}
