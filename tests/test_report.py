@@ -245,7 +245,7 @@ def test_report_regenerates_from_a_results_csv_whose_runs_are_gone(tmp_path):
     rep = make_report(res, tmp_path / "rep")
     names = {p.name for p in rep["figures"]}
     assert any(n.startswith("travel_time_jinan_1") for n in names)
-    assert not any(n.startswith(("learning_curves_", "rewards_", "queue_map_")) for n in names)  # nothing to draw
+    assert not any(n.startswith(("loss_curves_", "rewards_", "queue_map_")) for n in names)  # nothing to draw
     assert (tmp_path / "rep" / "statistics.md").exists()
 
 
@@ -274,12 +274,13 @@ def test_figures_are_drawn_only_when_every_runs_files_are_at_hand(tmp_path):
     res.mkdir()
     write_csv(res / "results.csv", rows)
     names = {p.name for p in make_report(res, tmp_path / "all")["figures"]}
-    assert {"learning_curves_jinan_1_fixed_time.png", "rewards_jinan_1_fixed_time.png"} <= names
+    assert {"loss_curves_jinan_1_fixed_time.png", "rewards_jinan_1_fixed_time.png"} <= names
+    assert (tmp_path / "all" / "diagnostics" / "loss_curves_jinan_1_fixed_time.png").is_file()
     (tmp_path / "none_bcq" / "metrics.csv").unlink()  # one run's curve is gone
     write_csv(res / "results.csv", [dict(r, augmented_dataset=tmp_path / "gone.npz") if r["augmentation"] == "goda"
                                     else r for r in rows])  # and one synthetic set
     names = {p.name for p in make_report(res, tmp_path / "some")["figures"]}
-    assert not {"learning_curves_jinan_1_fixed_time.png", "rewards_jinan_1_fixed_time.png"} & names
+    assert not {"loss_curves_jinan_1_fixed_time.png", "rewards_jinan_1_fixed_time.png"} & names
     assert "travel_time_jinan_1_fixed_time.png" in names
 
 

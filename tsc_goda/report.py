@@ -464,6 +464,8 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
 
 
 def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
+    """Training loss against the gradient step, per (scenario, log), in `out/diagnostics/`: a check that training
+    ran, not a measure of control (a learner's travel-time curve is; `python -m tsc_goda.curve`)."""
     plt = _plt()
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
@@ -485,8 +487,9 @@ def plot_loss_curves(df: pd.DataFrame, out: Path) -> list[Path]:
             ax.set_ylabel("training loss")
             ax.set_yscale("log")
             ax.legend(title="training data")
-        fig.suptitle(f"Learning curves: {scen}, {ctrl} log")
-        _save(fig, out / f"learning_curves_{scen}_{ctrl}.png", paths)
+        fig.suptitle(f"Training loss (a diagnostic, not travel time): {scen}, {ctrl} log")
+        (out / "diagnostics").mkdir(parents=True, exist_ok=True)
+        _save(fig, out / "diagnostics" / f"loss_curves_{scen}_{ctrl}.png", paths)
     return paths
 
 
