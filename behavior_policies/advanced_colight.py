@@ -4,11 +4,14 @@ neighbours, fed with the advanced traffic state, trained online by deep Q-learni
 
 - State per intersection: `infos[a]["advanced_state"]` (phase one-hot, efficient pressure and effective running
   vehicles per movement — the `amp` observation's vector), so the controller works under any env observation.
-- Neighbours: the `k` signalised intersections nearest along the roads of the SUMO network itself (shortest path
-  over its edges, either direction), the intersection itself first; ties are broken by TLS id, so the graph does not
-  depend on the order of the agents. Works on generated, imported and users' networks alike.
+- Neighbours: the intersection itself and its `k - 1` nearest signalised intersections by straight-line distance
+  between their positions in the SUMO network (Advanced-XLight's adjacency; weights trained before: nearest along
+  the roads, `neighbour_metric = "road"`); ties are broken by TLS id, so the graph does not depend on the order of
+  the agents. Works on generated, imported and users' networks alike.
 - Network: per-intersection embedding MLP (d -> 32 -> 32), one multi-head attention layer (5 heads of 32) where each
-  intersection attends over its neighbourhood, a dense layer and a Q head over the phase set. Greedy on Q, never
+  intersection attends over its neighbourhood, query/key/value through a ReLU and dot products unscaled as in
+  Advanced-XLight (weights trained before: linear and scaled, `attention = "scaled"`), a dense layer and a Q head
+  over the phase set. A weights file records which it was trained with. Greedy on Q, never
   choosing a phase the env marks unavailable; exploration via the usual `--epsilon` wrapper.
 
 Trained weights for the embedded scenarios ship in `behavior_policies/weights/` (`index.json` maps a scenario to its
@@ -44,6 +47,19 @@ class ColightConfig:
     feature_scale: float = 0.1
     """counts and pressures are multiplied by this before the embedding (the phase one-hot is not)"""
     n_phase_features: int = 8
+    neighbour_metric: str = "euclidean"
+    """how the k nearest are found: "euclidean", the straight-line distance between the intersections' positions
+    (Advanced-XLight's adjacency, itself included), or "road", the shortest road distance (weights trained before
+    this option)"""
+    attention: str = "reference"
+    """"reference": query, key and value through a ReLU, dot products unscaled (Advanced-XLight's CoLight layer);
+    "scaled": linear query/key/value, dot products over sqrt(head_dim) (weights trained before this option)"""
+
+
+LEGACY_CONFIG = {"neighbour_metric": "road", "attention": "scaled"}
+"""what a weights file written before these options was trained with (its config lacks the keys)"""
+NEIGHBOUR_METRICS = ("euclidean", "road")
+ATTENTIONS = ("reference", "scaled")
 
 
 # --- neighbour graph from the SUMO network ------------------------------------------------------------------------
@@ -84,10 +100,23 @@ def road_distances(net_file: str | Path, tls_ids: list[str]) -> np.ndarray:
     return dist
 
 
-def neighbour_graph(net_file: str | Path, tls_ids: list[str], k: int = 5) -> tuple[np.ndarray, np.ndarray]:
-    """(index [N, k], mask [N, k]): row i lists i itself, then its nearest TLSs by road distance (ties by TLS id);
-    k is capped at N, and slots without a reachable neighbour are masked out (pointing at i)."""
-    dist = road_distances(net_file, tls_ids)
+def straight_distances(net_file: str | Path, tls_ids: list[str]) -> np.ndarray:
+    """[N, N] straight-line distance (metres) between the TLSs' positions (the mean of the junctions each controls)."""
+    from tsc_goda.netmap import network_geometry
+
+    _, where = network_geometry(net_file, tls_ids)
+    xy = np.array([where[t] for t in tls_ids], float)
+    return np.sqrt(((xy[:, None, :] - xy[None, :, :]) ** 2).sum(-1))
+
+
+def neighbour_graph(net_file: str | Path, tls_ids: list[str], k: int = 5,
+                    metric: str = "euclidean") -> tuple[np.ndarray, np.ndarray]:
+    """(index [N, k], mask [N, k]): row i lists i itself, then its nearest TLSs by `metric` (straight-line
+    "euclidean" or "road" distance; ties by TLS id); k is capped at N, and slots without a reachable neighbour are
+    masked out (pointing at i)."""
+    if metric not in NEIGHBOUR_METRICS:
+        raise ValueError(f"unknown neighbour metric '{metric}'; valid: {', '.join(NEIGHBOUR_METRICS)}")
+    dist = straight_distances(net_file, tls_ids) if metric == "euclidean" else road_distances(net_file, tls_ids)
     n = len(tls_ids)
     k = max(1, min(k, n))
     index = np.zeros((n, k), dtype=np.int64)
@@ -105,6 +134,9 @@ def neighbour_graph(net_file: str | Path, tls_ids: list[str], k: int = 5) -> tup
 def build_network(cfg: ColightConfig):
     import torch
     from torch import nn
+
+    if cfg.attention not in ATTENTIONS:
+        raise ValueError(f"unknown attention '{cfg.attention}'; valid: {', '.join(ATTENTIONS)}")
 
     class ColightNet(nn.Module):
         """Q values [..., N, n_actions] from states [..., N, d] and a neighbour graph (index, mask) [N, k]."""
@@ -127,10 +159,13 @@ def build_network(cfg: ColightConfig):
             c = self.cfg
             h = self.embed(obs * self.scale)  # [B, N, e]
             shape = h.shape[:-1]
-            q = self.query(h).view(*shape, c.heads, c.head_dim)
-            kk = self.key(h).view(*shape, c.heads, c.head_dim)[..., index, :, :]  # [B, N, k, H, dh]
-            v = self.value(h).view(*shape, c.heads, c.head_dim)[..., index, :, :]
-            logits = torch.einsum("...nhd,...nkhd->...nhk", q, kk) / c.head_dim ** 0.5
+            act = torch.relu if c.attention == "reference" else (lambda x: x)
+            q = act(self.query(h)).view(*shape, c.heads, c.head_dim)
+            kk = act(self.key(h)).view(*shape, c.heads, c.head_dim)[..., index, :, :]  # [B, N, k, H, dh]
+            v = act(self.value(h)).view(*shape, c.heads, c.head_dim)[..., index, :, :]
+            logits = torch.einsum("...nhd,...nkhd->...nhk", q, kk)
+            if c.attention == "scaled":
+                logits = logits / c.head_dim ** 0.5
             logits = logits.masked_fill(~mask[:, None, :], float("-inf"))
             att = torch.softmax(logits, dim=-1)
             ctx = torch.einsum("...nhk,...nkhd->...nhd", att, v).mean(dim=-2)  # heads averaged, as in CoLight
@@ -202,7 +237,7 @@ class AdvancedCoLight:
 
     @classmethod
     def from_payload(cls, payload: dict):
-        cfg = ColightConfig(**payload["config"])
+        cfg = ColightConfig(**{**LEGACY_CONFIG, **payload["config"]})
         net = build_network(cfg)
         net.load_state_dict(payload["state_dict"])
         net.eval()
@@ -240,7 +275,8 @@ class AdvancedCoLight:
                                  + TRAIN_HINT.format(s=scenario))
             loaded = self.from_payload(payload)
             self.net, self.cfg, self.source = loaded.net, loaded.cfg, str(path)
-        index, mask = neighbour_graph(env.scenario.net_file, list(env.possible_agents), self.cfg.neighbours)
+        index, mask = neighbour_graph(env.scenario.net_file, list(env.possible_agents), self.cfg.neighbours,
+                                      self.cfg.neighbour_metric)
         self.index, self.mask = torch.as_tensor(index), torch.as_tensor(mask)
         self.agents = list(env.possible_agents)
 
@@ -267,6 +303,9 @@ class AdvancedCoLight:
         return actions
 
     def params(self):
-        return {"weights": self.source, "network": "embedding 32-32, attention 5 heads x 32 over the 5 nearest "
-                "intersections on the road graph, Q head", "state": "advanced_state (phase, efficient pressure, "
+        c = self.cfg or ColightConfig()
+        where = "by straight-line distance" if c.neighbour_metric == "euclidean" else "on the road graph"
+        how = "ReLU q/k/v, unscaled" if c.attention == "reference" else "linear q/k/v, scaled"
+        return {"weights": self.source, "network": f"embedding 32-32, attention 5 heads x 32 over the 5 nearest "
+                f"intersections {where} ({how}), Q head", "state": "advanced_state (phase, efficient pressure, "
                 "effective running vehicles per movement)"}

@@ -320,7 +320,7 @@ def test_counterfactual_context_joins_each_neighbours_state_at_the_same_episode_
 
     d, meta = data.load(action_log)
     ctx = Context.fit(d, meta, 2, log_network(meta))
-    index, _ = neighbour_graph(log_network(meta), JINAN_TLS, NEIGHBOURS)
+    index, _ = neighbour_graph(log_network(meta), JINAN_TLS, NEIGHBOURS, metric="road")
     assert ctx.dim == 4 + 2 + 12 + 2 * (NEIGHBOURS - 1)
     rows = np.array([5, 777, 1400])
     got = ctx._neighbour_features(d, rows).reshape(len(rows), NEIGHBOURS - 1, 2)

@@ -26,11 +26,11 @@ def _jinan_ids():
     return [m.tls_id for m in build_maps(JINAN)]
 
 
-def test_neighbours_are_the_nearest_intersections_on_the_road_graph():
+def test_neighbours_by_road_distance_for_weights_trained_that_way():
     ids = _jinan_ids()  # intersection_C_R on a 4 x 3 grid
     dist = road_distances(JINAN, ids)
     assert np.allclose(dist, dist.T) and np.all(np.diag(dist) == 0)
-    index, mask = neighbour_graph(JINAN, ids, k=5)
+    index, mask = neighbour_graph(JINAN, ids, k=5, metric="road")
     assert mask.all() and list(index[:, 0]) == list(range(len(ids)))
     corner = ids.index("intersection_1_1")
     # blocks are 400 m east-west and 800 m north-south: by road, two blocks east (736 m) come before one north (768)
@@ -39,6 +39,81 @@ def test_neighbours_are_the_nearest_intersections_on_the_road_graph():
     assert dist[corner, ids.index("intersection_2_1")] == pytest.approx(368, abs=1)
     assert all(dist[corner, j] <= dist[corner, m] for j in index[corner] for m in range(len(ids))
                if m not in index[corner])
+
+
+def test_neighbours_are_the_nearest_by_straight_line_itself_first_as_advanced_xlight():
+    ids = _jinan_ids()
+    index, mask = neighbour_graph(JINAN, ids, k=5)  # the default: Advanced-XLight's adjacency
+    corner = ids.index("intersection_1_1")
+    # 400 m east (2_1), then 800 m: east again (3_1) and north (1_2), tied, by id; then the diagonal 2_2 (894 m)
+    assert [ids[j] for j in index[corner]] == ["intersection_1_1", "intersection_2_1", "intersection_1_2",
+                                               "intersection_3_1", "intersection_2_2"]
+    assert mask.all() and list(index[:, 0]) == list(range(len(ids)))
+
+
+def test_the_attention_is_advanced_xlights_relu_unscaled_and_old_weights_keep_theirs():
+    from behavior_policies.advanced_colight import LEGACY_CONFIG
+
+    ids = _jinan_ids()
+    index, mask = (torch.as_tensor(x) for x in neighbour_graph(JINAN, ids))
+    obs = torch.as_tensor(np.random.default_rng(2).normal(0, 5, (len(ids), 32)).astype(np.float32))
+    torch.manual_seed(0)
+    ref = build_network(ColightConfig())
+    torch.manual_seed(0)
+    old = build_network(ColightConfig(attention="scaled"))  # the same parameters
+    assert not torch.allclose(ref(obs, index, mask), old(obs, index, mask))
+    # ReLU on query, key and value: a value layer whose outputs are all negative gives the Q head nothing but its bias
+    with torch.no_grad():
+        ref.value.weight.zero_()
+        ref.value.bias.fill_(-1.0)
+        bias_only = ref.q_head(ref.out(torch.zeros(ref.cfg.head_dim)))
+    assert torch.allclose(ref(obs, index, mask), bias_only.expand(len(ids), -1))
+    # and a weights file written before the option (its config lacks it) loads as it was trained
+    payload = {"config": {k: v for k, v in vars(ColightConfig()).items() if k not in LEGACY_CONFIG},
+               "state_dict": old.state_dict()}
+    loaded = AdvancedCoLight.from_payload(payload)
+    assert loaded.cfg.attention == "scaled" and loaded.cfg.neighbour_metric == "road"
+    assert torch.allclose(loaded.net(obs, index, mask), old(obs, index, mask))
+
+
+def test_td_target_is_the_scaled_reward_plus_gamma_times_the_best_available_next_q():
+    from tsc_goda.online import td_target
+
+    r = torch.tensor([[-40.0, -8.0]])  # one sample, two intersections
+    next_q = torch.tensor([[[1.0, 5.0, 2.0], [-3.0, -1.0, -2.0]]])
+    available = torch.tensor([[True, False, True], [True, True, True]])  # phase 1 does not exist at the first
+    y = td_target(r, next_q, available, reward_scale=0.25 / 20, gamma=0.8)
+    assert torch.allclose(y, torch.tensor([[-40 * 0.0125 + 0.8 * 2.0, -8 * 0.0125 + 0.8 * -1.0]]))
+
+
+def test_validation_falls_every_eval_every_episodes_whatever_the_workers():
+    from tsc_goda.online import episodes_of_iteration
+
+    for workers in (1, 2, 3, 4):
+        done, validated = 0, []
+        while done < 23:
+            done = episodes_of_iteration(done, 23, workers, 5)[-1] + 1
+            if done % 5 == 0 or done == 23:
+                validated.append(done)
+        assert validated == [5, 10, 15, 20, 23], workers
+
+
+def test_the_target_network_is_the_online_network_after_each_update(tmp_path):
+    from tsc_goda.online import Trainer, parse_args
+
+    args = parse_args(["--scenario", "single_intersection", "--updates", "5", "--batch-size", "4", "--out",
+                       str(tmp_path)])
+    trainer = Trainer(args, [{"scenario": "single_intersection", "reward": "queue"}], tmp_path)
+    rng = np.random.default_rng(0)
+    n, d = len(trainer.agents), trainer.cfg.obs_dim
+    for _ in range(8):
+        trainer.replay.add(rng.normal(size=(1, n, d)).astype(np.float32), rng.integers(0, 8, (1, n)),
+                           -rng.random((1, n)).astype(np.float32), rng.normal(size=(1, n, d)).astype(np.float32))
+    before = {k: v.clone() for k, v in trainer.target.state_dict().items()}
+    trainer.update(0)
+    net, target = trainer.net.state_dict(), trainer.target.state_dict()
+    assert all(torch.equal(net[k], target[k]) for k in net)  # refreshed
+    assert any(not torch.equal(before[k], target[k]) for k in before)  # to the updated network, not the old one
 
 
 def _net(seed=0):

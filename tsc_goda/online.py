@@ -181,6 +181,22 @@ class Replay:
 
 
 # --- training -----------------------------------------------------------------------------------------------------
+def td_target(rewards, next_q, action_mask, reward_scale: float, gamma: float):
+    """Q-learning's target: scaled reward + gamma * the target network's largest Q at the next state over the phases
+    each intersection has (`action_mask` [N, n_actions]; an unavailable phase never sets the max). The env's queue
+    reward is already negative, so `reward_scale` > 0 keeps its sign."""
+    return rewards * reward_scale + gamma * next_q.masked_fill(~action_mask, float("-inf")).max(-1).values
+
+
+def episodes_of_iteration(done: int, total: int, workers: int, eval_every: int) -> list[int]:
+    """The episodes the next iteration runs side by side: up to `workers`, never past the next multiple of
+    `eval_every`, so that validation falls exactly every `eval_every` episodes whatever the worker count."""
+    end = min(total, done + workers)
+    if eval_every:
+        end = min(end, (done // eval_every + 1) * eval_every)
+    return list(range(done, end))
+
+
 class Trainer:
     def __init__(self, args, env_kwargs_list: list[dict], out: Path):
         import torch
@@ -203,7 +219,8 @@ class Trainer:
                      "feature_names": [f["name"] for f in spec], "phases": env.phase_names,
                      "delta_time": env.delta_time, "yellow_time": env.yellow_time}
         self.cfg = ColightConfig(obs_dim=len(spec), n_actions=env.n_phases, n_phase_features=len(env.phase_names))
-        index, mask = neighbour_graph(env.scenario.net_file, self.agents, self.cfg.neighbours)
+        index, mask = neighbour_graph(env.scenario.net_file, self.agents, self.cfg.neighbours,
+                                      self.cfg.neighbour_metric)
         self.index, self.mask = torch.as_tensor(index), torch.as_tensor(mask)
         self.action_mask = torch.as_tensor(np.stack([np.asarray(m.available, bool) for m in env.maps]))
         torch.manual_seed(args.seed)
@@ -231,8 +248,7 @@ class Trainer:
         for _ in range(a.updates):
             s, act, r, s2 = (torch.as_tensor(x) for x in self.replay.sample(rng, a.batch_size))
             with torch.no_grad():
-                q2 = self.target(s2, self.index, self.mask).masked_fill(~self.action_mask, float("-inf"))
-                y = r * a.reward_scale + a.gamma * q2.max(-1).values
+                y = td_target(r, self.target(s2, self.index, self.mask), self.action_mask, a.reward_scale, a.gamma)
             q = self.net(s, self.index, self.mask).gather(-1, act[..., None]).squeeze(-1)
             loss = torch.nn.functional.mse_loss(q, y)
             self.opt.zero_grad()
@@ -332,7 +348,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                                                                   "validation_travel_time": round(v0, 3)})
         while trainer.episode < args.episodes:
             t_iter = time.perf_counter()
-            eps_ids = list(range(trainer.episode, min(args.episodes, trainer.episode + args.workers)))
+            eps_ids = episodes_of_iteration(trainer.episode, args.episodes, args.workers, args.eval_every)
             sd = trainer.state_dict()
             jobs = [(env_kwargs_list[e % n_scen], cfg, sd,
                      epsilon_at(e, args.epsilon_start, args.epsilon_decay, args.epsilon_min), args.seed + e, 1)
@@ -347,8 +363,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                 losses.append(trainer.update(e))
             t_upd = time.perf_counter() - t_upd
             val = ""
-            if args.eval_every and (trainer.episode % args.eval_every < len(eps_ids)
-                                    or trainer.episode == args.episodes):
+            if args.eval_every and (trainer.episode % args.eval_every == 0 or trainer.episode == args.episodes):
                 val = round(validate(pool), 3)
                 if val < trainer.best:
                     trainer.best = val

@@ -104,7 +104,7 @@ class Context:
         n_int = int(data["intersection_ids"].max()) + 1
         if len(tls) != n_int:
             raise UsageError(f"the log names {len(tls)} intersections but its rows index {n_int}")
-        index, mask = neighbour_graph(net_file, tls, NEIGHBOURS)
+        index, mask = neighbour_graph(net_file, tls, NEIGHBOURS, metric="road")
         pressure, running = cls.feature_columns(meta)
         obs = data["observations"].astype(np.float64)
         ctx = cls(n_actions, n_int, index, mask, pressure, running, obs.mean(0), np.maximum(obs.std(0), 1e-3),
