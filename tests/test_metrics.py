@@ -66,3 +66,15 @@ def test_delay_per_intersection_is_the_time_on_its_roads_beyond_free_flow(tmp_pa
                                            "B": {"delay": pytest.approx(12.5), "vehicles": 2}}
     assert m["average_travel_time"] == pytest.approx(105.0)  # the other metrics as without approaches
     assert "per_intersection_delay" not in _metrics(tmp_path)
+
+
+def test_a_vehicle_counts_once_per_intersection_and_an_unvisited_one_has_no_delay(tmp_path):
+    for name, text in (("v.xml", VEHROUTE), ("t.xml", TRIPINFO), ("s.xml", STATS)):
+        (tmp_path / name).write_text(text)
+    m = episode_metrics(tmp_path / "v.xml", tmp_path / "t.xml", tmp_path / "s.xml", end_time=300.0,
+                        controlled_edges={"in1", "mid"},
+                        approaches={"in1": ("A", 30.0), "mid": ("A", 25.0), "nowhere": ("C", 10.0)})
+    # A: a (10 + 25) = 35, b (70 + 0) = 70 -> two vehicles, 52.5 s each on average
+    assert m["per_intersection_delay"]["A"] == {"delay": pytest.approx(52.5), "vehicles": 2}
+    c = m["per_intersection_delay"]["C"]
+    assert c["vehicles"] == 0 and c["delay"] != c["delay"]  # NaN: no vehicle, no delay measured

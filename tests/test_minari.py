@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from tests.conftest import run_cli
+from tests.conftest import ROOT, run_cli
 from tsc_goda import data
 
 minari = pytest.importorskip("minari")
@@ -246,10 +246,75 @@ def test_the_benchmark_builds_datasets_minari_normalises_and_resumes(tmp_path):
         text = (out / r["card"]).read_text()
         assert r["dataset_id"] in text and "ref_max_score" in text and str(tmp_path) not in text
     assert "tsc_goda/single_intersection/max_pressure-v0" in (out / "README.md").read_text()
+    import os
+
+    os.environ["MINARI_DATASETS_PATH"] = str(out / "minari")
+    try:  # Minari's namespace files came along with the datasets
+        from minari.namespace import list_local_namespaces
+
+        assert "tsc_goda/single_intersection" in list_local_namespaces()
+    finally:
+        os.environ.pop("MINARI_DATASETS_PATH")
     # a second run continues: nothing collected or exported again
     stamps = {p: p.stat().st_mtime_ns for p in (out / "logs").rglob("dataset.npz")}
     stamps.update({p: p.stat().st_mtime_ns for p in (out / "minari").rglob("*.hdf5")})
     run_cli(*args, check=True)
     assert {p: p.stat().st_mtime_ns for p in stamps} == stamps
-    res = run_cli(*args[:-1], "--epsilon", "0.3")  # another log where one is
-    assert res.returncode == 2 and "holds another log" in res.stderr
+    res = run_cli(*args[:-1], "--epsilon", "0.3")  # other logs where these are
+    assert res.returncode == 2 and "collected with" in res.stderr
+
+
+def test_a_log_of_a_users_network_exports_and_its_eval_env_recovers_with_the_path_given(tmp_path):
+    """The spec names the configuration by file only (no local paths); a Minari user passes the path again."""
+    import json
+    import warnings
+
+    cfg = ROOT / "scenarios" / "real_shaped" / "corridor" / "corridor.sumocfg"
+    run_cli("tsc_goda.collect", "--sumocfg", cfg, "--controller", "fixed_time", "--num-seconds", "150",
+            "--samples", "30", "--out", tmp_path / "log", "--quiet", check=True)
+    run_cli("tsc_goda.data", "subset", "--dataset", tmp_path / "log", "--fraction", "0.5", "--out", tmp_path / "half",
+            "--quiet", check=True)
+    run_cli("tsc_goda.data", "export", "--dataset", tmp_path / "half", "--out", tmp_path / "root",
+            "--reference-episodes", "1", "--quiet", check=True)
+    ds = _load(tmp_path / "root", "tsc_goda/corridor/fixed_time-v0")
+    raw = ds.storage.metadata
+    text = json.dumps({k: str(v) for k, v in raw.items()})
+    assert str(tmp_path) not in text and str(ROOT) not in text  # the subset's source, the network: by name
+    assert ds.env_spec is None and ds._eval_env_spec.kwargs["sumocfg"] == "corridor.sumocfg"  # 3 TLSs: eval only
+    assert raw["ref_max_score"] > raw["ref_min_score"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        env = ds.recover_environment(eval_env=True, sumocfg=str(cfg))
+    obs, info = env.reset(seed=100)
+    assert len(env.unwrapped.tls_ids) == 3 and obs.shape == env.observation_space.shape
+    env.close()
+
+
+def test_combined_foreign_datasets_import_as_foreign_ones(tmp_path):
+    import os
+    import warnings
+
+    from gymnasium import spaces
+    from minari.data_collector import EpisodeBuffer
+
+    rng = np.random.default_rng(1)
+    os.environ["MINARI_DATASETS_PATH"] = str(tmp_path / "root")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            made = []
+            for name in ("a", "b"):
+                buffers = [EpisodeBuffer(id=k, observations=list(rng.normal(size=(11, 3)).astype(np.float32)),
+                                         actions=list(rng.integers(0, 2, 10)), rewards=list(rng.normal(size=10)),
+                                         terminations=[False] * 10, truncations=[False] * 9 + [True])
+                           for k in range(3)]
+                made.append(minari.create_dataset_from_buffers(
+                    f"other/{name}-v0", buffers, observation_space=spaces.Box(-np.inf, np.inf, (3,), np.float32),
+                    action_space=spaces.Discrete(2)))
+            minari.combine_datasets(made, "other/ab-v0")
+    finally:
+        os.environ.pop("MINARI_DATASETS_PATH")
+    run_cli("tsc_goda.data", "import", "--dataset-id", "other/ab-v0", "--root", tmp_path / "root", "--out",
+            tmp_path / "ab", check=True)
+    arr, meta = data.load(tmp_path / "ab")
+    assert len(arr["actions"]) == 60 and len(np.unique(arr["episode_ids"])) == 6 and meta["reward"] == "minari"

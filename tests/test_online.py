@@ -87,15 +87,16 @@ def test_td_target_is_the_scaled_reward_plus_gamma_times_the_best_available_next
 
 
 def test_validation_falls_every_eval_every_episodes_whatever_the_workers():
-    from tsc_goda.online import episodes_of_iteration
+    from tsc_goda.online import episodes_of_iteration, validates_after
 
     for workers in (1, 2, 3, 4):
         done, validated = 0, []
-        while done < 23:
+        while done < 23:  # train()'s loop: an iteration's episodes, then validation if due
             done = episodes_of_iteration(done, 23, workers, 5)[-1] + 1
-            if done % 5 == 0 or done == 23:
+            if validates_after(done, 23, 5):
                 validated.append(done)
         assert validated == [5, 10, 15, 20, 23], workers
+    assert not validates_after(5, 23, 0)  # --eval-every 0: never
 
 
 def test_the_target_network_is_the_online_network_after_each_update(tmp_path):

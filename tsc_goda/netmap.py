@@ -51,9 +51,9 @@ def common_prefix(names: list[str]) -> str:
 
 
 def draw(ax, net_file, values: dict[str, float], label: str, diverging: bool = False, vmax: float | None = None,
-         cmap: str | None = None, ids: bool = False):
-    """The network's roads in grey, each TLS a dot coloured by its value (written below it); `ids`: its TLS id above
-    it, without the prefix all ids share."""
+         cmap: str | None = None, show_ids: bool = False):
+    """The network's roads in grey, each TLS a dot coloured by its value (written beside it); `show_ids`: its TLS id
+    above it and the value below, without the prefix all ids share."""
     from matplotlib.collections import LineCollection
 
     lines, where = network_geometry(net_file, list(values))
@@ -72,12 +72,12 @@ def draw(ax, net_file, values: dict[str, float], label: str, diverging: bool = F
     else:
         sc = ax.scatter(xy[:, 0], xy[:, 1], c=v, cmap=cmap or "viridis", vmin=0, vmax=vmax or None, s=160,
                         edgecolors="k", zorder=3)
-    prefix = common_prefix(ids_ := list(values)) if ids else ""
-    for (x, y), val, a in zip(xy, v, ids_ if ids else values, strict=True):
+    prefix = common_prefix(ids) if show_ids else ""
+    for (x, y), val, a in zip(xy, v, ids, strict=True):
         if np.isfinite(val):
-            ax.annotate(f"{val:.1f}", (x, y), textcoords="offset points", xytext=(0, -15 if ids else 10),
+            ax.annotate(f"{val:.1f}", (x, y), textcoords="offset points", xytext=(0, -15 if show_ids else 10),
                         ha="center", fontsize=7)
-        if ids:
+        if show_ids:
             ax.annotate(a[len(prefix):], (x, y), textcoords="offset points", xytext=(0, 9), ha="center", fontsize=7)
     ax.autoscale()
     ax.set_aspect("equal")

@@ -13,8 +13,9 @@ defaults): Adam lr 1e-3, gamma 0.8, MSE loss, reward -0.25 x queue divided by NO
 x0.95 per round to 0.2, replay of the last 12 000 samples, top-5 neighbours, 15-s actions with 5-s yellow.
 Deviations (for a 2-core machine): Advanced-XLight refits on 3 000 replayed samples for up to 100 epochs of batch 20
 (about 15 000 steps per round, early-stopped) and refreshes the target network every 5 rounds; here each episode
-adds `--updates` (default 400) steps of batch 32 network samples and the target network is refreshed after every
-iteration; the best network by validation travel time is kept (theirs: the last round's).
+adds `--updates` (default 400) steps of batch 32 network samples and the target network is refreshed after each
+episode's updates; the best network by validation travel time is kept (theirs: the last round's). The reward is the
+queue at the end of each decision step (theirs: averaged over the step), the one every log here records.
 """
 
 from __future__ import annotations
@@ -197,6 +198,11 @@ def episodes_of_iteration(done: int, total: int, workers: int, eval_every: int) 
     return list(range(done, end))
 
 
+def validates_after(episode: int, total: int, eval_every: int) -> bool:
+    """Is there a validation episode once `episode` training episodes are done: every `eval_every`, and at the end."""
+    return bool(eval_every) and (episode % eval_every == 0 or episode == total)
+
+
 class Trainer:
     def __init__(self, args, env_kwargs_list: list[dict], out: Path):
         import torch
@@ -219,6 +225,8 @@ class Trainer:
                      "feature_names": [f["name"] for f in spec], "phases": env.phase_names,
                      "delta_time": env.delta_time, "yellow_time": env.yellow_time}
         self.cfg = ColightConfig(obs_dim=len(spec), n_actions=env.n_phases, n_phase_features=len(env.phase_names))
+        if getattr(args, "resume", False) and (out / "checkpoint.pt").is_file():
+            self.cfg = self._checkpoint_config()  # a resumed run keeps the network it started with
         index, mask = neighbour_graph(env.scenario.net_file, self.agents, self.cfg.neighbours,
                                       self.cfg.neighbour_metric)
         self.index, self.mask = torch.as_tensor(index), torch.as_tensor(mask)
@@ -258,13 +266,25 @@ class Trainer:
         self.target.load_state_dict(self.net.state_dict())
         return float(np.mean(losses))
 
+    def _checkpoint_config(self):
+        """The network settings of the run in `out` (a checkpoint written before they were saved in it: the
+        settings weights had then, LEGACY_CONFIG)."""
+        import torch
+
+        from behavior_policies.advanced_colight import LEGACY_CONFIG, ColightConfig
+
+        ck = torch.load(self.out / "checkpoint.pt", map_location="cpu", weights_only=True)
+        saved = json.loads(ck["config"]) if "config" in ck else {}
+        return ColightConfig(**{**asdict(self.cfg), **LEGACY_CONFIG, **saved})
+
     def save_checkpoint(self) -> None:
         """Replay first, then the checkpoint that points past it: a crash between the two resumes from the previous
         checkpoint with a replay that has one more iteration in it (never the reverse)."""
         from tsc_goda.data import atomic_torch_save
 
         payload = {"episode": self.episode, "net": self.state_dict(), "target": self.target.state_dict(),
-                   "optimiser": self.opt.state_dict(), "best": self.best, "rows": json.dumps(self.rows)}
+                   "optimiser": self.opt.state_dict(), "best": self.best, "rows": json.dumps(self.rows),
+                   "config": json.dumps(asdict(self.cfg))}
         self.replay.save(self.out / "replay.npz")
         atomic_torch_save(self.out / "checkpoint.pt", payload)
 
@@ -363,7 +383,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                 losses.append(trainer.update(e))
             t_upd = time.perf_counter() - t_upd
             val = ""
-            if args.eval_every and (trainer.episode % args.eval_every == 0 or trainer.episode == args.episodes):
+            if validates_after(trainer.episode, args.episodes, args.eval_every):
                 val = round(validate(pool), 3)
                 if val < trainer.best:
                     trainer.best = val

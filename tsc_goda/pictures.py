@@ -81,11 +81,12 @@ def plot_delay_map(net_file, policy_runs: list[dict], reference: dict, title: st
     diff = runs - np.array([ref[t] for t in tls])
     sd = diff.std(0, ddof=1) if len(runs) > 1 else np.full(len(tls), np.nan)
     fig, axes = plt.subplots(1, 3, figsize=(17, 5.6))
-    draw(axes[0], net_file, dict(zip(tls, runs.mean(0), strict=True)), "mean delay per vehicle (s/veh)", ids=True)
+    draw(axes[0], net_file, dict(zip(tls, runs.mean(0), strict=True)), "mean delay per vehicle (s/veh)",
+         show_ids=True)
     draw(axes[1], net_file, dict(zip(tls, diff.mean(0), strict=True)),
-         f"difference from {versus_label} (s/veh; blue: less delay)", diverging=True, ids=True)
+         f"difference from {versus_label} (s/veh; blue: less delay)", diverging=True, show_ids=True)
     draw(axes[2], net_file, dict(zip(tls, sd, strict=True)),
-         f"std of the difference over {len(runs)} training seeds (s/veh)", cmap="Greys", ids=True)
+         f"std of the difference over {len(runs)} training seeds (s/veh)", cmap="Greys", show_ids=True)
     prefix = common_prefix(tls)
     axes[0].set_title(f"{title}: {len(runs)} policies" + (f"\nTLS ids {prefix}<label>" if prefix else ""),
                       fontsize=9)

@@ -1245,6 +1245,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     if norm_md:
         norm.to_csv(out / "normalized_scores.csv", index=False)
         (out / "normalized_scores.md").write_text("# Normalized scores\n\n" + norm_md)
+        md += "\n" + norm_md
     if align_md:
         md += "\n" + align_md
     figs = (head_figs + plot_travel_times(df, out, beh) + plot_reward_distributions(df, out)

@@ -109,6 +109,14 @@ def build(out: str | Path, scenarios=SCENARIOS, controllers=CONTROLLERS, samples
 
     out = Path(out)
     root = out / "minari"
+    settings = {"samples": samples, "epsilon": epsilon, "seed": seed}
+    fixed = out / "settings.json"  # what the logs here were collected with: a rerun must ask for the same
+    if fixed.is_file() and json.loads(fixed.read_text()) != settings:
+        raise UsageError(f"{out} holds a benchmark collected with {json.loads(fixed.read_text())}, not {settings}; "
+                         "choose another --out")
+    for left in out.glob(".staging-*"):  # a crashed run's half export
+        shutil.rmtree(left, ignore_errors=True)
+    _write(fixed, json.dumps(settings) + "\n")
     todo = [(s, c) for s in scenarios for c in controllers]
     bar = cli.progress(len(todo), "benchmark", quiet, unit="dataset")
     rows = []
@@ -123,6 +131,10 @@ def build(out: str | Path, scenarios=SCENARIOS, controllers=CONTROLLERS, samples
             if refs is None and reference_episodes > 0:
                 if ref_file.is_file():
                     refs = json.loads(ref_file.read_text())
+                    if (refs.get("episodes"), refs.get("seed")) != (reference_episodes, reference_seed):
+                        raise UsageError(f"{ref_file} holds reference scores over {refs.get('episodes')} episodes "
+                                         f"from seed {refs.get('seed')}, not {reference_episodes} from "
+                                         f"{reference_seed}; choose another --out")
                 else:
                     refs = reference_scores(dict(meta["env_kwargs"]), reference_episodes, reference_seed)
                     _write(ref_file, json.dumps(refs, indent=1) + "\n")
@@ -133,7 +145,13 @@ def build(out: str | Path, scenarios=SCENARIOS, controllers=CONTROLLERS, samples
                 staging = out / f".staging-{os.getpid()}"
                 shutil.rmtree(staging, ignore_errors=True)
                 _, written = export_minari(log, staging, dataset_id, references=refs, reference_episodes=0)
-                target = root / Path(written).relative_to(staging.resolve())
+                rel = Path(written).relative_to(staging.resolve())
+                for ns in staging.rglob("namespace_metadata.json"):  # Minari's namespace files, where missing
+                    dest = root / ns.relative_to(staging)
+                    if not dest.is_file():
+                        dest.parent.mkdir(parents=True, exist_ok=True)
+                        shutil.copy2(ns, dest)
+                target = root / rel
                 target.parent.mkdir(parents=True, exist_ok=True)
                 shutil.rmtree(target, ignore_errors=True)
                 os.replace(written, target)

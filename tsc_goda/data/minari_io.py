@@ -119,29 +119,28 @@ def _exists(dataset_id: str) -> bool:
     return (get_dataset_path(dataset_id) / "data" / "metadata.json").is_file()
 
 
-def portable_metadata(meta: dict) -> dict:
-    """The log's metadata without local paths (files by name; their sha256 stay) or the host."""
-    def name(v):
-        return Path(v).name if isinstance(v, str) and v else v
+def _file_name(value: str) -> str:
+    """An absolute path (or a comma-separated list of them) reduced to file names; anything else as it is."""
+    parts = value.split(",")
+    if all(os.path.isabs(x.strip()) for x in parts if x.strip()) and any(x.strip() for x in parts):
+        return ",".join(Path(x.strip()).name for x in parts)
+    return value
 
-    out = {k: v for k, v in meta.items() if k != "host"}
-    if isinstance(out.get("scenario"), dict):
-        out["scenario"] = {k: ([name(x) for x in v] if isinstance(v, list) and k.endswith("files") else
-                               name(v) if k.endswith(("_file", "sumocfg", "folder")) else v)
-                           for k, v in out["scenario"].items()}
-    if isinstance(out.get("env_kwargs"), dict):
-        out["env_kwargs"] = {k: name(v) if k in ("net_file", "route_file", "sumocfg", "scenario_dir",
-                                                 "warnings_log") else v for k, v in out["env_kwargs"].items()}
-    return out
+
+def portable_metadata(meta):
+    """The log's metadata without local paths (every absolute path, anywhere in it, by its file name; the files'
+    sha256 stay) or the host."""
+    if isinstance(meta, dict):
+        return {k: portable_metadata(v) for k, v in meta.items() if k != "host"}
+    if isinstance(meta, list):
+        return [portable_metadata(v) for v in meta]
+    return _file_name(meta) if isinstance(meta, str) else meta
 
 
 def eval_env_kwargs(meta: dict) -> dict:
     """Keyword arguments of `tsc_goda/TrafficSignal-v0` for the log's network and settings."""
     kw = meta.get("env_kwargs") or {}
-    out = {k: kw[k] for k in PORTABLE_ENV_KEYS if kw.get(k) is not None}
-    for k in ("sumocfg", "net_file", "route_file"):
-        if k in out:
-            out[k] = Path(out[k]).name
+    out = {k: portable_metadata(kw[k]) for k in PORTABLE_ENV_KEYS if kw.get(k) is not None}
     if not any(k in out for k in ("scenario", "sumocfg", "net_file")):
         out["scenario"] = (meta.get("scenario") or {}).get("name", "jinan_1")
     return out
@@ -163,6 +162,9 @@ def reference_scores(env_kwargs: dict, episodes: int = 3, seed: int = 100,
     if "fixed_time" not in returns:
         raise UsageError(f"the fixed-time controller, ref_min_score's, did not run: {skipped.get('fixed_time')}")
     best = max(returns, key=returns.get)
+    if returns[best] <= returns["fixed_time"]:
+        raise UsageError(f"no reference controller beats fixed time on this network ({returns}): the scores "
+                         "would not span a scale; export with --reference-episodes 0")
     return {"ref_min_score": returns["fixed_time"], "ref_max_score": returns[best], "best": best,
             "returns": returns, "skipped": skipped, "episodes": episodes, "seed": seed}
 
@@ -270,21 +272,24 @@ def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None =
                              "or --out")
         with warnings.catch_warnings():  # Minari's advice about e-mails and permalinks left unset
             warnings.simplefilter("ignore", UserWarning)
+            # (the specs and scores are written after: given here, Minari would build the env, which a user's
+            # network, named by its file only, cannot be outside its folder)
             ds = minari.create_dataset_from_buffers(
                 dataset_id=dataset_id, buffer=buffers,
-                env=eval_spec if len(tls_ids) == 1 else None, eval_env=eval_spec,
                 algorithm_name=f"{ctl.get('controller') or 'unknown'} (epsilon {ctl.get('epsilon', 0.0)})",
                 observation_space=spaces.Box(low, high, dtype=np.float32), action_space=spaces.Discrete(n_actions),
                 author=author or _package_field("Author") or "the tsc_goda developers", author_email=author_email,
                 code_permalink=permalink, requirements=_requirements(),
-                ref_min_score=None if references is None else references["ref_min_score"],
-                ref_max_score=None if references is None else references["ref_max_score"],
-                num_episodes_average_score=int(references["episodes"]) if references else 100,
                 description=_description(meta, len(arrays["actions"]), len(buffers)), data_format="hdf5")
         ds.storage.update_episode_metadata(episode_meta)
-        extra = {META_KEY: json.dumps(portable_metadata(meta), default=tdata._json_default)}
+        extra = {META_KEY: json.dumps(portable_metadata(meta), default=tdata._json_default),
+                 "eval_env_spec": eval_spec.to_json(),
+                 **({"env_spec": eval_spec.to_json()} if len(tls_ids) == 1 else {})}
         if references is not None:
-            extra["tsc_goda_reference_scores"] = json.dumps(references)
+            extra.update(ref_min_score=float(references["ref_min_score"]),
+                         ref_max_score=float(references["ref_max_score"]),
+                         num_episodes_average_score=int(references["episodes"]),
+                         tsc_goda_reference_scores=json.dumps(portable_metadata(references)))
         ds.storage.update_metadata(extra)
         path = Path(ds.storage.data_path).parent
     return dataset_id, path
@@ -328,6 +333,17 @@ def _restored_metadata(dataset_id: str, raw: dict) -> dict:
                 combined_from=parts)
 
 
+def _part_starts(raw: dict) -> set[int]:
+    """The indices of the first episode of each dataset a `combine_datasets` result holds, where every part is in
+    the current root (their sizes say it); empty otherwise."""
+    parts = raw.get("combined_datasets") or []
+    if not parts or not all(_exists(p) for p in parts):
+        return set()
+    minari = _minari()
+    sizes = [int(minari.load_dataset(p).total_episodes) for p in parts]
+    return {int(x) for x in np.cumsum([0] + sizes[:-1])}
+
+
 def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict, dict]:
     """(arrays, metadata) in tsc_goda's schema from the Minari dataset `dataset_id` (under `root`, else Minari's
     own datasets folder)."""
@@ -355,7 +371,8 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
         parts = {k: [] for k in ("observations", "actions", "rewards", "next_observations", "terminations",
                                  "truncations", "episode_ids", "timesteps", "intersection_ids")}
         tagged = False  # steps carry tsc_goda's infos
-        seen, offset = set(), 0
+        starts = _part_starts(raw)  # a combination's parts: where each one's episodes begin
+        seen, offset, top = set(), 0, -1
         for k, ep in enumerate(ds.iterate_episodes()):
             o = np.asarray(ep.observations, np.float32)
             n = len(ep.actions)
@@ -363,11 +380,13 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
             if all(key in info for key in INFO_KEYS[:3]):
                 tagged = True
                 e_id, i_id, t0 = (int(np.asarray(info[key])[0]) for key in INFO_KEYS[:3])
-                if (e_id, i_id, t0) in seen:  # the next dataset of a combination starts: keep its episodes apart
-                    offset += max(e for e, _, _ in seen) + 1
-                    seen = set()
+                # the next dataset of a combination starts (known from its parts, else seen by a repeated
+                # trajectory): its SUMO episodes are numbered after the previous ones'
+                if (k in starts and k > 0) or (not starts and (e_id, i_id, t0) in seen):
+                    offset, seen = top + 1, set()
                 seen.add((e_id, i_id, t0))
                 e_id += offset
+                top = max(top, e_id)
             elif ep_info is not None:
                 e_id, i_id, t0 = ep_info[k]
             else:
@@ -384,12 +403,9 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
         space, n_actions = ds.observation_space, int(ds.action_space.n)
         if META_KEY in raw:
             meta = json.loads(raw[META_KEY])
-        elif tagged or raw.get("combined_datasets"):
-            meta = _restored_metadata(dataset_id, raw) if tagged else None
-            if meta is None:
-                raise UsageError(f"Minari dataset '{dataset_id}' combines {raw['combined_datasets']} but its steps "
-                                 "carry no tsc_goda infos: import the datasets one by one")
-        else:
+        elif tagged:
+            meta = _restored_metadata(dataset_id, raw)
+        else:  # from elsewhere, combined or not
             meta = {}
     if not parts["actions"]:
         raise UsageError(f"Minari dataset '{dataset_id}' has no episodes")

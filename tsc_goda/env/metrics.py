@@ -55,8 +55,8 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
                     controlled_edges: set[str], approaches: dict[str, tuple[str, float]] | None = None) -> dict:
     """The metrics above; with `approaches` (incoming road -> (its TLS, free-flow seconds on it)) also
     `per_intersection_delay`: per TLS, the mean over the vehicles that drove one of its incoming roads of the time
-    on that road beyond its free-flow time (s/veh; a vehicle still there at the end counts up to the end), and how
-    many vehicles that is."""
+    on its incoming roads beyond their free-flow time (s/veh; a vehicle still there at the end counts up to the end;
+    NaN where no vehicle came), and how many vehicles that is."""
     departed, undeparted = _tripinfos(tripinfo, end_time)
     per_vehicle_tt, delay_tt, full_tt, arrived = [], [], [], 0
     delay_sum, delay_n = {}, {}
@@ -74,18 +74,20 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
         arrival = el.get("arrival")
         arrived_here = arrival is not None and float(arrival) >= 0
         arrived += arrived_here
-        entry, tt = depart, 0.0
+        entry, tt, mine = depart, 0.0, {}
         for edge, ex in zip(edges, exits, strict=False):
             leave = ex if ex >= 0 else end_time
             if edge in controlled_edges:
                 tt += leave - entry
             if approaches is not None and edge in approaches:
                 tls, free = approaches[edge]
-                delay_sum[tls] = delay_sum.get(tls, 0.0) + max(leave - entry - free, 0.0)
-                delay_n[tls] = delay_n.get(tls, 0) + 1
+                mine[tls] = mine.get(tls, 0.0) + max(leave - entry - free, 0.0)
             if ex < 0:
                 break
             entry = ex
+        for tls, d in mine.items():  # a vehicle counts once per intersection, its roads there summed
+            delay_sum[tls] = delay_sum.get(tls, 0.0) + d
+            delay_n[tls] = delay_n.get(tls, 0) + 1
         per_vehicle_tt.append(tt)
         delay_tt.append(tt + trip["delay"])
         full_tt.append((float(arrival) if arrived_here else end_time) - depart)
@@ -113,7 +115,7 @@ def episode_metrics(vehroute: Path, tripinfo: Path, statistics: Path, end_time: 
     }
     if approaches is not None:
         out["per_intersection_delay"] = {
-            tls: {"delay": delay_sum.get(tls, 0.0) / delay_n[tls] if delay_n.get(tls) else 0.0,
+            tls: {"delay": delay_sum.get(tls, 0.0) / delay_n[tls] if delay_n.get(tls) else float("nan"),
                   "vehicles": int(delay_n.get(tls, 0))} for tls in dict.fromkeys(t for t, _ in approaches.values())}
     return out
 

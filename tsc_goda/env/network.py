@@ -71,6 +71,8 @@ class IntersectionMap:
     trap_vias: list[str] = field(default_factory=list)
     """internal (via) lanes of the links that lead into a road between two nodes of this TLS (a joined cluster's
     internal road): a vehicle halted there waits at a link of this same TLS, inside the junction"""
+    lane_speed: dict[str, float] = field(default_factory=dict)
+    """incoming lane -> its speed limit (m/s): its free-flow time for the delay metric"""
     program: dict | None = None
     """with program phases: {"id": programID, "phases": [[state, duration], ...], "green": program phase index ->
     action (-1 for a transition)}, to hand the TLS back to its own program"""
@@ -189,6 +191,7 @@ def _movement_map(tls) -> dict:
     movement_lanes: dict[str, list[str]] = {m: [] for m in MOVEMENTS}
     movement_out: dict[str, list[str]] = {m: [] for m in MOVEMENTS}
     lane_length: dict[str, float] = {}
+    lane_speed: dict[str, float] = {}
     speed = 0.0
     in_edges = {in_lane.getEdge().getID() for in_lane, _, _ in conns}
     trap_vias: list[str] = []
@@ -211,10 +214,11 @@ def _movement_map(tls) -> dict:
                 movement_out[movement].append(ln.getID())
             lane_length[ln.getID()] = ln.getLength()
         lane_length[in_lane.getID()] = in_lane.getLength()
+        lane_speed[in_lane.getID()] = in_lane.getSpeed()
         speed = max(speed, in_lane.getSpeed())
     return dict(n_links=n_links, link_movement=link_movement, link_lane=link_lane, link_out_road=link_out_road,
                 trap_vias=trap_vias, movement_lanes=movement_lanes,
-                movement_out=movement_out, lane_length=lane_length, speed=speed)
+                movement_out=movement_out, lane_length=lane_length, speed=speed, lane_speed=lane_speed)
 
 
 def _served(state: str, link_movement: list[str | None]) -> list[int]:
@@ -252,7 +256,7 @@ def _map_program(tls, net_file: str, loaded: tuple[str, list] | None = None) -> 
     all_red = [d for state, d in phases if all(c in "rs" for c in state)]
     green_of = [greens.index(state) if state in greens else -1 for state, _ in phases]
     imap = IntersectionMap(tid, mm["n_links"], mm["movement_lanes"], mm["movement_out"], mm["link_movement"],
-                           mm["lane_length"], mm["speed"], (), green_states=greens,
+                           mm["lane_length"], mm["speed"], (), lane_speed=mm["lane_speed"], green_states=greens,
                            phase_movements=[_served(g, mm["link_movement"]) for g in greens],
                            red_time=max(all_red, default=0), link_lane=mm["link_lane"],
                            link_out_road=mm["link_out_road"], trap_vias=mm["trap_vias"],
@@ -306,6 +310,7 @@ def _map_tls(tls, phases: tuple[str, ...], net_file: str, partial: bool = False)
                 state.append("r")
         states.append("".join(state))
     return IntersectionMap(tid, mm["n_links"], movement_lanes, mm["movement_out"], link_movement,
-                           mm["lane_length"], mm["speed"], phases, green_states=states, available=available,
+                           mm["lane_length"], mm["speed"], phases, lane_speed=mm["lane_speed"], green_states=states,
+                           available=available,
                            phase_movements=[[MOVEMENTS.index(m) for m in phase_movements(p)] for p in phases],
                            trap_vias=mm["trap_vias"])

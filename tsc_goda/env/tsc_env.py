@@ -119,12 +119,13 @@ class TrafficSignalEnv(ParallelEnv):
             high = np.array([f["high"] for f in spec], dtype=np.float32)
             self._spaces[a] = spaces.Box(low, high, dtype=np.float32)
         self._controlled_edges = {ln.rsplit("_", 1)[0] for m in self.maps for ln in m.incoming_lanes}
-        # incoming road -> (its TLS, free-flow seconds on it: its longest lane at the speed limit), for the delay per
-        # vehicle and intersection (metrics' per_intersection_delay)
+        # incoming road -> (its TLS, free-flow seconds on it: the longest of its lanes' length / speed limit), for the
+        # delay per vehicle and intersection (metrics' per_intersection_delay)
         self._approaches = {}
         for m in self.maps:
             for ln in m.incoming_lanes:
-                edge, free = ln.rsplit("_", 1)[0], m.lane_length[ln] / max(m.speed_limit, 0.1)
+                edge = ln.rsplit("_", 1)[0]
+                free = m.lane_length[ln] / max(m.lane_speed.get(ln, m.speed_limit), 0.1)
                 self._approaches[edge] = (m.tls_id, max(free, self._approaches.get(edge, ("", 0.0))[1]))
         self._index_lanes()
         self._sim = None
