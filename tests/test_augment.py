@@ -382,3 +382,29 @@ def test_counterfactual_samples_only_the_phases_a_tls_has():
             "tls_phases": {"a": {"states": ["GGrr", "rrGG"]},
                            "b": {"states": ["Grrr", "rrrg", "rrgG"], "available": [True, False, True]}}}
     assert available_phases(meta, 3).tolist() == [[True, True, False], [True, False, True], [True, True, True]]
+
+
+def test_counterfactual_asks_only_for_switches_the_log_holds(monkeypatch):
+    """A fixed-time log without exploration shows each phase followed by one action only: asked about every phase,
+    the model would extrapolate to switches it never saw; with support "log" those pairs are not asked."""
+    from types import SimpleNamespace
+
+    from tsc_goda.diffusion import dynamics
+
+    spec = [{"name": "phase_A", "group": "phase"}, {"name": "phase_B", "group": "phase"}, {"name": "q"}]
+    obs = np.array([[1, 0, 3.0], [1, 0, 4.0], [0, 1, 5.0], [0, 1, 6.0]], np.float32)
+    d = {"observations": obs, "actions": np.array([1, 1, 1, 1]), "intersection_ids": np.zeros(4, int)}
+    shown, seen = dynamics.observed_switches(d, spec, 2)
+    assert shown.tolist() == [0, 0, 1, 1] and seen.tolist() == [[False, True], [False, True]]
+
+    def fake_draw(model, data, rows, acts, *args, **kw):
+        return {"rewards": np.zeros(len(rows)), "actions": acts, "rows": rows}, {}
+
+    monkeypatch.setattr(dynamics, "draw_next_states", fake_draw)
+    model = SimpleNamespace(context=SimpleNamespace(n_actions=2))
+    available = np.ones((1, 2), bool)
+    out, _, report = dynamics.counterfactuals(model, d, np.arange(4), available, spec, {}, 0, 4, 1.0)
+    assert out["actions"].tolist() == [1, 1, 1, 1] and report["pairs_outside_support"] == 4
+    everything, _, report = dynamics.counterfactuals(model, d, np.arange(4), available, spec, {}, 0, 4, 1.0,
+                                                     support="all")
+    assert sorted(everything["actions"].tolist()) == [0, 0, 0, 0, 1, 1, 1, 1] and report["pairs_outside_support"] == 0

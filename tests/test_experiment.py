@@ -773,14 +773,19 @@ def test_an_augment_method_table_sets_that_generator_alone(tmp_path):
     augments = {t.key["method"]: t for wave in plan(grid, tmp_path)[0] for t in wave if t.stage == "augment"}
     assert set(augments) == {"synther", "counterfactual"}  # synther_paper shares synther's task
     cf, sy = augments["counterfactual"], augments["synther"]
-    assert (cf.key["steps"], cf.key["samples"], cf.key["agreement"]) == (400, 128, 3.0)
+    assert (cf.key["steps"], cf.key["samples"], cf.key["agreement"], cf.key["support"]) == (400, 128, 3.0, "log")
+    assert cf.args[cf.args.index("--support") + 1] == "log"
     assert cf.args[cf.args.index("--steps") + 1] == "400" and cf.args[cf.args.index("--agreement") + 1] == "3.0"
     assert (sy.key["steps"], sy.key["samples"]) == (100, 64) and "agreement" not in sy.key
     assert "--agreement" not in sy.args and sy.args[sy.args.index("--samples") + 1] == "64"
-    # without the tables the keys are those grids had before tables existed: their caches stay valid
+    # without the tables the keys are those grids had before tables existed (and, for counterfactual, its support:
+    # sets made before the option asked for every phase, so they are not reused)
     plain = validate_grid(dict(base, augmentations=["none", "counterfactual"]))
     (old,) = [t for wave in plan(plain, tmp_path)[0] for t in wave if t.stage == "augment"]
-    assert set(old.key) == {"dataset", "method", "profile", "samples", "seed", "steps"}
+    assert set(old.key) == {"dataset", "method", "profile", "samples", "seed", "steps", "support"}
+    every = validate_grid(dict(base, augmentations=["counterfactual"], augment=dict(base["augment"], support="all")))
+    (allk,) = [t for wave in plan(every, tmp_path)[0] for t in wave if t.stage == "augment"]
+    assert allk.key["support"] == "all" and allk.hash != old.hash
     with pytest.raises(UsageError, match=r"\[augment.counterfactual\]"):
         validate_grid(dict(base, augment=dict(base["augment"], counterfactual={"seeds": [0, 1]})))
     with pytest.raises(UsageError, match="counterfactual method"):

@@ -75,6 +75,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--method", default="goda", choices=METHODS, help="goda (goal-conditioned transitions), "
                    "synther (unconditional ones), counterfactual (a model of the log's dynamics p(s' | s, a, "
                    "context) asked what every phase would have done at logged states: tsc_goda.diffusion.dynamics)")
+    p.add_argument("--support", default=None, choices=("log", "all"),
+                   help="counterfactual: ask only for the (shown phase, next phase) switches the log holds (log, the "
+                   "default: a model asked about switches it never saw extrapolates), or for every phase (all)")
     p.add_argument("--agreement", type=float, default=None, help="counterfactual: largest spread of the rewards of "
                    f"two independent draws of a (state, phase) kept, in reward units (default {AGREEMENT})")
     p.add_argument("--synther-config", default=None, choices=SYNTHER_CONFIGS,
@@ -182,8 +185,9 @@ def check_option_scope(args) -> None:
     goal_given = [f"--{k.replace('_', '-')}" for k in GOAL_DEFAULTS if getattr(args, k) is not None]
     args.goal_ranking_given = args.goal_ranking is not None
     ablations = [flag for k, flag in ABLATION_FLAGS.items() if getattr(args, k)]
-    if args.agreement is not None and args.method != "counterfactual":
-        raise UsageError("--agreement applies to --method counterfactual")
+    for flag, value in (("--agreement", args.agreement), ("--support", args.support)):
+        if value is not None and args.method != "counterfactual":
+            raise UsageError(f"{flag} applies to --method counterfactual")
     if args.method == "counterfactual":
         scoped = goal_given + ablations + [f for f, v in (("--conditioning", args.conditioning),
                                                           ("--count-transform", args.count_transform),
@@ -194,6 +198,7 @@ def check_option_scope(args) -> None:
             raise UsageError(f"{scoped[0]} does not apply to --method counterfactual (no goals; its samples are "
                              "always projected, r := r_hat(s'))")
         args.agreement = AGREEMENT if args.agreement is None else args.agreement
+        args.support = args.support or "log"
         if args.agreement < 0:
             raise UsageError(f"--agreement must be >= 0; got {args.agreement}")
     if args.method == "synther":

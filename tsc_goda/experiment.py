@@ -87,7 +87,7 @@ class Task:
 SECTION_KEYS = {
     "collect": ("samples", "epsilon", "seed", "workers", "subset_seed"),
     "augment": ("profile", "samples", "goal_scale", "top_n", "goal_selection", *GODA_CHOICES, "seed", "seeds",
-                "steps", "heun_steps", "precision", "synther_config", "agreement", *GATE_SWITCHES,
+                "steps", "heun_steps", "precision", "synther_config", "agreement", "support", *GATE_SWITCHES,
                 *("synther", "goda", "counterfactual")),
     "evaluate": ("episodes", "seed"),
 }
@@ -203,8 +203,9 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
                     if kk not in allowed:
                         raise _not_a_setting(name, f"[augment.{k}]", kk, allowed)
     for k in ("synther", "goda"):
-        if "agreement" in grid["augment"].get(k, {}):
-            raise UsageError(f"{name}: [augment.{k}] agreement: agreement applies to the counterfactual method")
+        for opt in ("agreement", "support"):
+            if opt in grid["augment"].get(k, {}):
+                raise UsageError(f"{name}: [augment.{k}] {opt}: {opt} applies to the counterfactual method")
     draws = grid["augment"].get("seeds")
     if draws is not None:  # augmentation draws: every augmented training set generated once per seed
         if "seed" in grid["augment"]:
@@ -443,6 +444,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                         ak.pop(k)
                 if method == "counterfactual" and augv.get("agreement") is not None:  # only when set
                     ak["agreement"] = float(augv["agreement"])
+                if method == "counterfactual":  # always: sets made before the option asked for every phase
+                    ak["support"] = str(augv.get("support", "log"))
                 if method == "synther":  # its own denoiser configuration
                     ak["synther_config"] = augv.get("synther_config",
                                                    "published" if ak["profile"] == "paper" else "matched")
@@ -462,6 +465,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += ["--synther-config", ak["synther_config"]]
                 if "agreement" in ak:
                     a.args += ["--agreement", str(ak["agreement"])]
+                if "support" in ak:
+                    a.args += ["--support", ak["support"]]
                 if ak["steps"] is not None:
                     a.args += ["--steps", str(ak["steps"])]
                 if "heun_steps" in ak:

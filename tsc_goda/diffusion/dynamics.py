@@ -16,7 +16,11 @@ each phase would have done:
   clipped, the phase block set to the action: the environment shows the phase it was told);
 - the reward is r := r_hat(s'), the reward the next state implies (the log's reward is a function of s');
 - each (state, phase) is drawn twice with independent noise; where the two draws' rewards differ by more than
-  `agreement` (in reward units) the model is unsure and the row is dropped; the first draw is kept otherwise.
+  `agreement` (in reward units) the model is unsure and the row is dropped; the first draw is kept otherwise;
+- `support="log"` (the default) asks only for the (current phase, next phase) pairs the log holds at least once:
+  a fixed-time log without exploration shows 8 of the 64, so three quarters of its counterfactual rows would be
+  switches the model never saw, and learners trained on them fail (results/counterfactual/). Two draws agree on an
+  extrapolation as readily as on anything else, so the agreement filter does not catch it. `"all"`: every phase.
 
 Whether the model ranks the phases at a state as the simulator does is measured, not assumed:
 results/counterfactual/ restores held-out logged states in SUMO and applies each phase.
@@ -215,18 +219,42 @@ def draw_next_states(model: DynamicsDiffusion, data: dict, idx: np.ndarray, acti
     return valid, report
 
 
+SUPPORTS = ("log", "all")
+
+
+def observed_switches(data: dict, spec: list[dict], n_actions: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """(the phase each row's observation shows, [phases, n_actions] bool: which (shown phase, action) pairs the log
+    holds), from the observation's one-hot `phase` group; None where the observation has none."""
+    cols = [i for i, f in enumerate(spec) if f.get("group") == "phase"]
+    if not cols:
+        return None
+    shown = np.asarray(data["observations"])[:, cols].argmax(1)
+    seen = np.zeros((len(cols), n_actions), bool)
+    seen[shown, np.asarray(data["actions"])] = True
+    return shown, seen
+
+
 def counterfactuals(model: DynamicsDiffusion, data: dict, idx: np.ndarray, available: np.ndarray, spec: list[dict],
                     reward_spec: dict, seed: int, num_steps: int, agreement: float, draws: int = 2,
-                    batch_size: int = 4096, quiet: bool = True) -> tuple[dict, np.ndarray, dict]:
-    """Every available phase at each state row `idx` (`available`: [n_intersections, n_actions] bool), `draws`
-    independent draws each; rows whose draws' rewards span more than `agreement` are dropped. Returns (the first
-    draw's arrays for the kept rows with their source rows as `source_rows`, the keep mask over the available
-    (row, phase) pairs, a report)."""
+                    batch_size: int = 4096, quiet: bool = True, support: str = "log") -> tuple[dict, np.ndarray, dict]:
+    """Every available phase at each state row `idx` (`available`: [n_intersections, n_actions] bool; with
+    `support="log"` only the switches from the shown phase the log holds), `draws` independent draws each; rows
+    whose draws' rewards span more than `agreement` are dropped. Returns (the first draw's arrays for the kept rows
+    with their source rows as `source_rows`, the keep mask over the asked (row, phase) pairs, a report)."""
+    if support not in SUPPORTS:
+        raise ValueError(f"unknown support '{support}'; valid: {', '.join(SUPPORTS)}")
     n_actions = model.context.n_actions
     rows = np.repeat(idx, n_actions)
     acts = np.tile(np.arange(n_actions), len(idx))
     ok = available[data["intersection_ids"][rows], acts]
     rows, acts = rows[ok], acts[ok]
+    outside = 0
+    switches = observed_switches(data, spec, n_actions) if support == "log" else None
+    if switches is not None:
+        shown, seen = switches
+        inside = seen[shown[rows], acts]
+        outside = int((~inside).sum())
+        rows, acts = rows[inside], acts[inside]
     drawn = [draw_next_states(model, data, rows, acts, spec, reward_spec, seed + 7919 * d, num_steps, batch_size,
                               quiet) for d in range(draws)]
     r = np.stack([v[0]["rewards"] for v in drawn])
@@ -236,6 +264,7 @@ def counterfactuals(model: DynamicsDiffusion, data: dict, idx: np.ndarray, avail
     out = {k: v[keep] for k, v in first.items()}
     out["source_rows"] = rows[keep]
     report = {"pairs": int(len(rows)), "kept": int(keep.sum()), "agreement": float(agreement), "draws": draws,
+              "support": support, "pairs_outside_support": outside,
               "reward_spread_mean": float(spread.mean()), "reward_spread_quartiles":
                   [float(q) for q in np.quantile(spread, [0.25, 0.5, 0.75])],
               "projection": drawn[0][1]}
@@ -311,7 +340,8 @@ def run(args, real: dict, meta: dict, device: str) -> Path | None:
     per_state = max(float(avail.sum(1).mean()), 1.0)
     n_states = min(len(real["actions"]), int(np.ceil(n_pairs / per_state)))
     settings = {"method": "counterfactual", "profile": args.profile, "profile_settings": prof, "samples": n_pairs,
-                "states": n_states, "agreement": args.agreement, "draws": 2, "neighbours": NEIGHBOURS,
+                "states": n_states, "agreement": args.agreement, "support": args.support, "draws": 2,
+                "neighbours": NEIGHBOURS,
                 "reward_spec": rspec, "device": device, "seed": args.seed, "model": mcfg.to_dict(),
                 "train": asdict(tcfg)}
     out = aug.start_out(args, settings, (*aug.OUT_FILES, "sources.npz"))
@@ -326,7 +356,8 @@ def run(args, real: dict, meta: dict, device: str) -> Path | None:
     idx = np.sort(np.random.default_rng(args.seed).choice(len(real["actions"]), n_states, replace=False))
     ts0 = time.perf_counter()
     rows, keep, report = counterfactuals(model, real, idx, avail, spec, rspec, args.seed, prof["heun_steps"],
-                                         args.agreement, batch_size=args.sample_batch_size, quiet=args.quiet)
+                                         args.agreement, batch_size=args.sample_batch_size, quiet=args.quiet,
+                                         support=args.support)
     timings["sample_seconds"] = round(time.perf_counter() - ts0, 2)
     n = len(rows["actions"])
     if n == 0:
