@@ -60,10 +60,11 @@ def _per_tls(metrics: dict, field: str) -> dict[str, float]:
     return {t: float(v[field]) for t, v in metrics["per_intersection"].items() if field in v}
 
 
-def _clock(ax) -> None:
-    """Ticks of an axis in simulated seconds as the time of day, HH:MM."""
-    from matplotlib.ticker import FuncFormatter
+def _clock(ax, span: float) -> None:
+    """Ticks of an axis in simulated seconds as the time of day, HH:MM, on whole 10-minute marks (or hours)."""
+    from matplotlib.ticker import FuncFormatter, MultipleLocator
 
+    ax.xaxis.set_major_locator(MultipleLocator(600 if span <= 3 * 3600 else 3600))
     ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{int(x // 3600) % 24:02d}:{int(x % 3600 // 60):02d}"))
 
 
@@ -105,8 +106,10 @@ def plot_over_time(curves: dict[str, list[dict]], title: str, out: Path) -> Path
 
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.4))
+    span = 0.0
     for label, runs in curves.items():
         t = np.asarray(runs[0]["series"]["time"])
+        span = max(span, float(t[-1] - t[0]) if len(t) else 0.0)
         for ax, key in zip(axes, ("queue", "arrived"), strict=True):
             y = np.array([r["series"][key] for r in runs])
             line, = ax.plot(t, y.mean(0), label=f"{label} (n={len(runs)})", linewidth=1.4)
@@ -117,7 +120,7 @@ def plot_over_time(curves: dict[str, list[dict]], title: str, out: Path) -> Path
     for ax in axes:
         ax.set_xlabel("simulated time of day (HH:MM)")
         ax.grid(alpha=0.3)
-        _clock(ax)
+        _clock(ax, span)
     axes[0].legend(fontsize=8)
     fig.suptitle(f"{title}: mean over the evaluations (each over the evaluation episodes), band: their range",
                  fontsize=9)
