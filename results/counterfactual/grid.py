@@ -1,8 +1,8 @@
 """The counterfactual augmentation's grid (issue 50, item 4): log + counterfactual against the log alone and against
 log + SynthER, per (scenario, log, epsilon) cell and pooled over cells.
 
-    python results/counterfactual/grid.py --eps0 GRID0/results.csv --eps01 GRID01/results.csv \
-        --evidence results/tsc_cpu/results.csv --out results/counterfactual
+    python results/counterfactual/grid.py --eps0 GRID0/results.csv [RERUN/results.csv] \
+        --eps01 GRID01/results.csv --evidence results/tsc_cpu/results.csv --out results/counterfactual/grid
 
 GRID0 is `experiments/counterfactual_grid_eps0.toml`'s folder (the log alone, SynthER and counterfactual on the
 epsilon-0 logs), GRID01 `experiments/counterfactual_grid.toml`'s (counterfactual on the evidence grid's epsilon-0.1
@@ -32,10 +32,23 @@ TARGET_PCT = -1.5
 """issue 50's target: log + counterfactual at least 1.5 % faster than log + SynthER, on average over the logs"""
 
 
-def load(eps0: Path | None, eps01: Path | None, evidence: Path | None) -> pd.DataFrame:
+def _cells(df: pd.DataFrame) -> set:
+    return set(zip(df["scenario"], df["controller"], strict=True))
+
+
+def load(eps0: list[Path] | None, eps01: Path | None, evidence: Path | None) -> pd.DataFrame:
+    """The rows: the epsilon-0 grid's (several files: a later file's (scenario, log) cells replace an earlier one's,
+    e.g. a rerun of some logs), the epsilon-0.1 counterfactual grid's, and the evidence grid's Original and SynthER
+    rows for those epsilon-0.1 logs."""
     parts = []
-    if eps0 is not None:
-        parts.append(pd.read_csv(eps0).assign(epsilon=0.0))
+    if eps0:
+        frames = [pd.read_csv(f) for f in eps0]
+        for k, later in enumerate(frames[1:], 1):
+            for j in range(k):
+                gone = _cells(later)
+                frames[j] = frames[j][[c not in gone for c in zip(frames[j]["scenario"], frames[j]["controller"],
+                                                                  strict=True)]]
+        parts.append(pd.concat(frames, ignore_index=True).assign(epsilon=0.0))
     if eps01 is not None:
         cf = pd.read_csv(eps01).assign(epsilon=0.1)
         parts.append(cf)
@@ -132,7 +145,8 @@ def markdown(cells: pd.DataFrame, pool: pd.DataFrame) -> str:
 
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--eps0", type=Path, help="results.csv of experiments/counterfactual_grid_eps0.toml")
+    p.add_argument("--eps0", type=Path, nargs="+", help="results.csv of experiments/counterfactual_grid_eps0.toml "
+                   "(several: a later file's (scenario, log) cells replace an earlier one's)")
     p.add_argument("--eps01", type=Path, help="results.csv of experiments/counterfactual_grid.toml")
     p.add_argument("--evidence", type=Path, help="the evidence grid's results.csv (epsilon-0.1 Original, SynthER)")
     p.add_argument("--rows", type=Path, help="a grid_results.csv written before, in place of the three above")
