@@ -401,6 +401,7 @@ def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
         learners = list(dict.fromkeys(ln for ln, _ in curves))
         fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
         for ax, ln in zip(axes[0], learners, strict=True):
+            trained, untrained = [], []  # the y axis is fitted to the trained snapshots; step 0 may lie above it
             for a in AUG_LABELS:
                 runs = curves.get((ln, a))
                 if not runs:
@@ -408,13 +409,21 @@ def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
                 steps = sorted(set.intersection(*[{int(r["step"]) for r in rows} for rows in runs]))
                 ys = np.array([[next(float(r["average_travel_time"]) for r in rows if int(r["step"]) == st)
                                 for st in steps] for rows in runs])
+                later = np.array(steps) > 0
+                trained += list(ys[:, later].ravel())
+                untrained += list(ys[:, ~later].ravel())
                 color = f"C{list(AUG_LABELS).index(a)}"
                 ax.plot(steps, ys.mean(0), "o-", ms=3, color=color, label=f"{AUG_LABELS[a]} ({len(runs)} seed"
                         f"{'s' if len(runs) > 1 else ''})")
                 if len(runs) > 1:
                     sd = ys.std(0, ddof=1)
                     ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
-            ax.set_title(learner_label(ln))
+            title = learner_label(ln)
+            if trained and untrained and max(untrained) > 1.5 * max(trained):
+                span = max(trained) - min(trained)
+                ax.set_ylim(min(trained) - 0.1 * span, max(trained) + 0.25 * span)
+                title += f" (step 0, untrained: {np.mean(untrained):.0f} s, above the axis)"
+            ax.set_title(title, fontsize=9)
             ax.set_xlabel("gradient step")
             ax.set_ylabel("average travel time (s)")
             ax.legend(title="training data", fontsize=7)
