@@ -35,10 +35,8 @@ SET_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_pa
 
 def _evaluate(job: dict, folder: Path, episodes: int, seed: int) -> dict:
     """One policy's or controller's evaluation with per-intersection delay and series, reused when there."""
-    key = hashlib.sha256(json.dumps([job, episodes, seed], sort_keys=True).encode()).hexdigest()[:16]
-    if "policy" in job:  # the policy by its content (a grid's cache path may move)
-        key = hashlib.sha256(Path(job["policy"]).read_bytes() + json.dumps([job["scenario"], episodes, seed])
-                             .encode()).hexdigest()[:16]
+    what = Path(job["policy"]).read_bytes() if "policy" in job else job["controller"].encode()  # a policy by content
+    key = hashlib.sha256(what + json.dumps([job["scenario"], episodes, seed]).encode()).hexdigest()[:16]
     path = folder / f"{key}.json"
     if path.is_file():
         data = json.loads(path.read_text())

@@ -15,15 +15,10 @@ import hashlib
 import json
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from tsc_goda import data
-
-
-def switches(arrays: dict, spec: list[dict]) -> np.ndarray:
-    cols = [i for i, f in enumerate(spec) if f.get("group") == "phase"]
-    return np.stack([arrays["observations"][:, cols].argmax(1), arrays["actions"]], axis=1)
+from tsc_goda.diffusion.dynamics import observed_switches
 
 
 def main(argv=None) -> None:
@@ -37,18 +32,17 @@ def main(argv=None) -> None:
     for _, r in rows.iterrows():
         log, meta = data.load(r["dataset"])
         cf, cf_meta = data.load(r["augmented_dataset"])
-        spec = meta["observation_spec"]
-        n_phase = sum(f.get("group") == "phase" for f in spec)
-        seen = {tuple(x) for x in switches(log, spec).tolist()}
-        asked = switches(cf, spec)
-        outside = np.array([tuple(x) not in seen for x in asked.tolist()])
+        spec, n_actions = meta["observation_spec"], int(meta.get("n_phases", 8))
+        _, seen = observed_switches(log, spec, n_actions)  # the method's own reading of the log's switches
+        shown, _ = observed_switches(cf, spec, n_actions)
+        outside = ~seen[shown, cf["actions"]]
         report = cf_meta.get("counterfactual") or {}
         out.append({"scenario": r["scenario"], "controller": r["controller"],
                     "epsilon": float(meta["controller"]["epsilon"]),
                     "log_sha256": hashlib.sha256(Path(r["dataset"]).read_bytes()).hexdigest(),
-                    "switches_in_log": len(seen), "switches_possible": n_phase * int(meta.get("n_phases", n_phase)),
+                    "switches_in_log": int(seen.sum()), "switches_possible": int(seen.size),
                     "support": (cf_meta.get("settings") or {}).get("support", "all (before the option)"),
-                    "set_rows": len(asked), "share_outside_log": round(float(outside.mean()), 4),
+                    "set_rows": len(shown), "share_outside_log": round(float(outside.mean()), 4),
                     "pairs_asked": report.get("pairs"), "pairs_kept": report.get("kept")})
     a.out.write_text(json.dumps(out, indent=1) + "\n")
     for o in out:

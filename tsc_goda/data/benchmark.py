@@ -26,10 +26,9 @@ CONTROLLERS = ("fixed_time", "max_pressure", "advanced_max_pressure", "advanced_
 
 
 def _write(path: Path, text: str) -> None:
+    """`text` to `path` through tdata.atomic_write_bytes (a crash leaves the old file or the new one)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    tdata.atomic_write_bytes(path, lambda f: f.write(text.encode()))
 
 
 def _collect(scenario: str, controller: str, out: Path, samples: int, epsilon: float, seed: int, workers: int,
