@@ -384,6 +384,28 @@ def test_counterfactual_samples_only_the_phases_a_tls_has():
     assert available_phases(meta, 3).tolist() == [[True, True, False], [True, False, True], [True, True, True]]
 
 
+def test_counterfactual_draws_states_until_the_supported_pairs_asked_for():
+    """Under support "log" a state of a fixed-time log is asked about one switch, not about every phase: the states
+    drawn for --samples pairs at the phase count hold an eighth of them, so more are drawn until they hold enough (or
+    the log runs out); a log holding every switch keeps the states it drew."""
+    from tsc_goda.diffusion import dynamics
+
+    spec = [{"name": "phase_A", "group": "phase"}, {"name": "phase_B", "group": "phase"}, {"name": "q"}]
+    shown = np.arange(40) % 2
+    obs = np.c_[np.eye(2)[shown], np.arange(40.0)].astype(np.float32)
+    one_switch = {"observations": obs, "actions": 1 - shown, "intersection_ids": np.zeros(40, int)}
+    available = np.ones((1, 2), bool)
+    pairs = dynamics.supported_pairs(one_switch, spec, available, 2, "log")
+    assert pairs.tolist() == [1] * 40 and dynamics.supported_pairs(one_switch, spec, available, 2, "all").sum() == 80
+    idx = np.sort(np.random.default_rng(0).choice(40, 10, replace=False))  # 20 pairs wanted at 2 phases a state
+    filled = dynamics.fill_states(idx, pairs, 20, seed=0)
+    assert len(filled) == 20 and set(idx) <= set(filled) and len(set(filled)) == 20
+    assert pairs[filled].sum() == 20
+    assert len(dynamics.fill_states(idx, pairs, 500, seed=0)) == 40  # the log runs out: every state
+    both = dict(one_switch, actions=np.r_[1 - shown[:20], shown[20:]])  # every switch seen: states kept as drawn
+    assert dynamics.fill_states(idx, dynamics.supported_pairs(both, spec, available, 2, "log"), 20, 0) is idx
+
+
 def test_counterfactual_asks_only_for_switches_the_log_holds(monkeypatch):
     """A fixed-time log without exploration shows each phase followed by one action only: asked about every phase,
     the model would extrapolate to switches it never saw; with support "log" those pairs are not asked."""

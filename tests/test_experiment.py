@@ -782,10 +782,10 @@ def test_an_augment_method_table_sets_that_generator_alone(tmp_path):
     # sets made before the option asked for every phase, so they are not reused)
     plain = validate_grid(dict(base, augmentations=["none", "counterfactual"]))
     (old,) = [t for wave in plan(plain, tmp_path)[0] for t in wave if t.stage == "augment"]
-    assert set(old.key) == {"dataset", "method", "profile", "samples", "seed", "steps", "support"}
+    assert set(old.key) == {"dataset", "method", "profile", "samples", "seed", "steps", "support", "fill"}
     every = validate_grid(dict(base, augmentations=["counterfactual"], augment=dict(base["augment"], support="all")))
     (allk,) = [t for wave in plan(every, tmp_path)[0] for t in wave if t.stage == "augment"]
-    assert allk.key["support"] == "all" and allk.hash != old.hash
+    assert allk.key["support"] == "all" and "fill" not in allk.key and allk.hash != old.hash
     with pytest.raises(UsageError, match=r"\[augment.counterfactual\]"):
         validate_grid(dict(base, augment=dict(base["augment"], counterfactual={"seeds": [0, 1]})))
     with pytest.raises(UsageError, match="counterfactual method"):

@@ -77,7 +77,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "context) asked what every phase would have done at logged states: tsc_goda.diffusion.dynamics)")
     p.add_argument("--support", default=None, choices=("log", "all"),
                    help="counterfactual: ask only for the (shown phase, next phase) switches the log holds (log, the "
-                   "default: a model asked about switches it never saw extrapolates), or for every phase (all)")
+                   "default: a model asked about switches it never saw extrapolates; more states are drawn until "
+                   "they hold as many pairs as 'all' would ask, or the log runs out), or for every phase (all)")
     p.add_argument("--agreement", type=float, default=None, help="counterfactual: largest spread of the rewards of "
                    f"two independent draws of a (state, phase) kept, in reward units (default {AGREEMENT})")
     p.add_argument("--synther-config", default=None, choices=SYNTHER_CONFIGS,

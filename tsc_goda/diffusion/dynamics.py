@@ -21,6 +21,9 @@ each phase would have done:
   a fixed-time log without exploration shows 8 of the 64, so three quarters of its counterfactual rows would be
   switches the model never saw, and learners trained on them fail (results/counterfactual/). Two draws agree on an
   extrapolation as readily as on anything else, so the agreement filter does not catch it. `"all"`: every phase.
+  The states are drawn at random, as many as `samples` pairs need at the TLSs' phase count; under `"log"`, where
+  they hold fewer supported pairs than `"all"` would ask of them, more states are drawn (`fill_states`) until they
+  hold as many or the log runs out (a log holding every switch keeps its states and its rows).
 
 Whether the model ranks the phases at a state as the simulator does is measured, not assumed:
 results/counterfactual/ restores held-out logged states in SUMO and applies each phase.
@@ -234,6 +237,30 @@ def observed_switches(data: dict, spec: list[dict], n_actions: int) -> tuple[np.
     return shown, seen
 
 
+def supported_pairs(data: dict, spec: list[dict], available: np.ndarray, n_actions: int,
+                    support: str) -> np.ndarray:
+    """[rows]: how many (state, phase) pairs each row of `data` is asked for: its TLS's available phases, and under
+    `support="log"` only the switches from its shown phase that the log holds."""
+    ask = available[data["intersection_ids"]]
+    switches = observed_switches(data, spec, n_actions) if support == "log" else None
+    if switches is not None:
+        shown, seen = switches
+        ask = ask & seen[shown]
+    return ask.sum(1)
+
+
+def fill_states(idx: np.ndarray, pairs: np.ndarray, wanted: int, seed: int) -> np.ndarray:
+    """`idx` (sorted state rows), with more rows drawn at random from the others, in order, until the rows' `pairs`
+    sum to `wanted` or none is left; `idx` itself where it already holds enough."""
+    have = int(pairs[idx].sum())
+    if have >= wanted:
+        return idx
+    rest = np.setdiff1d(np.arange(len(pairs)), idx)
+    rest = rest[np.random.default_rng([seed, 1]).permutation(len(rest))]
+    more = int(np.searchsorted(np.cumsum(pairs[rest]), wanted - have)) + 1
+    return np.sort(np.concatenate([idx, rest[:more]]))
+
+
 def counterfactuals(model: DynamicsDiffusion, data: dict, idx: np.ndarray, available: np.ndarray, spec: list[dict],
                     reward_spec: dict, seed: int, num_steps: int, agreement: float, draws: int = 2,
                     batch_size: int = 4096, quiet: bool = True, support: str = "log") -> tuple[dict, np.ndarray, dict]:
@@ -339,8 +366,12 @@ def run(args, real: dict, meta: dict, device: str) -> Path | None:
     avail = available_phases(meta, n_actions)
     per_state = max(float(avail.sum(1).mean()), 1.0)
     n_states = min(len(real["actions"]), int(np.ceil(n_pairs / per_state)))
+    idx = np.sort(np.random.default_rng(args.seed).choice(len(real["actions"]), n_states, replace=False))
+    if args.support == "log":  # where the log lacks switches those states hold fewer pairs: draw more states
+        wanted = int(supported_pairs(real, spec, avail, n_actions, "all")[idx].sum())  # what "all" asks of them
+        idx = fill_states(idx, supported_pairs(real, spec, avail, n_actions, "log"), wanted, args.seed)
     settings = {"method": "counterfactual", "profile": args.profile, "profile_settings": prof, "samples": n_pairs,
-                "states": n_states, "agreement": args.agreement, "support": args.support, "draws": 2,
+                "states": int(len(idx)), "agreement": args.agreement, "support": args.support, "draws": 2,
                 "neighbours": NEIGHBOURS,
                 "reward_spec": rspec, "device": device, "seed": args.seed, "model": mcfg.to_dict(),
                 "train": asdict(tcfg)}
@@ -353,7 +384,6 @@ def run(args, real: dict, meta: dict, device: str) -> Path | None:
                          quiet=args.quiet)
     timings = {"train_seconds": round(result["train_seconds"], 2)}
     model.save(out / "model.pt", {"source_sha256": aug._sha256(args.dataset)})
-    idx = np.sort(np.random.default_rng(args.seed).choice(len(real["actions"]), n_states, replace=False))
     ts0 = time.perf_counter()
     rows, keep, report = counterfactuals(model, real, idx, avail, spec, rspec, args.seed, prof["heun_steps"],
                                          args.agreement, batch_size=args.sample_batch_size, quiet=args.quiet,
@@ -383,7 +413,7 @@ def run(args, real: dict, meta: dict, device: str) -> Path | None:
     data.atomic_write_json(out / "metadata.json", dict(syn_meta, timings=timings, schema_version=data.SCHEMA_VERSION,
                                                         counts={"transitions": n}))
     print(f"wrote {out / 'dataset.npz'}: {n} counterfactual transitions of {report['pairs']} (state, phase) pairs at "
-          f"{n_states} logged states ({report['kept'] / max(report['pairs'], 1):.1%} kept at agreement "
+          f"{len(idx)} logged states ({report['kept'] / max(report['pairs'], 1):.1%} kept at agreement "
           f"{args.agreement}); mean reward {syn['rewards'].mean():.3f} vs real {real['rewards'].mean():.3f}; "
           f"{timings}")
     return out
