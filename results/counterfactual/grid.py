@@ -32,38 +32,47 @@ TARGET_PCT = -1.5
 """issue 50's target: log + counterfactual at least 1.5 % faster than log + SynthER, on average over the logs"""
 
 
-def _cells(df: pd.DataFrame) -> set:
-    return set(zip(df["scenario"], df["controller"], strict=True))
+RUN = ["scenario", "controller", "augmentation", "augment_seed", "learner", "seed"]
+"""a run's identity within one epsilon: a later file's run replaces an earlier file's run of the same identity"""
 
 
-def load(eps0: list[Path] | None, eps01: Path | None, evidence: Path | None) -> pd.DataFrame:
-    """The rows: the epsilon-0 grid's (several files: a later file's (scenario, log) cells replace an earlier one's,
-    e.g. a rerun of some logs), the epsilon-0.1 counterfactual grid's, and the evidence grid's Original and SynthER
-    rows for those epsilon-0.1 logs."""
+def _merge(frames: list[pd.DataFrame]) -> pd.DataFrame:
+    """The files' rows with each run once, the last file's where several hold it (a rerun of some sets, e.g. the
+    fixed-time logs' `--support log` sets, replaces the first run's; a second draw's file adds its runs)."""
+    df = pd.concat(frames, ignore_index=True)
+    return df[~df[RUN].fillna(-1).duplicated(keep="last")]
+
+
+def load(eps0: list[Path] | None, eps01: list[Path] | None, evidence: Path | None) -> pd.DataFrame:
+    """The rows: the epsilon-0 grid's files, the epsilon-0.1 counterfactual grid's files, and the evidence grid's
+    Original and SynthER rows (augmentation draw 0) for those epsilon-0.1 logs; within one epsilon a later file's run
+    replaces an earlier one's of the same identity (`RUN`), the evidence grid's coming first."""
     parts = []
     if eps0:
-        frames = [pd.read_csv(f) for f in eps0]
-        for k, later in enumerate(frames[1:], 1):
-            for j in range(k):
-                gone = _cells(later)
-                frames[j] = frames[j][[c not in gone for c in zip(frames[j]["scenario"], frames[j]["controller"],
-                                                                  strict=True)]]
-        parts.append(pd.concat(frames, ignore_index=True).assign(epsilon=0.0))
-    if eps01 is not None:
-        cf = pd.read_csv(eps01).assign(epsilon=0.1)
-        parts.append(cf)
+        parts.append(_merge([_tidy(pd.read_csv(f)) for f in eps0]).assign(epsilon=0.0))
+    if eps01:
+        frames = [_tidy(pd.read_csv(f)) for f in eps01]
         if evidence is not None:
+            cf = pd.concat(frames, ignore_index=True)
             ev = report.headline_runs(pd.read_csv(evidence))
             cells = set(zip(cf["scenario"], cf["controller"], strict=True))
             ev = ev[np.array([c in cells for c in zip(ev["scenario"], ev["controller"], strict=True)])
                     & ev["augmentation"].isin(["none", "synther"]) & ev["learner"].isin(cf["learner"].unique())
                     & ev["seed"].isin(cf["seed"].unique())]
-            parts.append(ev.assign(epsilon=0.1, augment_seed=np.where(ev["augmentation"] == "none", np.nan, 0)))
+            frames.insert(0, _tidy(ev.assign(augment_seed=np.where(ev["augmentation"] == "none", np.nan, 0))))
+        parts.append(_merge(frames).assign(epsilon=0.1))
     df = pd.concat(parts, ignore_index=True)
-    df = df[df["learner"].isin(LEARNERS) & df["augmentation"].isin(SETS)]
-    df.loc[df["augmentation"] == "none", "augment_seed"] = np.nan
     return df[[c for c in KEEP if c in df]].sort_values(["epsilon", "scenario", "controller", "learner",
-                                                         "augmentation", "seed"]).reset_index(drop=True)
+                                                         "augmentation", "augment_seed", "seed"]).reset_index(
+        drop=True)
+
+
+def _tidy(df: pd.DataFrame) -> pd.DataFrame:
+    """The learners and sets of this study, the log alone without an augmentation draw."""
+    df = df[df["learner"].isin(LEARNERS) & df["augmentation"].isin(SETS)].copy()
+    df["augment_seed"] = df["augment_seed"].astype(float)
+    df.loc[df["augmentation"] == "none", "augment_seed"] = np.nan
+    return df
 
 
 def cell_key(row) -> str:
@@ -71,8 +80,10 @@ def cell_key(row) -> str:
 
 
 def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFrame:
-    """One row per (cell, learner): each set's mean ± std over its runs, and counterfactual - SynthER and
-    counterfactual - Original with Welch intervals over training seeds and their p-values."""
+    """One row per (cell, learner): each set's mean ± std over its runs (training seeds × augmentation draws), the
+    std of its draws' means and the mean std over seeds within a draw, and counterfactual - SynthER and
+    counterfactual - Original with Welch intervals and their p-values (a set with several draws: over the draws'
+    means, which hold the seeds' noise and the draws'; otherwise over training seeds)."""
     rows = []
     for (eps, sc, ctl, ln), g in df.groupby(["epsilon", "scenario", "controller", "learner"], sort=True):
         runs = {a: report.cell_runs(g[g["augmentation"] == a], metric) for a in SETS}
@@ -80,10 +91,15 @@ def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFr
             continue
         row = {"epsilon": eps, "scenario": sc, "controller": ctl, "learner": ln}
         for a, r in runs.items():
-            v = np.asarray(r.draws if isinstance(r, report.Draws) else r, float).ravel()
+            draws = r.draws if isinstance(r, report.Draws) else [np.asarray(r, float)]
+            v = np.concatenate(draws)
             row[a] = float(r.mean())
             row[f"{a}_sd"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
             row[f"{a}_n"] = len(v)
+            row[f"{a}_draws"] = len(draws) if a != "none" else 0
+            # the draw's own noise beside the seeds': the std of the draws' means, the mean std over seeds in a draw
+            row[f"{a}_draw_sd"] = float(np.std([d.mean() for d in draws], ddof=1)) if len(draws) > 1 else np.nan
+            row[f"{a}_seed_sd"] = float(np.mean([d.std(ddof=1) for d in draws if len(d) > 1]))
         for a, b in PAIRS[:2]:
             d, lo, hi = report.welch_diff([runs[a]], [runs[b]])
             row[f"{a}-{b}"], row[f"{a}-{b}_lo"], row[f"{a}-{b}_hi"] = d, lo, hi
@@ -98,8 +114,8 @@ def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFr
 
 def pooled(df: pd.DataFrame, n_boot: int = 10_000) -> pd.DataFrame:
     """The mean over cells of each cell's relative difference, with a hierarchical bootstrap interval (cells, then
-    the training seeds; one draw per augmented set here), per learner and for both learners together (`both`: a cell
-    is a (log, learner) pair), over every cell and per epsilon."""
+    each picked cell's augmentation draws, then their training seeds), per learner and for both learners together
+    (`both`: a cell is a (log, learner) pair), over every cell and per epsilon."""
     out = []
     groups = [("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))]
     for together in (False, True):
@@ -117,8 +133,11 @@ def _fmt(x: float, sd: float) -> str:
 
 
 def markdown(cells: pd.DataFrame, pool: pd.DataFrame) -> str:
-    lines = ["Per cell: mean ± std over the training seeds, s; differences with Welch's 95 % interval over training "
-             "seeds; `‡`: survives Benjamini-Hochberg at 5 % over the "
+    nd = {a: sorted(set(cells[f"{a}_draws"].astype(int))) for a in SETS[1:]}
+    lines = ["Per cell: mean ± std over every run (training seeds × augmentation draws; draws per cell: "
+             + ", ".join(f"{report.AUG_LABELS.get(a, a)} {'/'.join(map(str, n))}" for a, n in nd.items())
+             + "), s; differences with Welch's 95 % interval (over the draws' means where a set has several "
+             "draws, otherwise over training seeds); `‡`: survives Benjamini-Hochberg at 5 % over the "
              f"{len(cells)} cells of that comparison; `*`: p < 0.05 unadjusted.", "",
              "| log | learner | Original | SynthER | Counterfactual | CF − SynthER | CF − Original |",
              "|---|---|---|---|---|---|---|"]
@@ -132,9 +151,17 @@ def markdown(cells: pd.DataFrame, pool: pd.DataFrame) -> str:
                      f"| {report.learner_label(r['learner'])} | {_fmt(r['none'], r['none_sd'])} | "
                      f"{_fmt(r['synther'], r['synther_sd'])} | {_fmt(r['counterfactual'], r['counterfactual_sd'])} | "
                      f"{diffs[0]} | {diffs[1]} |")
+    noise = [(a, cells[f"{a}_draw_sd"].dropna(), cells[f"{a}_seed_sd"].dropna()) for a in SETS[1:]]
+    if any(len(d) for _, d, _ in noise):
+        lines += ["", "The augmentation draw's noise beside the training seeds' (mean over the cells with two draws or "
+                  "more, s): the std of a cell's draw means, and the mean std over the training seeds within a draw.",
+                  "", "| set | cells | std of draw means | std over seeds in a draw |", "|---|---|---|---|"]
+        lines += [f"| {report.AUG_LABELS.get(a, a)} | {len(d)} | {d.mean():.1f} | "
+                  f"{sd[cells[f'{a}_draw_sd'].notna()].mean():.1f} |" for a, d, sd in noise if len(d)]
     lines += ["", "Pooled: the mean over cells of each cell's difference in % of the second set's travel time, with a "
-              "95 % hierarchical percentile-bootstrap interval (cells resampled, then each picked cell's training "
-              "seeds); `both`: the cells are (log, learner) pairs. Negative: the first set's policies are faster.", "",
+              "95 % hierarchical percentile-bootstrap interval (cells resampled, then each picked cell's augmentation "
+              "draws, then their training seeds); `both`: the cells are (log, learner) pairs. Negative: the first "
+              "set's policies are faster.", "",
               "| learner | logs | comparison | cells | difference | 95 % interval |", "|---|---|---|---|---|---|"]
     for _, r in pool.iterrows():
         ln = "both" if r["learner"] == "both" else report.learner_label(r["learner"])
@@ -146,8 +173,10 @@ def markdown(cells: pd.DataFrame, pool: pd.DataFrame) -> str:
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--eps0", type=Path, nargs="+", help="results.csv of experiments/counterfactual_grid_eps0.toml "
-                   "(several: a later file's (scenario, log) cells replace an earlier one's)")
-    p.add_argument("--eps01", type=Path, help="results.csv of experiments/counterfactual_grid.toml")
+                   "(several: a later file's run replaces an earlier file's run of the same set, learner, seed and "
+                   "draw)")
+    p.add_argument("--eps01", type=Path, nargs="+", help="results.csv of experiments/counterfactual_grid.toml "
+                   "(several: as --eps0)")
     p.add_argument("--evidence", type=Path, help="the evidence grid's results.csv (epsilon-0.1 Original, SynthER)")
     p.add_argument("--rows", type=Path, help="a grid_results.csv written before, in place of the three above")
     p.add_argument("--out", type=Path, required=True)
