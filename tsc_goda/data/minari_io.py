@@ -295,18 +295,24 @@ def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None =
     return dataset_id, path
 
 
-def _restored_metadata(dataset_id: str, raw: dict) -> dict:
-    """The tsc_goda metadata of a dataset that lost it (`minari.combine_datasets`): from the datasets it combines,
-    where every one is in this root, carries it and agrees on what a learner reads; else an error naming what is
-    missing."""
+def _combined_parts(raw: dict) -> list[tuple[str, object | None]]:
+    """The datasets a `combine_datasets` result names, each loaded once: (id, the dataset, or None where it is not
+    in the current root)."""
     minari = _minari()
-    parts = list(raw.get("combined_datasets") or [])
+    return [(pid, minari.load_dataset(pid) if _exists(pid) else None) for pid in raw.get("combined_datasets") or []]
+
+
+def _restored_metadata(dataset_id: str, combined: list[tuple[str, object | None]]) -> dict:
+    """The tsc_goda metadata of a dataset that lost it (`minari.combine_datasets`; `combined`: its parts, from
+    `_combined_parts`): from the datasets it combines, where every one is in this root, carries it and agrees on what
+    a learner reads; else an error naming what is missing."""
+    parts = [pid for pid, _ in combined]
     missing, metas = [], []
-    for pid in parts:
-        if not _exists(pid):
+    for pid, part in combined:
+        if part is None:
             missing.append(f"'{pid}' (not in this root)")
             continue
-        pm = minari.load_dataset(pid).storage.metadata
+        pm = part.storage.metadata
         if META_KEY not in pm:
             missing.append(f"'{pid}' (no {META_KEY})")
             continue
@@ -333,14 +339,12 @@ def _restored_metadata(dataset_id: str, raw: dict) -> dict:
                 combined_from=parts)
 
 
-def _part_starts(raw: dict) -> set[int]:
-    """The indices of the first episode of each dataset a `combine_datasets` result holds, where every part is in
-    the current root (their sizes say it); empty otherwise."""
-    parts = raw.get("combined_datasets") or []
-    if not parts or not all(_exists(p) for p in parts):
+def _part_starts(combined: list[tuple[str, object | None]]) -> set[int]:
+    """The indices of the first episode of each dataset a `combine_datasets` result holds (`combined`: its parts,
+    from `_combined_parts`), where every part is in the current root (their sizes say it); empty otherwise."""
+    if not combined or any(part is None for _, part in combined):
         return set()
-    minari = _minari()
-    sizes = [int(minari.load_dataset(p).total_episodes) for p in parts]
+    sizes = [int(part.total_episodes) for _, part in combined]
     return {int(x) for x in np.cumsum([0] + sizes[:-1])}
 
 
@@ -371,7 +375,8 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
         parts = {k: [] for k in ("observations", "actions", "rewards", "next_observations", "terminations",
                                  "truncations", "episode_ids", "timesteps", "intersection_ids")}
         tagged = False  # steps carry tsc_goda's infos
-        starts = _part_starts(raw)  # a combination's parts: where each one's episodes begin
+        combined = _combined_parts(raw)  # a combination's parts, each loaded once
+        starts = _part_starts(combined)  # where each one's episodes begin
         seen, offset, top = set(), 0, -1
         for k, ep in enumerate(ds.iterate_episodes()):
             o = np.asarray(ep.observations, np.float32)
@@ -404,7 +409,7 @@ def import_minari(dataset_id: str, root: str | Path | None = None) -> tuple[dict
         if META_KEY in raw:
             meta = json.loads(raw[META_KEY])
         elif tagged:
-            meta = _restored_metadata(dataset_id, raw)
+            meta = _restored_metadata(dataset_id, combined)
         else:  # from elsewhere, combined or not
             meta = {}
     if not parts["actions"]:
