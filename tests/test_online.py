@@ -201,6 +201,30 @@ def test_short_training_run_improves_on_the_untrained_network(tmp_path):
     assert got["average_travel_time"] == pytest.approx(min(val[1:]), abs=0.01), res.stdout
 
 
+def test_validation_is_flat_when_the_last_quarter_does_not_beat_the_best_before():
+    from tsc_goda.online import flat_over_last_quarter
+
+    falling = [(0, 900.0), (5, 400.0), (10, 350.0), (15, 330.0), (20, 310.0), (25, 300.0), (30, 290.0), (35, 280.0),
+               (40, 270.0)]
+    assert not flat_over_last_quarter(falling, 0.01)  # 270 is 7 % below the best up to episode 30
+    level = falling[:7] + [(35, 289.0), (40, 291.0)]
+    assert flat_over_last_quarter(level, 0.01) and not flat_over_last_quarter(level, 0.0)
+    assert not flat_over_last_quarter(level[:5], 1.0)  # one validation after three quarters: not enough to say
+    assert not flat_over_last_quarter([], 0.01)
+
+
+def test_until_flat_stops_training_once_validation_levels_off(tmp_path):
+    """With a tolerance that any curve meets, the run stops at the first validation with two points after three
+    quarters of its episodes (episode 10 of a cap of 30 at --eval-every 2), says why, and can be resumed."""
+    out = tmp_path / "acl"
+    run_cli("tsc_goda.online", "--scenario", "single_intersection", "--episodes", "30", "--eval-every", "2",
+            "--updates", "5", "--until-flat", "1.0", "--out", out, "--quiet", check=True)
+    summary = json.loads((out / "summary.json").read_text())
+    rows = list(csv.DictReader(open(out / "learning_curve.csv")))
+    assert summary["episodes"] == 10 and len(rows) == 11 and summary["stopped_early"].startswith("validation flat")
+    assert summary["flat_over_last_quarter"]["1"] is True
+
+
 def test_resume_continues_exactly(tmp_path):
     common = ["--scenario", "single_intersection", "--eval-every", "0", "--updates", "20", "--quiet"]
     run_cli("tsc_goda.online", *common, "--episodes", "3", "--out", tmp_path / "full", check=True)

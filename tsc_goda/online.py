@@ -65,6 +65,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "(0: never; then the last network is kept)")
     p.add_argument("--eval-seed", type=int, default=500, help="validation SUMO seed (keep it apart from the seeds "
                    "you test on)")
+    p.add_argument("--until-flat", type=float, default=None, metavar="TOL",
+                   help="stop before --episodes once validation is flat over the last quarter of the episodes "
+                   "trained: its best there is within TOL (a fraction, e.g. 0.01) of the best before, with two "
+                   "validations or more on each side (summary.json says whether the run ended flat either way)")
     p.add_argument("--threads", type=int, default=1, help="torch threads in this process")
     p.add_argument("--out", default=None, help="output folder; default runs/online/<scenario>__<algo>__seed<S>")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
@@ -93,6 +97,8 @@ def _check(args) -> None:
         raise UsageError(f"--gamma must be in [0, 1); got {args.gamma}")
     if args.lr <= 0:
         raise UsageError(f"--lr must be positive; got {args.lr}")
+    if args.until_flat is not None and (args.until_flat < 0 or not args.eval_every):
+        raise UsageError("--until-flat needs a tolerance >= 0 and validation (--eval-every > 0)")
 
 
 def epsilon_at(episode: int, start: float, decay: float, minimum: float) -> float:
@@ -201,6 +207,18 @@ def episodes_of_iteration(done: int, total: int, workers: int, eval_every: int) 
 def validates_after(episode: int, total: int, eval_every: int) -> bool:
     """Is there a validation episode once `episode` training episodes are done: every `eval_every`, and at the end."""
     return bool(eval_every) and (episode % eval_every == 0 or episode == total)
+
+
+def flat_over_last_quarter(points: list[tuple[int, float]], tol: float) -> bool:
+    """Has validation stopped improving: `points` are (episodes trained, validation travel time), the untrained
+    network's at 0 included; the best of those after three quarters of the last one's episodes is no more than `tol`
+    (a fraction) below the best of those before, each side holding two validations or more."""
+    if not points:
+        return False
+    cut = 0.75 * points[-1][0]
+    before = [v for e, v in points if e <= cut]
+    last = [v for e, v in points if e > cut]
+    return len(before) >= 2 and len(last) >= 2 and min(last) >= (1 - tol) * min(before)
 
 
 class Trainer:
@@ -331,6 +349,10 @@ def _curve_png(rows: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
+def _validations(rows: list[dict]) -> list[tuple[int, float]]:
+    return [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"] != ""]
+
+
 def _write_curve(rows: list[dict], out: Path) -> None:
     tmp = out / "learning_curve.csv.tmp"
     with open(tmp, "w", newline="") as f:
@@ -354,6 +376,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
     cfg = asdict(trainer.cfg)
     n_scen = len(env_kwargs_list)
     wall0 = time.perf_counter()
+    stopped = {"why": None}
 
     def validate(pool) -> float:
         sd = trainer.state_dict()
@@ -412,6 +435,10 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                 print(f"episode {trainer.episode}/{args.episodes}: travel time "
                       f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
                       + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
+            if val != "" and args.until_flat is not None and flat_over_last_quarter(_validations(trainer.rows),
+                                                                                    args.until_flat):
+                stopped["why"] = f"validation flat over the last quarter (tolerance {args.until_flat:g})"
+                break
 
     try:
         if args.workers > 1:  # Ctrl-C, SIGTERM, a failed episode: the running episodes are stopped, not awaited
@@ -423,6 +450,11 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
         bar.close()
     train_rows = [r for r in trainer.rows if r["seed"] != ""]
     summary = {"episodes": trainer.episode, "best_validation_travel_time": trainer.best,
+               "stopped_early": stopped["why"],
+               # the criterion at the end, whatever stopped the run: did validation level off?
+               "flat_over_last_quarter": {f"{tol:g}": flat_over_last_quarter(_validations(trainer.rows), tol)
+                                          for tol in sorted({0.01, 0.02, *([args.until_flat] if args.until_flat
+                                                                            is not None else [])})},
                "wall_seconds_this_run": round(time.perf_counter() - wall0, 1),
                "sumo_seconds": round(sum(r["sumo_seconds"] for r in train_rows), 1),
                "act_seconds": round(sum(r["act_seconds"] for r in train_rows), 1),
