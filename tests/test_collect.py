@@ -30,6 +30,7 @@ def test_collected_log_follows_the_schema(single_log):
     assert meta["controller"] == {"controller": "fixed_time", "epsilon": 0.2, "params": {}}
     assert len(meta["observation_features"]) == d["observations"].shape[1]
     assert len(meta["behavior_travel_time"]["episodes"]) == 4
+    assert not any("series" in e for e in meta["behavior_travel_time"]["episodes"])  # the evaluations' pictures only
     # epsilon exploration puts more than the 4 cyclic phases into the log
     assert len(np.unique(d["actions"])) > 4
 

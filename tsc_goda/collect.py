@@ -123,7 +123,9 @@ def collect(env_kwargs: dict, controller: dict, samples: int, seed: int, workers
                            next_observations=arrays[f"next_observations@{v}"]) for v in views}
     arrays = {k: arrays[k] for k in data.SCHEMA}
     spec = probe.observation_spec()
-    episodes = [dict(r["metrics"], episode=k) for k, r in enumerate(results)]
+    # each episode's counts, not its time series (an evaluation's picture; 3 numbers a decision step, for every episode)
+    episodes = [dict({m: v for m, v in r["metrics"].items() if m != "series"}, episode=k)
+                for k, r in enumerate(results)]
     meta = {
         "package_version": tsc_goda.__version__,
         "scenario": probe.scenario.describe(),
