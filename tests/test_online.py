@@ -211,18 +211,31 @@ def test_validation_is_flat_when_the_last_quarter_does_not_beat_the_best_before(
     assert flat_over_last_quarter(level, 0.01) and not flat_over_last_quarter(level, 0.0)
     assert not flat_over_last_quarter(level[:5], 1.0)  # one validation after three quarters: not enough to say
     assert not flat_over_last_quarter([], 0.01)
+    # the untrained network's score is not a point of the curve: with it, (0, 5) would be two points before 7.5
+    assert not flat_over_last_quarter([(0, 900.0), (5, 400.0), (10, 390.0), (10, 390.0)], 1.0)
 
 
 def test_until_flat_stops_training_once_validation_levels_off(tmp_path):
-    """With a tolerance that any curve meets, the run stops at the first validation with two points after three
-    quarters of its episodes (episode 10 of a cap of 30 at --eval-every 2), says why, and can be resumed."""
+    """With a tolerance that any curve meets, the run stops at the first validation with two points each side of
+    three quarters of its episodes and at least --min-episodes (episode 10 of a cap of 30 at --eval-every 2; episode
+    12 with --min-episodes 12), says why, and a resume without --until-flat trains on to --episodes; a run that uses
+    its whole budget did not stop early."""
+    common = ["--scenario", "single_intersection", "--eval-every", "2", "--updates", "5", "--quiet"]
     out = tmp_path / "acl"
-    run_cli("tsc_goda.online", "--scenario", "single_intersection", "--episodes", "30", "--eval-every", "2",
-            "--updates", "5", "--until-flat", "1.0", "--out", out, "--quiet", check=True)
+    run_cli("tsc_goda.online", *common, "--episodes", "30", "--until-flat", "1.0", "--min-episodes", "0",
+            "--out", out, check=True)
     summary = json.loads((out / "summary.json").read_text())
     rows = list(csv.DictReader(open(out / "learning_curve.csv")))
     assert summary["episodes"] == 10 and len(rows) == 11 and summary["stopped_early"].startswith("validation flat")
     assert summary["flat_over_last_quarter"]["1"] is True
+    run_cli("tsc_goda.online", *common, "--episodes", "14", "--resume", "--out", out, check=True)
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["episodes"] == 14 and summary["stopped_early"] is None
+    late = tmp_path / "late"
+    run_cli("tsc_goda.online", *common, "--episodes", "12", "--until-flat", "1.0", "--min-episodes", "12",
+            "--out", late, check=True)
+    summary = json.loads((late / "summary.json").read_text())
+    assert summary["episodes"] == 12 and summary["stopped_early"] is None  # the budget's end, not an early stop
 
 
 def test_resume_continues_exactly(tmp_path):

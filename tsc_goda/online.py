@@ -68,7 +68,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--until-flat", type=float, default=None, metavar="TOL",
                    help="stop before --episodes once validation is flat over the last quarter of the episodes "
                    "trained: its best there is within TOL (a fraction, e.g. 0.01) of the best before, with two "
-                   "validations or more on each side (summary.json says whether the run ended flat either way)")
+                   "validations or more on each side, the untrained network's not counted (summary.json says "
+                   "whether the run ended flat either way)")
+    p.add_argument("--min-episodes", type=int, default=20, help="--until-flat: train at least this many episodes "
+                   "(the default: epsilon reaches its floor after about 27)")
     p.add_argument("--threads", type=int, default=1, help="torch threads in this process")
     p.add_argument("--out", default=None, help="output folder; default runs/online/<scenario>__<algo>__seed<S>")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
@@ -99,6 +102,8 @@ def _check(args) -> None:
         raise UsageError(f"--lr must be positive; got {args.lr}")
     if args.until_flat is not None and (args.until_flat < 0 or not args.eval_every):
         raise UsageError("--until-flat needs a tolerance >= 0 and validation (--eval-every > 0)")
+    if args.min_episodes < 0:
+        raise UsageError(f"--min-episodes must be non-negative; got {args.min_episodes}")
 
 
 def epsilon_at(episode: int, start: float, decay: float, minimum: float) -> float:
@@ -210,9 +215,10 @@ def validates_after(episode: int, total: int, eval_every: int) -> bool:
 
 
 def flat_over_last_quarter(points: list[tuple[int, float]], tol: float) -> bool:
-    """Has validation stopped improving: `points` are (episodes trained, validation travel time), the untrained
-    network's at 0 included; the best of those after three quarters of the last one's episodes is no more than `tol`
-    (a fraction) below the best of those before, each side holding two validations or more."""
+    """Has validation stopped improving: `points` are (episodes trained, validation travel time); the untrained
+    network's (at 0) is left out. The best of those after three quarters of the last one's episodes is no more than
+    `tol` (a fraction) below the best of those before, each side holding two validations or more."""
+    points = [(e, v) for e, v in points if e > 0]
     if not points:
         return False
     cut = 0.75 * points[-1][0]
@@ -435,8 +441,8 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                 print(f"episode {trainer.episode}/{args.episodes}: travel time "
                       f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
                       + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
-            if val != "" and args.until_flat is not None and flat_over_last_quarter(_validations(trainer.rows),
-                                                                                    args.until_flat):
+            if (val != "" and args.until_flat is not None and args.min_episodes <= trainer.episode < args.episodes
+                    and flat_over_last_quarter(_validations(trainer.rows), args.until_flat)):
                 stopped["why"] = f"validation flat over the last quarter (tolerance {args.until_flat:g})"
                 break
 

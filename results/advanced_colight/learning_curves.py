@@ -33,7 +33,8 @@ for ax, s in zip(axes[0], found, strict=True):
     ax.set_ylim(top=min(max(v for _, v in va), 3 * min(v for _, v in va)) * 1.05)
     ax.set_title(s)
     cut = 0.75 * va[-1][0]
-    before, after = min(v for e, v in va if e <= cut), min(v for e, v in va if e > cut)
+    before = min((v for e, v in va if 0 < e <= cut), default=float("nan"))  # the untrained network's left out
+    after = min((v for e, v in va if e > cut), default=float("nan"))
     table.append(f"| {s} | {va[-1][0]} | {before:.1f} | {after:.1f} | {100 * (after - before) / before:+.1f} % | "
                  + " | ".join("yes" if flat_over_last_quarter(va, tol) else "no" for tol in (0.01, 0.02)) + " |")
     ax.set_xlabel("episode")
