@@ -5,17 +5,23 @@ log + SynthER, per (scenario, log, epsilon) cell and pooled over cells.
         --eps01 GRID01/results.csv --evidence results/tsc_cpu/results.csv --out results/counterfactual/grid
 
 GRID0 is `experiments/counterfactual_grid_eps0.toml`'s folder (the log alone, SynthER and counterfactual on the
-epsilon-0 logs), GRID01 `experiments/counterfactual_grid.toml`'s (counterfactual on the evidence grid's epsilon-0.1
-logs); the epsilon-0.1 logs' Original and SynthER rows are the evidence grid's (`--evidence`: the same collections,
-whose datasets' sha256 the grid reproduces, the same training budgets and evaluation seeds). Writes
-`grid_results.csv` (the rows used, with an `epsilon` column and without the cache paths), `grid.md` (per-cell
-table, per-cell Welch tests with Benjamini-Hochberg over them, pooled hierarchical intervals) and `grid.json`.
+epsilon-0 logs), GRID01 `experiments/counterfactual_grid.toml`'s (SynthER and counterfactual on the evidence grid's
+epsilon-0.1 logs); the epsilon-0.1 logs' Original rows and SynthER's first draw are the evidence grid's
+(`--evidence`: the same collections, whose datasets' sha256 the grid reproduces, the same training budgets and
+evaluation seeds), replaced by GRID01's where it holds the same runs. Several files per epsilon: a later file's run
+replaces an earlier file's run of the same identity (set, learner, training seed, draw). Writes `grid_results.csv`
+(the rows used, with `epsilon` and `source` columns, without the cache paths; `source`: "evidence" or "eps0 file K"
+/ "eps0.1 file K", K the file's position in the command), `grid.md` (per-cell table, per-cell Welch tests with
+Benjamini-Hochberg over them, the draws' noise, pooled hierarchical intervals) and `grid.json`. A set whose runs of
+one cell come from more than one file (an interrupted rerun beside the first run) is named on stderr and in
+`grid.json`'s `mixed_sources`.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +33,8 @@ LEARNERS = ("cql", "bcq_tau0.1")
 SETS = ("none", "synther", "counterfactual")
 PAIRS = (("counterfactual", "synther"), ("counterfactual", "none"), ("synther", "none"))
 KEEP = ["epsilon", "scenario", "controller", "augmentation", "augment_seed", "learner", "seed", "average_travel_time",
-        "delay_inclusive_travel_time", "throughput", "teleports", "transitions", "augment_seconds", "train_seconds"]
+        "delay_inclusive_travel_time", "throughput", "teleports", "transitions", "augment_seconds", "train_seconds",
+        "source"]
 TARGET_PCT = -1.5
 """issue 50's target: log + counterfactual at least 1.5 % faster than log + SynthER, on average over the logs"""
 
@@ -49,9 +56,10 @@ def load(eps0: list[Path] | None, eps01: list[Path] | None, evidence: Path | Non
     replaces an earlier one's of the same identity (`RUN`), the evidence grid's coming first."""
     parts = []
     if eps0:
-        parts.append(_merge([_tidy(pd.read_csv(f)) for f in eps0]).assign(epsilon=0.0))
+        parts.append(_merge([_tidy(pd.read_csv(f)).assign(source=f"eps0 file {k}") for k, f in enumerate(eps0, 1)])
+                     .assign(epsilon=0.0))
     if eps01:
-        frames = [_tidy(pd.read_csv(f)) for f in eps01]
+        frames = [_tidy(pd.read_csv(f)).assign(source=f"eps0.1 file {k}") for k, f in enumerate(eps01, 1)]
         if evidence is not None:
             cf = pd.concat(frames, ignore_index=True)
             ev = report.headline_runs(pd.read_csv(evidence))
@@ -59,12 +67,22 @@ def load(eps0: list[Path] | None, eps01: list[Path] | None, evidence: Path | Non
             ev = ev[np.array([c in cells for c in zip(ev["scenario"], ev["controller"], strict=True)])
                     & ev["augmentation"].isin(["none", "synther"]) & ev["learner"].isin(cf["learner"].unique())
                     & ev["seed"].isin(cf["seed"].unique())]
-            frames.insert(0, _tidy(ev.assign(augment_seed=np.where(ev["augmentation"] == "none", np.nan, 0))))
+            frames.insert(0, _tidy(ev.assign(augment_seed=np.where(ev["augmentation"] == "none", np.nan, 0),
+                                             source="evidence")))
         parts.append(_merge(frames).assign(epsilon=0.1))
     df = pd.concat(parts, ignore_index=True)
     return df[[c for c in KEEP if c in df]].sort_values(["epsilon", "scenario", "controller", "learner",
                                                          "augmentation", "augment_seed", "seed"]).reset_index(
         drop=True)
+
+
+def mixed_sources(df: pd.DataFrame) -> list[str]:
+    """The (cell, learner, set, draw) whose runs come from more than one file: a rerun that did not finish beside
+    the run it was to replace."""
+    keys = ["epsilon", "scenario", "controller", "learner", "augmentation", "augment_seed"]
+    n = df.assign(augment_seed=df["augment_seed"].fillna(-1)).groupby(keys)["source"].nunique()
+    return [f"{sc} {ctl} eps {eps:g} {ln} {aug}" + (f" draw {d:g}" if d >= 0 else "") + " mixes files"
+            for (eps, sc, ctl, ln, aug, d), k in n.items() if k > 1]
 
 
 def _tidy(df: pd.DataFrame) -> pd.DataFrame:
@@ -99,7 +117,8 @@ def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFr
             row[f"{a}_draws"] = len(draws) if a != "none" else 0
             # the draw's own noise beside the seeds': the std of the draws' means, the mean std over seeds in a draw
             row[f"{a}_draw_sd"] = float(np.std([d.mean() for d in draws], ddof=1)) if len(draws) > 1 else np.nan
-            row[f"{a}_seed_sd"] = float(np.mean([d.std(ddof=1) for d in draws if len(d) > 1]))
+            sds = [d.std(ddof=1) for d in draws if len(d) > 1]
+            row[f"{a}_seed_sd"] = float(np.mean(sds)) if sds else np.nan
         for a, b in PAIRS[:2]:
             d, lo, hi = report.welch_diff([runs[a]], [runs[b]])
             row[f"{a}-{b}"], row[f"{a}-{b}_lo"], row[f"{a}-{b}_hi"] = d, lo, hi
@@ -137,7 +156,9 @@ def markdown(cells: pd.DataFrame, pool: pd.DataFrame) -> str:
     lines = ["Per cell: mean ± std over every run (training seeds × augmentation draws; draws per cell: "
              + ", ".join(f"{report.AUG_LABELS.get(a, a)} {'/'.join(map(str, n))}" for a, n in nd.items())
              + "), s; differences with Welch's 95 % interval (over the draws' means where a set has several "
-             "draws, otherwise over training seeds); `‡`: survives Benjamini-Hochberg at 5 % over the "
+             "draws, otherwise over training seeds: with two draws a side it has 1-2 degrees of freedom, so these "
+             "intervals are wide and few cells pass; the pooled intervals below are the statement); `‡`: survives "
+             "Benjamini-Hochberg at 5 % over the "
              f"{len(cells)} cells of that comparison; `*`: p < 0.05 unadjusted.", "",
              "| log | learner | Original | SynthER | Counterfactual | CF − SynthER | CF − Original |",
              "|---|---|---|---|---|---|---|"]
@@ -183,6 +204,9 @@ def main(argv=None) -> None:
     p.add_argument("--n-boot", type=int, default=10_000)
     a = p.parse_args(argv)
     df = pd.read_csv(a.rows) if a.rows else load(a.eps0, a.eps01, a.evidence)
+    mixed = mixed_sources(df) if "source" in df else []
+    for m in mixed:
+        print(f"warning: {m}", file=sys.stderr)
     a.out.mkdir(parents=True, exist_ok=True)
     if not a.rows:
         df.to_csv(a.out / "grid_results.csv", index=False)
@@ -192,7 +216,7 @@ def main(argv=None) -> None:
     cf_syn = pool[(pool["learner"] == "both") & (pool["logs"] == "all")
                   & (pool["comparison"] == "Counterfactual − SynthER")]
     summary = {"cells": cells.to_dict("records"), "pooled": pool.to_dict("records"),
-               "target_pct": TARGET_PCT,
+               "target_pct": TARGET_PCT, "mixed_sources": mixed,
                "target_met": bool(len(cf_syn) and cf_syn["difference_pct"].iloc[0] <= TARGET_PCT
                                   and cf_syn["high_pct"].iloc[0] < 0)}
     (a.out / "grid.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
