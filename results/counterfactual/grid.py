@@ -134,9 +134,13 @@ def per_cell(df: pd.DataFrame, metric: str = "average_travel_time") -> pd.DataFr
 def pooled(df: pd.DataFrame, n_boot: int = 10_000) -> pd.DataFrame:
     """The mean over cells of each cell's relative difference, with a hierarchical bootstrap interval (cells, then
     each picked cell's augmentation draws, then their training seeds), per learner and for both learners together
-    (`both`: a cell is a (log, learner) pair), over every cell and per epsilon."""
+    (`both`: a cell is a (log, learner) pair), over every cell, per epsilon, and over the logs that hold every
+    (shown phase, action) switch (all but the fixed-time epsilon-0 ones)."""
     out = []
     groups = [("all", df), *((f"eps {e:g}", df[df["epsilon"] == e]) for e in sorted(df["epsilon"].unique()))]
+    full = df[~((df["controller"] == "fixed_time") & (df["epsilon"] == 0))]
+    if 0 < len(full) < len(df):  # support.json: the fixed-time eps-0 logs hold 8 of 64 switches, the others all
+        groups.append(("every switch in the log", full))
     for together in (False, True):
         for label, sub in groups:
             keys = ["scenario", "controller", "epsilon"] + (["learner"] if together else [])
