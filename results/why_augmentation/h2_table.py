@@ -22,6 +22,8 @@ from tsc_goda.report import learner_label, welch_diff  # noqa: E402
 GRID_SETS = {"none": "Original", "synther": "SynthER", "goda": "GODA"}
 CONTROL_SETS = {"permuted": "SynthER, actions permuted", "jittered": "jittered real rows",
                 "resampled": "SynthER resampled to GODA's rewards"}
+CONTROLLERS = {"advanced_mp": "advanced_max_pressure"}
+"""an h2 log's name (`advanced_mp_eps0`) -> the grid's controller, where they differ"""
 COMPARISONS = [("permuted", "synther"), ("jittered", "synther"), ("resampled", "synther"), ("resampled", "goda"),
                ("synther", "none")]
 
@@ -31,8 +33,11 @@ def main() -> None:
     ap.add_argument("--grid", action="append", required=True)
     ap.add_argument("--h2", nargs="+", required=True)
     ap.add_argument("--out", default=str(Path(__file__).resolve().parent / "h2.md"))
+    ap.add_argument("--scenario", default="jinan_1", help="the grid rows' scenario (the h2 sets' logs are its)")
     args = ap.parse_args()
     grid = pd.concat([pd.read_csv(g) for g in args.grid])
+    if "scenario" in grid:
+        grid = grid[grid["scenario"] == args.scenario]
     if "augment_seed" in grid:
         grid = grid[grid["augment_seed"].isna() | (grid["augment_seed"] == 0)]
     h2 = pd.concat([pd.read_csv(p) for p in args.h2])
@@ -40,6 +45,7 @@ def main() -> None:
     values = {}
     for log in logs:
         ctrl = log.rsplit("_eps", 1)[0]  # fixed_time_eps0 -> the grid's controller
+        ctrl = CONTROLLERS.get(ctrl, ctrl)
         for ln, g in h2[h2["log"] == log].groupby("learner", sort=False):
             for s, x in g.groupby("set"):
                 values[(log, ln, s)] = x.sort_values("seed")["average_travel_time"].to_numpy(float)
