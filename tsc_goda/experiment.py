@@ -446,7 +446,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     ak["agreement"] = float(augv["agreement"])
                 if method == "counterfactual":  # always: sets made before the option asked for every phase
                     ak["support"] = str(augv.get("support", "log"))
-                    if ak["support"] == "log":  # states drawn until `samples` supported pairs (sets before: fewer)
+                    if ak["support"] == "log":  # states drawn until "all"'s pair count (sets before: fewer pairs)
                         ak["fill"] = True
                 if method == "synther":  # its own denoiser configuration
                     ak["synther_config"] = augv.get("synther_config",

@@ -215,16 +215,19 @@ def validates_after(episode: int, total: int, eval_every: int) -> bool:
 
 
 def flat_over_last_quarter(points: list[tuple[int, float]], tol: float) -> bool:
-    """Has validation stopped improving: `points` are (episodes trained, validation travel time); the untrained
-    network's (at 0) is left out. The best of those after three quarters of the last one's episodes is no more than
-    `tol` (a fraction) below the best of those before, each side holding two validations or more."""
-    points = [(e, v) for e, v in points if e > 0]
-    if not points:
-        return False
-    cut = 0.75 * points[-1][0]
-    before = [v for e, v in points if e <= cut]
-    last = [v for e, v in points if e > cut]
+    """Has validation stopped improving: the best of the validations after three quarters of the last one's
+    episodes (`last_quarter`) is no more than `tol` (a fraction) below the best of those before, each side holding
+    two validations or more."""
+    before, last = last_quarter(points)
     return len(before) >= 2 and len(last) >= 2 and min(last) >= (1 - tol) * min(before)
+
+
+def last_quarter(points: list[tuple[int, float]]) -> tuple[list[float], list[float]]:
+    """The validation travel times up to three quarters of the last one's episodes and after, from `points` (episodes
+    trained, validation travel time); the untrained network's (at 0) is left out."""
+    points = [(e, v) for e, v in points if e > 0]
+    cut = 0.75 * points[-1][0] if points else 0.0
+    return [v for e, v in points if e <= cut], [v for e, v in points if e > cut]
 
 
 class Trainer:
@@ -382,7 +385,6 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
     cfg = asdict(trainer.cfg)
     n_scen = len(env_kwargs_list)
     wall0 = time.perf_counter()
-    stopped = {"why": None}
 
     def validate(pool) -> float:
         sd = trainer.state_dict()
@@ -390,7 +392,8 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
         res = list(pool.map(run_episode, *zip(*jobs, strict=True))) if pool else [run_episode(*j) for j in jobs]
         return float(np.mean([r["metrics"]["average_travel_time"] for r in res]))
 
-    def loop(pool) -> None:  # pool: the episodes' worker processes, or None to run them here
+    def loop(pool) -> str | None:  # pool: the episodes' worker processes, or None to run them here; returns why it
+        # stopped before --episodes (None: it did not)
         if trainer.episode == 0 and args.eval_every:  # the untrained network's greedy score: the curve's start
             v0 = validate(pool)
             trainer.rows.append({c: "" for c in CURVE_COLUMNS} | {"episode": 0, "scenario": trainer.meta["scenario"],
@@ -443,20 +446,20 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                       + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
             if (val != "" and args.until_flat is not None and args.min_episodes <= trainer.episode < args.episodes
                     and flat_over_last_quarter(_validations(trainer.rows), args.until_flat)):
-                stopped["why"] = f"validation flat over the last quarter (tolerance {args.until_flat:g})"
-                break
+                return f"validation flat over the last quarter (tolerance {args.until_flat:g})"
+        return None
 
     try:
         if args.workers > 1:  # Ctrl-C, SIGTERM, a failed episode: the running episodes are stopped, not awaited
             with worker_pool(args.workers) as pool:
-                loop(pool)
+                stopped_early = loop(pool)
         else:
-            loop(None)
+            stopped_early = loop(None)
     finally:
         bar.close()
     train_rows = [r for r in trainer.rows if r["seed"] != ""]
     summary = {"episodes": trainer.episode, "best_validation_travel_time": trainer.best,
-               "stopped_early": stopped["why"],
+               "stopped_early": stopped_early,
                # the criterion at the end, whatever stopped the run: did validation level off?
                "flat_over_last_quarter": {f"{tol:g}": flat_over_last_quarter(_validations(trainer.rows), tol)
                                           for tol in sorted({0.01, 0.02, *([args.until_flat] if args.until_flat

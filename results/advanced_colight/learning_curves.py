@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from tsc_goda.online import flat_over_last_quarter  # noqa: E402
+from tsc_goda.online import flat_over_last_quarter, last_quarter  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 SCENARIOS = ["jinan_1", "jinan_2", "jinan_3", "hangzhou_1", "hangzhou_2"]
@@ -32,9 +32,7 @@ for ax, s in zip(axes[0], found, strict=True):
     ax.plot(*zip(*va, strict=True), "o-", ms=3, label="validation (greedy)")
     ax.set_ylim(top=min(max(v for _, v in va), 3 * min(v for _, v in va)) * 1.05)
     ax.set_title(s)
-    cut = 0.75 * va[-1][0]
-    before = min((v for e, v in va if 0 < e <= cut), default=float("nan"))  # the untrained network's left out
-    after = min((v for e, v in va if e > cut), default=float("nan"))
+    before, after = (min(side, default=float("nan")) for side in last_quarter(va))
     table.append(f"| {s} | {va[-1][0]} | {before:.1f} | {after:.1f} | {100 * (after - before) / before:+.1f} % | "
                  + " | ".join("yes" if flat_over_last_quarter(va, tol) else "no" for tol in (0.01, 0.02)) + " |")
     ax.set_xlabel("episode")

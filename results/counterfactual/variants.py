@@ -29,8 +29,9 @@ def main(argv=None) -> None:
              "| log | learner | set | runs | travel time | teleports |", "|---|---|---|---|---|---|"]
     grid = pd.read_csv(HERE / "grid" / "grid_results.csv")
     rows = [("Original", grid[grid["augmentation"] == "none"]), ("SynthER", grid[grid["augmentation"] == "synther"])]
-    rows += [(f"counterfactual: {name}", (lambda d: d[d["augmentation"] == "counterfactual"])(
-        pd.read_csv(HERE / folder / "grid_results.csv"))) for name, folder in FORMS]
+    for name, folder in FORMS:
+        d = pd.read_csv(HERE / folder / "grid_results.csv")
+        rows.append((f"counterfactual: {name}", d[d["augmentation"] == "counterfactual"]))
     for (sc, ln), _ in grid[(grid["epsilon"] == 0) & (grid["controller"] == "fixed_time")].groupby(
             ["scenario", "learner"]):
         for name, d in rows:
