@@ -792,3 +792,34 @@ def test_an_augment_method_table_sets_that_generator_alone(tmp_path):
         validate_grid(dict(base, augment=dict(base["augment"], goda={"agreement": 1.0})))
     with pytest.raises(UsageError, match="must be a table"):
         validate_grid(dict(base, augment=dict(base["augment"], synther=3)))
+
+
+def test_advanced_colight_tasks_are_keyed_by_the_shipped_weights_they_use(tmp_path, monkeypatch):
+    """Shipping new Advanced-CoLight weights changes the keys of the tasks that run it (its log, its evaluation and
+    everything downstream), so the cache never serves a log collected with the old weights; other controllers'
+    tasks keep their keys."""
+    import shutil
+
+    import behavior_policies.advanced_colight as acl
+    from tsc_goda.experiment import plan
+
+    weights = tmp_path / "weights"
+    shutil.copytree(acl.WEIGHTS_DIR, weights)
+    monkeypatch.setattr(acl, "WEIGHTS_DIR", weights)
+    grid = validate_grid(dict(_grid(), scenarios=["jinan_1"], controllers=["fixed_time", "advanced_colight"],
+                              augmentations=["none"]))
+
+    def keys():
+        waves, rows = plan(grid, tmp_path / "c")
+        tasks = {t.hash: t for w in waves for t in w}
+        # per log's controller: its collection, its own evaluation, and what its learners' runs depend on
+        return {r["controller"]: {r["tasks"]["collect"], r["tasks"]["behavior"], r["tasks"]["train"],
+                                  r["tasks"]["evaluate"]} for r in rows}, tasks
+
+    before, tasks = keys()
+    target = weights / json.loads((weights / "index.json").read_text())["jinan_1"]["file"]
+    target.write_bytes(target.read_bytes() + b"\0")  # other weights under the same name
+    after, _ = keys()
+    assert before["fixed_time"] == after["fixed_time"]
+    assert before["advanced_colight"].isdisjoint(after["advanced_colight"])
+    assert {tasks[h].stage for h in before["advanced_colight"]} == {"collect", "evaluate", "train"}

@@ -146,6 +146,19 @@ def scenario_key(scenario: str) -> str:
     return f"{scenario}{SCENARIO_HASH}{digest.hexdigest()[:16]}"
 
 
+def weights_key(controller: str, scenario: str) -> dict:
+    """What a controller's shipped file adds to its tasks' keys: Advanced-CoLight's weights for an embedded scenario
+    by their sha256, so that logs and evaluations made with other weights are not taken from the cache; {} else."""
+    if controller != "advanced_colight" or str(scenario).endswith(".sumocfg"):
+        return {}
+    from behavior_policies.advanced_colight import shipped_weights
+
+    path = shipped_weights(str(scenario))
+    if path is None or not path.is_file():
+        return {}  # the stage itself refuses it, naming how to train weights
+    return {"weights_sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16]}
+
+
 def validate_grid(grid: dict, name: str = "grid") -> dict:
     from behavior_policies import CONTROLLERS
     from tsc_goda.algos import ALGOS
@@ -356,7 +369,8 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
         skey = scenario_key(scenario)
         for controller in dict.fromkeys(grid["controllers"] + grid.get("reference_controllers", [])):
             beh = Task("evaluate", {"scenario": skey, "controller": controller, "episodes": episodes,
-                                    "seed": int(ev.get("seed", 100))}, [], origin="[evaluate]")
+                                    "seed": int(ev.get("seed", 100)), **weights_key(controller, scenario)}, [],
+                       origin="[evaluate]")
             beh.args = ["tsc_goda.evaluate", *scenario_args(scenario), "--controller", controller, "--episodes",
                         str(episodes), "--seed", str(beh.key["seed"]), "--quiet", "--json", str(out(beh) / "m.json")]
             behavior[controller] = add(0, beh).hash
@@ -368,7 +382,7 @@ def plan(grid: dict, cache: Path) -> tuple[list[list[Task]], list[dict]]:
             ck = {"scenario": skey, "controller": controller,
                   **({"observations": views} if len(views) > 1 else {"observation": views[0]}),
                   "samples": int(col.get("samples", 24000)), "epsilon": float(col.get("epsilon", 0.1)),
-                  "seed": int(col.get("seed", 0))}
+                  "seed": int(col.get("seed", 0)), **weights_key(controller, scenario)}
             if "datalight" in views and str(scenario).endswith(".sumocfg"):
                 ck["serves"] = True  # program phases' datalight view says what each phase serves (older logs do not)
             c = Task("collect", ck, [], cores=max(int(col.get("workers", 1)), 1), origin="[collect]")

@@ -32,6 +32,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 from tsc_goda import data  # noqa: E402
+from tsc_goda.diffusion.dynamics import observed_switches  # noqa: E402
 
 
 def road_adjacency(net_file, tls_ids: list[str]) -> list[set[int]]:
@@ -95,6 +96,64 @@ def spearman(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.corrcoef(rx, ry)[0, 1])
 
 
+def phase_bias(true_r: np.ndarray, pred: np.ndarray, phases: list[str], boot_seed: int = 0) -> dict:
+    """Per phase, how much the model favours it against the truth at the same state: the mean over states of
+    (predicted - the state's mean prediction) - (true - the state's mean true reward), with a bootstrap interval
+    resampling the states; and how often each phase is the best, by the truth and by the model (ties to the first)."""
+    rel = (pred - pred.mean(1, keepdims=True)) - (true_r - true_r.mean(1, keepdims=True))
+    rng = np.random.default_rng(boot_seed)
+    boots = np.stack([rel[rng.integers(0, len(rel), len(rel))].mean(0) for _ in range(10_000)])
+    lo, hi = np.quantile(boots, [0.025, 0.975], axis=0)
+    best_t = np.bincount(true_r.argmax(1), minlength=len(phases)) / len(rel)
+    best_p = np.bincount(pred.argmax(1), minlength=len(phases)) / len(rel)
+    return {ph: {"relative_bias": round(float(rel[:, k].mean()), 3), "ci95": [round(float(lo[k]), 3),
+                                                                             round(float(hi[k]), 3)],
+                 "best_share_true": round(float(best_t[k]), 3), "best_share_model": round(float(best_p[k]), 3)}
+            for k, ph in enumerate(phases)}
+
+
+def supported_order(true_r: np.ndarray, score: np.ndarray, allowed: np.ndarray) -> dict:
+    """Among the phases `allowed` at each state ([states, phases] bool: what `augment --support log` asks there), the
+    share of phase pairs with different true rewards that `score` orders as the truth does (a tie in the score counts
+    half)."""
+    agree = pairs = 0.0
+    for t, sc, ok in zip(true_r, score, allowed, strict=True):
+        ks = np.flatnonzero(ok)
+        for i, j in ((i, j) for n, i in enumerate(ks) for j in ks[n + 1:]):
+            if t[i] == t[j]:
+                continue
+            pairs += 1
+            d = np.sign(sc[i] - sc[j]) * np.sign(t[i] - t[j])
+            agree += 1.0 if d > 0 else 0.5 if d == 0 else 0.0
+    return {"pairs": int(pairs), "share_ordered_as_truth": round(agree / pairs, 4) if pairs else None}
+
+
+def support_scores(real: dict, meta: dict, held: list[int], rows: np.ndarray, true_r: np.ndarray,
+                   scores: dict[str, np.ndarray]) -> dict:
+    """supported_order for each score, at the phases a `--support log` set asks at these states: the switches from
+    the shown phase that the log's training episodes (all but `held`) hold."""
+    spec, n_actions = meta["observation_spec"], len(meta["action_phases"])
+    train = ~np.isin(real["episode_ids"], held)
+    seen = observed_switches({k: real[k][train] for k in ("observations", "actions")}, spec, n_actions)[1]
+    allowed = seen[observed_switches(real, spec, n_actions)[0][rows]]
+    return {name: supported_order(true_r, score, allowed) for name, score in scores.items()}
+
+
+def rescore(out_dir: Path, log: str) -> None:
+    """Add the per-phase bias and the supported pairs' order to an earlier run's fidelity*.json, from its rewards
+    file and the log (no SUMO, no model)."""
+    real, meta = data.load(log)
+    for f in sorted(out_dir.glob("fidelity*.json")):
+        z = np.load(f.with_name(f.name.replace("fidelity", "fidelity_rewards").replace(".json", ".npz")),
+                    allow_pickle=False)
+        out = json.loads(f.read_text())
+        out["phase_bias"] = phase_bias(z["true"], z["predicted"], meta["action_phases"])
+        out["support_log"] = support_scores(real, meta, out["held_out_episodes"], z["rows"], z["true"],
+                                            {"model": z["predicted"], "max_pressure_heuristic": z["heuristic"]})
+        f.write_text(json.dumps(out, indent=2) + "\n")
+        print(f, json.dumps({k: out[k] for k in ("phase_bias", "support_log")}))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--log", required=True)
@@ -108,7 +167,12 @@ def main() -> None:
     ap.add_argument("--draws", type=int, default=4)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=str(Path(__file__).resolve().parent))
+    ap.add_argument("--rescore", action="store_true", help="only add the per-phase bias and the supported pairs' "
+                    "order to --out's fidelity*.json, from their rewards files and --log")
     args = ap.parse_args()
+    if args.rescore:
+        rescore(Path(args.out), args.log)
+        return
     from tsc_goda.diffusion.dynamics import DynamicsDiffusion, draw_next_states, log_network
     from tsc_goda.env.observations import dataset_reward_spec
     from tsc_goda.rollout import worker_pool
@@ -196,6 +260,9 @@ def main() -> None:
                      "pooled_spearman": spearman(true_r[ok].ravel(), score[ok].ravel())}
     out["true_reward_spread_mean"] = float(np.ptp(true_r, axis=1).mean())
     out["mean_abs_error"] = float(np.abs(pred - true_r).mean())
+    out["phase_bias"] = phase_bias(true_r, pred, meta["action_phases"])
+    out["support_log"] = support_scores(real, meta, held.tolist(), rows, true_r,
+                                        {"model": pred, "max_pressure_heuristic": heuristic})
     dest = Path(args.out)
     dest.mkdir(parents=True, exist_ok=True)
     (dest / "fidelity.json").write_text(json.dumps(out, indent=2) + "\n")
