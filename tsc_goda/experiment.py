@@ -154,8 +154,8 @@ def weights_key(controller: str, scenario: str) -> dict:
     from behavior_policies.advanced_colight import shipped_weights
 
     path = shipped_weights(str(scenario))
-    if path is None or not path.is_file():
-        return {}  # the stage itself refuses it, naming how to train weights
+    if path is None or not path.is_file():  # the stage itself refuses it, naming how to train weights; no cached
+        return {"weights_sha256": "none"}  # task from before weights were keyed is taken for it either
     return {"weights_sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16]}
 
 

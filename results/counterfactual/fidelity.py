@@ -96,16 +96,22 @@ def spearman(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.corrcoef(rx, ry)[0, 1])
 
 
-def phase_bias(true_r: np.ndarray, pred: np.ndarray, phases: list[str], boot_seed: int = 0) -> dict:
+def phase_bias(true_r: np.ndarray, pred: np.ndarray, phases: list[str], groups: np.ndarray,
+               boot_seed: int = 0) -> dict:
     """Per phase, how much the model favours it against the truth at the same state: the mean over states of
     (predicted - the state's mean prediction) - (true - the state's mean true reward), with a bootstrap interval
-    resampling the states; and how often each phase is the best, by the truth and by the model (ties to the first)."""
+    resampling `groups` (the (episode, step) points: a point's intersections share their traffic); and how often each
+    phase is the best, by the truth and by the model, over the states whose true rewards differ (ties to the first)."""
     rel = (pred - pred.mean(1, keepdims=True)) - (true_r - true_r.mean(1, keepdims=True))
     rng = np.random.default_rng(boot_seed)
-    boots = np.stack([rel[rng.integers(0, len(rel), len(rel))].mean(0) for _ in range(10_000)])
+    ids = np.unique(groups)
+    members = [np.flatnonzero(groups == g) for g in ids]
+    boots = np.stack([rel[np.concatenate([members[i] for i in rng.integers(0, len(ids), len(ids))])].mean(0)
+                      for _ in range(10_000)])
     lo, hi = np.quantile(boots, [0.025, 0.975], axis=0)
-    best_t = np.bincount(true_r.argmax(1), minlength=len(phases)) / len(rel)
-    best_p = np.bincount(pred.argmax(1), minlength=len(phases)) / len(rel)
+    spread = np.ptp(true_r, axis=1) > 0
+    best_t = np.bincount(true_r[spread].argmax(1), minlength=len(phases)) / spread.sum()
+    best_p = np.bincount(pred[spread].argmax(1), minlength=len(phases)) / spread.sum()
     return {ph: {"relative_bias": round(float(rel[:, k].mean()), 3), "ci95": [round(float(lo[k]), 3),
                                                                              round(float(hi[k]), 3)],
                  "best_share_true": round(float(best_t[k]), 3), "best_share_model": round(float(best_p[k]), 3)}
@@ -147,7 +153,9 @@ def rescore(out_dir: Path, log: str) -> None:
         z = np.load(f.with_name(f.name.replace("fidelity", "fidelity_rewards").replace(".json", ".npz")),
                     allow_pickle=False)
         out = json.loads(f.read_text())
-        out["phase_bias"] = phase_bias(z["true"], z["predicted"], meta["action_phases"])
+        n_tls = len(meta["intersections"])  # the rows are the points' intersections, point by point
+        out["phase_bias"] = phase_bias(z["true"], z["predicted"], meta["action_phases"],
+                                       np.arange(len(z["rows"])) // n_tls)
         out["support_log"] = support_scores(real, meta, out["held_out_episodes"], z["rows"], z["true"],
                                             {"model": z["predicted"], "max_pressure_heuristic": z["heuristic"]})
         f.write_text(json.dumps(out, indent=2) + "\n")
@@ -260,7 +268,7 @@ def main() -> None:
                      "pooled_spearman": spearman(true_r[ok].ravel(), score[ok].ravel())}
     out["true_reward_spread_mean"] = float(np.ptp(true_r, axis=1).mean())
     out["mean_abs_error"] = float(np.abs(pred - true_r).mean())
-    out["phase_bias"] = phase_bias(true_r, pred, meta["action_phases"])
+    out["phase_bias"] = phase_bias(true_r, pred, meta["action_phases"], np.arange(len(rows)) // len(tls))
     out["support_log"] = support_scores(real, meta, held.tolist(), rows, true_r,
                                         {"model": pred, "max_pressure_heuristic": heuristic})
     dest = Path(args.out)

@@ -98,7 +98,7 @@ def table(runs: dict) -> str:
              "evaluation's first episode). Shares are of all decisions at all intersections; ties within "
              f"{TOL} vehicle count as the max-pressure phase.", "",
              "| set | runs | travel time (s) | teleports | switch share | max-pressure share | Advanced-MP rule share "
-             "| longest hold (s, worst intersection) | queue at the worst intersection |",
+             "| longest hold (s; mean over runs, largest intersection) | the most queued intersection: mean queue |",
              "|---|---|---|---|---|---|---|---|---|"]
     for name, rs in runs.items():
         tt = [r["average_travel_time"] for r in rs]
