@@ -17,6 +17,7 @@ The bar (issue 50): a mean Spearman >= 0.5 on >= 300 states.
 
 Usage: python results/counterfactual/fidelity.py --log LOG/dataset.npz --work DIR [--holdout 2] [--points 30]
        [--profile cpu] [--draws 4] [--workers 2] [--out results/counterfactual]
+       python results/counterfactual/fidelity.py --log LOG/dataset.npz --rescore OUT/fidelity.json ...
 """
 
 from __future__ import annotations
@@ -134,30 +135,63 @@ def supported_order(true_r: np.ndarray, score: np.ndarray, allowed: np.ndarray) 
     return {"pairs": int(pairs), "share_ordered_as_truth": round(agree / pairs, 4) if pairs else None}
 
 
+def hold_bias(true_r: np.ndarray, pred: np.ndarray, shown: np.ndarray, allowed: np.ndarray, groups: np.ndarray,
+              phases: list[str], boot_seed: int = 0) -> dict:
+    """How much the model favours holding the shown phase over switching, against the truth, at the states where
+    the asked phases hold both: per state, (pred - true) of holding minus the mean (pred - true) of the asked
+    switches; the mean with a bootstrap interval resampling `groups`, the same per shown phase, and the share of
+    states where holding beats every asked switch, by the truth and by the model."""
+    idx = np.arange(len(true_r))
+    switch = allowed.copy()
+    switch[idx, shown] = False
+    both = allowed[idx, shown] & switch.any(1)
+    err = pred - true_r
+    d = np.full(len(true_r), np.nan)
+    d[both] = err[idx[both], shown[both]] - np.array([err[i, switch[i]].mean() for i in idx[both]])
+    rng = np.random.default_rng(boot_seed)
+    ids = np.unique(groups[both])
+    members = [np.flatnonzero(both & (groups == g)) for g in ids]
+    boots = [d[np.concatenate([members[i] for i in rng.integers(0, len(ids), len(ids))])].mean()
+             for _ in range(10_000)]
+
+    def hold_wins(r: np.ndarray) -> float:
+        return float(np.mean([r[i, shown[i]] > r[i, switch[i]].max() for i in idx[both]]))
+
+    return {"states": int(both.sum()), "hold_minus_switch_error": round(float(np.nanmean(d)), 3),
+            "ci95": [round(float(q), 3) for q in np.quantile(boots, [0.025, 0.975])],
+            "by_shown_phase": {ph: {"states": int((both & (shown == k)).sum()),
+                                    "hold_minus_switch_error": round(float(np.nanmean(d[both & (shown == k)])), 3)}
+                               for k, ph in enumerate(phases) if (both & (shown == k)).any()},
+            "share_hold_best_true": round(hold_wins(true_r), 3), "share_hold_best_model": round(hold_wins(pred), 3)}
+
+
 def support_scores(real: dict, meta: dict, held: list[int], rows: np.ndarray, true_r: np.ndarray,
-                   scores: dict[str, np.ndarray]) -> dict:
+                   scores: dict[str, np.ndarray], groups: np.ndarray) -> dict:
     """supported_order for each score, at the phases a `--support log` set asks at these states: the switches from
-    the shown phase that the log's training episodes (all but `held`) hold."""
+    the shown phase that the log's training episodes (all but `held`) hold; and the model's hold_bias there."""
     spec, n_actions = meta["observation_spec"], len(meta["action_phases"])
     train = ~np.isin(real["episode_ids"], held)
     seen = observed_switches({k: real[k][train] for k in ("observations", "actions")}, spec, n_actions)[1]
-    allowed = seen[observed_switches(real, spec, n_actions)[0][rows]]
-    return {name: supported_order(true_r, score, allowed) for name, score in scores.items()}
+    shown = observed_switches(real, spec, n_actions)[0][rows]
+    allowed = seen[shown]
+    out = {name: supported_order(true_r, score, allowed) for name, score in scores.items()}
+    out["model_hold_bias"] = hold_bias(true_r, scores["model"], shown, allowed, groups, meta["action_phases"])
+    return out
 
 
-def rescore(out_dir: Path, log: str) -> None:
-    """Add the per-phase bias and the supported pairs' order to an earlier run's fidelity*.json, from its rewards
-    file and the log (no SUMO, no model)."""
+def rescore(files: list[Path], log: str) -> None:
+    """Add the per-phase bias, the supported pairs' order and the hold bias to earlier runs' fidelity*.json (each
+    with its fidelity_rewards*.npz beside it) made on `log` (no SUMO, no model)."""
     real, meta = data.load(log)
-    for f in sorted(out_dir.glob("fidelity*.json")):
+    for f in files:
         z = np.load(f.with_name(f.name.replace("fidelity", "fidelity_rewards").replace(".json", ".npz")),
                     allow_pickle=False)
         out = json.loads(f.read_text())
-        n_tls = len(meta["intersections"])  # the rows are the points' intersections, point by point
-        out["phase_bias"] = phase_bias(z["true"], z["predicted"], meta["action_phases"],
-                                       np.arange(len(z["rows"])) // n_tls)
+        groups = np.arange(len(z["rows"])) // len(meta["intersections"])  # the points' intersections, in order
+        out["phase_bias"] = phase_bias(z["true"], z["predicted"], meta["action_phases"], groups)
         out["support_log"] = support_scores(real, meta, out["held_out_episodes"], z["rows"], z["true"],
-                                            {"model": z["predicted"], "max_pressure_heuristic": z["heuristic"]})
+                                            {"model": z["predicted"], "max_pressure_heuristic": z["heuristic"]},
+                                            groups)
         f.write_text(json.dumps(out, indent=2) + "\n")
         print(f, json.dumps({k: out[k] for k in ("phase_bias", "support_log")}))
 
@@ -165,7 +199,8 @@ def rescore(out_dir: Path, log: str) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--log", required=True)
-    ap.add_argument("--work", required=True)
+    ap.add_argument("--work", help="the run's folder: its model, the simulated branches (truth.json); not with "
+                    "--rescore")
     ap.add_argument("--holdout", type=int, default=2)
     ap.add_argument("--points", type=int, default=30)
     ap.add_argument("--profile", default="cpu")
@@ -175,12 +210,15 @@ def main() -> None:
     ap.add_argument("--draws", type=int, default=4)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=str(Path(__file__).resolve().parent))
-    ap.add_argument("--rescore", action="store_true", help="only add the per-phase bias and the supported pairs' "
-                    "order to --out's fidelity*.json, from their rewards files and --log")
+    ap.add_argument("--rescore", nargs="+", type=Path, metavar="FIDELITY_JSON", help="only add the per-phase "
+                    "bias, the supported pairs' order and the hold bias to these earlier runs on --log, from the "
+                    "rewards files beside them")
     args = ap.parse_args()
     if args.rescore:
-        rescore(Path(args.out), args.log)
+        rescore(args.rescore, args.log)
         return
+    if args.work is None:
+        ap.error("--work is required")
     from tsc_goda.diffusion.dynamics import DynamicsDiffusion, draw_next_states, log_network
     from tsc_goda.env.observations import dataset_reward_spec
     from tsc_goda.rollout import worker_pool
@@ -268,9 +306,10 @@ def main() -> None:
                      "pooled_spearman": spearman(true_r[ok].ravel(), score[ok].ravel())}
     out["true_reward_spread_mean"] = float(np.ptp(true_r, axis=1).mean())
     out["mean_abs_error"] = float(np.abs(pred - true_r).mean())
-    out["phase_bias"] = phase_bias(true_r, pred, meta["action_phases"], np.arange(len(rows)) // len(tls))
+    groups = np.arange(len(rows)) // len(tls)  # a state's (episode, step) point
+    out["phase_bias"] = phase_bias(true_r, pred, meta["action_phases"], groups)
     out["support_log"] = support_scores(real, meta, held.tolist(), rows, true_r,
-                                        {"model": pred, "max_pressure_heuristic": heuristic})
+                                        {"model": pred, "max_pressure_heuristic": heuristic}, groups)
     dest = Path(args.out)
     dest.mkdir(parents=True, exist_ok=True)
     (dest / "fidelity.json").write_text(json.dumps(out, indent=2) + "\n")
