@@ -32,7 +32,7 @@ def main(argv=None) -> None:
     for _, r in rows.iterrows():
         log, meta = data.load(r["dataset"])
         cf, cf_meta = data.load(r["augmented_dataset"])
-        spec, n_actions = meta["observation_spec"], int(meta.get("n_phases", 8))
+        spec, n_actions = meta["observation_spec"], len(meta["action_phases"])  # as dynamics.run reads it
         _, seen = observed_switches(log, spec, n_actions)  # the method's own reading of the log's switches
         shown, _ = observed_switches(cf, spec, n_actions)
         outside = ~seen[shown, cf["actions"]]
