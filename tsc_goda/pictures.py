@@ -7,7 +7,7 @@ delay and the network's state over simulated time that evaluations now record, a
 - `delay_map_<cell>.png`: the network (its roads in grey), each signalised intersection a dot at its position with
   its TLS id, coloured by the **mean delay per vehicle** on its incoming roads (s/veh: the time beyond free flow,
   `tsc_goda.env.metrics`): the best training set's policies (left), their difference from the log's controller or
-  from `--versus` (middle) and the std of that difference over the training seeds (right);
+  from `--versus` (middle) and the std of that difference over the policies (every training seed and draw; right);
 - `network_over_time_<cell>.png`: vehicles halting in the network and vehicles arrived so far against the time of
   day, for the log's controller and every training set (mean over the training seeds' evaluations, band: the range
   over them).
@@ -69,7 +69,7 @@ def _clock(ax, span: float) -> None:
 def plot_delay_map(net_file, policy_runs: list[dict], reference: dict, title: str, versus_label: str,
                    out: Path) -> Path:
     """Three panels: the policies' mean delay per vehicle per intersection, its difference from `reference`'s,
-    and the std of that difference over the policies (training seeds)."""
+    and the std of that difference over the policies (every training seed and augmentation draw)."""
     from tsc_goda.netmap import common_prefix, draw
     from tsc_goda.report import _plt
 
@@ -85,12 +85,14 @@ def plot_delay_map(net_file, policy_runs: list[dict], reference: dict, title: st
     draw(axes[1], net_file, dict(zip(tls, diff.mean(0), strict=True)),
          f"difference from {versus_label} (s/veh; blue: less delay)", diverging=True, show_ids=True)
     draw(axes[2], net_file, dict(zip(tls, sd, strict=True)),
-         f"std of the difference over {len(runs)} training seeds (s/veh)", cmap="Greys", show_ids=True)
+         f"std of the difference over the {len(runs)} policies (s/veh)", cmap="Greys", show_ids=True)
     prefix = common_prefix(tls)
-    axes[0].set_title(f"{title}: {len(runs)} policies" + (f"\nTLS ids {prefix}<label>" if prefix else ""),
-                      fontsize=9)
+    # the cell's long title above the panels, so a wide network's first panel does not cut it
+    fig.suptitle(f"{title}: {len(runs)} policies (every training seed and augmentation draw)"
+                 + (f"; TLS ids {prefix}<label>" if prefix else ""), fontsize=10)
+    axes[0].set_title("mean delay per vehicle, the policies' mean", fontsize=9)
     axes[1].set_title(f"minus {versus_label}", fontsize=9)
-    axes[2].set_title("seed spread of the difference", fontsize=9)
+    axes[2].set_title("spread of the difference over the policies", fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
