@@ -345,7 +345,7 @@ def _curve_png(rows: list[dict], path: Path) -> None:
     train = [(int(r["episode"]), float(r["average_travel_time"])) for r in rows if r["average_travel_time"] != ""]
     if train:  # (the episode-0 row holds only the untrained network's validation score)
         ax.plot(*zip(*train, strict=True), ".-", lw=1, label="training episode (epsilon-greedy)")
-    val = [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"] != ""]
+    val = validations(rows)
     if val:
         ax.plot(*zip(*val, strict=True), "o-", label="validation (greedy)")
         ax.set_ylim(top=min(max(v for _, v in val), 3 * min(v for _, v in val)) * 1.05)
@@ -358,7 +358,8 @@ def _curve_png(rows: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
-def _validations(rows: list[dict]) -> list[tuple[int, float]]:
+def validations(rows: list[dict]) -> list[tuple[int, float]]:
+    """(episode, validation travel time) of a learning curve's rows (as written, or read back from its CSV)."""
     return [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"] != ""]
 
 
@@ -445,7 +446,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
                       f"{results[-1]['metrics']['average_travel_time']:.1f} s (epsilon {jobs[-1][3]:.2f})"
                       + (f", validation {val:.1f} s" if val != "" else ""), flush=True)
             if (val != "" and args.until_flat is not None and args.min_episodes <= trainer.episode < args.episodes
-                    and flat_over_last_quarter(_validations(trainer.rows), args.until_flat)):
+                    and flat_over_last_quarter(validations(trainer.rows), args.until_flat)):
                 return f"validation flat over the last quarter (tolerance {args.until_flat:g})"
         return None
 
@@ -461,7 +462,7 @@ def train(args, env_kwargs_list: list[dict], out: Path) -> dict:
     summary = {"episodes": trainer.episode, "best_validation_travel_time": trainer.best,
                "stopped_early": stopped_early,
                # the criterion at the end, whatever stopped the run: did validation level off?
-               "flat_over_last_quarter": {f"{tol:g}": flat_over_last_quarter(_validations(trainer.rows), tol)
+               "flat_over_last_quarter": {f"{tol:g}": flat_over_last_quarter(validations(trainer.rows), tol)
                                           for tol in sorted({0.01, 0.02, *([args.until_flat] if args.until_flat
                                                                             is not None else [])})},
                "wall_seconds_this_run": round(time.perf_counter() - wall0, 1),

@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from tsc_goda.online import flat_over_last_quarter, last_quarter  # noqa: E402
+from tsc_goda.online import flat_over_last_quarter, last_quarter, validations  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 SCENARIOS = ["jinan_1", "jinan_2", "jinan_3", "hangzhou_1", "hangzhou_2"]
@@ -27,7 +27,7 @@ fig, axes = plt.subplots(1, len(found), figsize=(3.3 * len(found), 3.2), squeeze
 for ax, s in zip(axes[0], found, strict=True):
     rows = list(csv.DictReader(open(HERE / s / "learning_curve.csv")))
     tr = [(int(r["episode"]), float(r["average_travel_time"])) for r in rows if r["average_travel_time"]]
-    va = [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"]]
+    va = validations(rows)
     ax.plot(*zip(*tr, strict=True), ".-", lw=0.8, ms=2, label="training (epsilon-greedy)")
     ax.plot(*zip(*va, strict=True), "o-", ms=3, label="validation (greedy)")
     ax.set_ylim(top=min(max(v for _, v in va), 3 * min(v for _, v in va)) * 1.05)

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import hashlib
 import json
 import re
 import shutil
@@ -31,17 +30,15 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+from tsc_goda.online import validations  # noqa: E402
 from tsc_goda.report import t_quantile  # noqa: E402
+from tsc_goda.scenarios.generator import sha256  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 OUT = HERE / "seeds"
 SCENARIOS = ["jinan_1", "jinan_2", "jinan_3", "hangzhou_1", "hangzhou_2"]
 TEST_SEED, EPISODES, SEEDS_PER_SCENARIO = 100, 3, 3
-
-
-def sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def evaluate(scenario: str, controller: str, params: dict, out: Path) -> None:
@@ -60,11 +57,6 @@ def evaluate(scenario: str, controller: str, params: dict, out: Path) -> None:
         m["controller"]["params"] = {"weights": w.name}
         m["controller"]["weights_sha256"] = digest
         out.write_text(json.dumps(m, indent=1) + "\n")
-
-
-def validations(curve: Path) -> list[tuple[int, float]]:
-    rows = list(csv.DictReader(open(curve)))
-    return [(int(r["episode"]), float(r["validation_travel_time"])) for r in rows if r["validation_travel_time"]]
 
 
 def collect_runs(runs: Path) -> dict[str, dict[int, Path]]:
@@ -150,7 +142,8 @@ def figure(done: dict[str, dict[int, Path]]) -> None:
     for ax, s in zip(axes[0], scenarios, strict=True):
         best = []
         for d in (OUT / f"{s}_seed{k}" for k in sorted(done[s])):
-            va = [(e, v) for e, v in validations(d / "learning_curve.csv") if e > 0]  # the untrained one jams
+            with open(d / "learning_curve.csv") as f:
+                va = [(e, v) for e, v in validations(list(csv.DictReader(f))) if e > 0]  # the untrained one jams
             seed = json.loads((d / "config.json").read_text())["args"]["seed"]
             ax.plot(*zip(*va, strict=True), "o-", ms=3, lw=1, label=f"training seed {seed}")
             best.append(min(v for _, v in va))

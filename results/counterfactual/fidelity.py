@@ -97,6 +97,15 @@ def spearman(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.corrcoef(rx, ry)[0, 1])
 
 
+def cluster_bootstrap(values: np.ndarray, groups: np.ndarray, seed: int, n_boot: int = 10_000) -> np.ndarray:
+    """[n_boot, ...]: the mean of `values` (rows) over resampled `groups`, each drawn group with all its rows."""
+    rng = np.random.default_rng(seed)
+    ids = np.unique(groups)
+    members = [np.flatnonzero(groups == g) for g in ids]
+    return np.stack([values[np.concatenate([members[i] for i in rng.integers(0, len(ids), len(ids))])].mean(0)
+                     for _ in range(n_boot)])
+
+
 def phase_bias(true_r: np.ndarray, pred: np.ndarray, phases: list[str], groups: np.ndarray,
                boot_seed: int = 0) -> dict:
     """Per phase, how much the model favours it against the truth at the same state: the mean over states of
@@ -104,12 +113,7 @@ def phase_bias(true_r: np.ndarray, pred: np.ndarray, phases: list[str], groups: 
     resampling `groups` (the (episode, step) points: a point's intersections share their traffic); and how often each
     phase is the best, by the truth and by the model, over the states whose true rewards differ (ties to the first)."""
     rel = (pred - pred.mean(1, keepdims=True)) - (true_r - true_r.mean(1, keepdims=True))
-    rng = np.random.default_rng(boot_seed)
-    ids = np.unique(groups)
-    members = [np.flatnonzero(groups == g) for g in ids]
-    boots = np.stack([rel[np.concatenate([members[i] for i in rng.integers(0, len(ids), len(ids))])].mean(0)
-                      for _ in range(10_000)])
-    lo, hi = np.quantile(boots, [0.025, 0.975], axis=0)
+    lo, hi = np.quantile(cluster_bootstrap(rel, groups, boot_seed), [0.025, 0.975], axis=0)
     spread = np.ptp(true_r, axis=1) > 0
     best_t = np.bincount(true_r[spread].argmax(1), minlength=len(phases)) / spread.sum()
     best_p = np.bincount(pred[spread].argmax(1), minlength=len(phases)) / spread.sum()
@@ -148,11 +152,7 @@ def hold_bias(true_r: np.ndarray, pred: np.ndarray, shown: np.ndarray, allowed: 
     err = pred - true_r
     d = np.full(len(true_r), np.nan)
     d[both] = err[idx[both], shown[both]] - np.array([err[i, switch[i]].mean() for i in idx[both]])
-    rng = np.random.default_rng(boot_seed)
-    ids = np.unique(groups[both])
-    members = [np.flatnonzero(both & (groups == g)) for g in ids]
-    boots = [d[np.concatenate([members[i] for i in rng.integers(0, len(ids), len(ids))])].mean()
-             for _ in range(10_000)]
+    boots = cluster_bootstrap(d[both], groups[both], boot_seed)
 
     def hold_wins(r: np.ndarray) -> float:
         return float(np.mean([r[i, shown[i]] > r[i, switch[i]].max() for i in idx[both]]))

@@ -26,7 +26,9 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "results" / "tsc_cpu" / "why"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 from analyse import describe  # noqa: E402
+from fidelity import spearman  # noqa: E402
 
 from tsc_goda import data  # noqa: E402
 from tsc_goda.rollout import run_episode  # noqa: E402
@@ -79,12 +81,6 @@ def replay(row: pd.Series, meta: dict) -> dict:
             "sumo_seed": seed, "average_travel_time": round(m["average_travel_time"], 3),
             "teleports": int(m["teleports"]),
             "intersections": per_intersection(res["transitions"], m, meta, agents, float(env["delta_time"]))}
-
-
-def spearman(x, y) -> float:
-    """Rank correlation (average ranks on ties)."""
-    rx, ry = pd.Series(x).rank().to_numpy(), pd.Series(y).rank().to_numpy()
-    return float(np.corrcoef(rx, ry)[0, 1])
 
 
 def _mean(rs: list, a: str, k: str) -> float:
