@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # ship_weights beside it
 from tsc_goda.online import validations  # noqa: E402
 from tsc_goda.report import t_quantile  # noqa: E402
 from tsc_goda.scenarios.generator import sha256  # noqa: E402
@@ -160,33 +161,19 @@ def figure(done: dict[str, dict[int, Path]]) -> None:
 
 
 def ship(done: dict[str, dict[int, Path]]) -> None:
-    weights = ROOT / "behavior_policies" / "weights"
-    index_file = weights / "index.json"
-    index = json.loads(index_file.read_text())
+    """Each scenario with all its training seeds done: its best-by-validation run shipped (`ship_weights.ship`)."""
+    from ship_weights import ship as ship_run
+
     for s, runs in done.items():
         if len(runs) < SEEDS_PER_SCENARIO:
             print(f"{s}: {len(runs)} of {SEEDS_PER_SCENARIO} seeds done, not shipped")
             continue
-        import torch
-
         k, run = min(runs.items(), key=lambda kv: json.loads((kv[1] / "summary.json").read_text())
                      ["best_validation_travel_time"])
-        summ = json.loads((run / "summary.json").read_text())
-        args = json.loads((run / "config.json").read_text())["args"]
-        training = torch.load(run / "advanced_colight.pt", weights_only=True)["training"]
-        target = weights / f"advanced_colight_{s}.pt"
-        shutil.copyfile(run / "advanced_colight.pt", target)
-        index[s] = {"file": target.name, "validation_seed": training["validation_seed"],
-                    "validation_travel_time": training["validation_travel_time"],
-                    "episodes_at_best": training["episodes"], "episodes_trained": summ["episodes"],
-                    "training_seed": args["seed"],
-                    "chosen_from": "the best validation of training seeds "
-                                   + ", ".join(str(json.loads((r / "config.json").read_text())["args"]["seed"])
-                                               for _, r in sorted(runs.items())),
-                    "command": f"python -m tsc_goda.online --scenario {s} --episodes {args['episodes']} "
-                               f"--until-flat {args['until_flat']} --seed {args['seed']} --workers {args['workers']}"}
-        print(f"{s}: shipped seed {k} ({summ['best_validation_travel_time']})")
-    index_file.write_text(json.dumps(dict(sorted(index.items())), indent=2) + "\n")
+        seeds = ", ".join(str(json.loads((r / "config.json").read_text())["args"]["seed"])
+                          for _, r in sorted(runs.items()))
+        entry = ship_run(s, run, chosen_from=f"the best validation of training seeds {seeds}")
+        print(f"{s}: shipped seed {k} ({entry['validation_travel_time']})")
 
 
 def main(argv=None) -> None:

@@ -1,38 +1,67 @@
-"""Copy trained Advanced-CoLight runs into the repository: the best weights into behavior_policies/weights/ (with
-index.json), the learning curves, summaries and configs into results/advanced_colight/<scenario>/.
+"""Copy a trained Advanced-CoLight run into the repository: its best weights into behavior_policies/weights/ (with
+index.json), its learning curve, summary and config into results/advanced_colight/<scenario>/.
 
 Usage: python results/advanced_colight/ship_weights.py RUNS_DIR [SCENARIO ...]   (RUNS_DIR/<scenario>/ from
-`python -m tsc_goda.online --scenario S --episodes 40 --workers 2 --out RUNS_DIR/S`)
+`python -m tsc_goda.online --algo advanced_colight --scenario S --workers 2 --out RUNS_DIR/S`)
+
+`seeds.py --ship` calls `ship` with the best-by-validation run of a scenario's training seeds.
 """
+
+from __future__ import annotations
 
 import json
 import shutil
 import sys
 from pathlib import Path
 
-import torch
-
 ROOT = Path(__file__).resolve().parents[2]
 WEIGHTS = ROOT / "behavior_policies" / "weights"
 HERE = Path(__file__).resolve().parent
+RUN_FILES = ("learning_curve.csv", "learning_curve.png", "summary.json", "config.json")
 
-runs = Path(sys.argv[1])
-names = sys.argv[2:] or sorted(p.name for p in runs.iterdir() if (p / "advanced_colight.pt").is_file())
-index_file = WEIGHTS / "index.json"
-index = json.loads(index_file.read_text()) if index_file.is_file() else {}
-for s in names:
-    run = runs / s
+
+def command(args: dict) -> str:
+    """The `tsc_goda.online` command line that trains a run with these arguments (its config.json's `args`)."""
+    cmd = (f"python -m tsc_goda.online --algo advanced_colight --scenario {args['scenario']} "
+           f"--episodes {args['episodes']}")
+    if args.get("until_flat") is not None:
+        cmd += f" --until-flat {args['until_flat']}"
+    if args.get("seed"):
+        cmd += f" --seed {args['seed']}"
+    return cmd + f" --workers {args['workers']}"
+
+
+def ship(scenario: str, run: Path, **extra) -> dict:
+    """Ship `run` (a `tsc_goda.online` output folder) as `scenario`'s weights; `extra` goes into its index entry.
+    Returns the entry."""
+    import torch
+
     payload = torch.load(run / "advanced_colight.pt", weights_only=True)
-    target = WEIGHTS / f"advanced_colight_{s}.pt"
+    target = WEIGHTS / f"advanced_colight_{scenario}.pt"
     shutil.copyfile(run / "advanced_colight.pt", target)
-    out = HERE / s
+    out = HERE / scenario
     out.mkdir(exist_ok=True)
-    for f in ("learning_curve.csv", "learning_curve.png", "summary.json", "config.json"):
+    for f in RUN_FILES:
         shutil.copyfile(run / f, out / f)
     summary = json.loads((run / "summary.json").read_text())
-    index[s] = {"file": target.name, "validation_seed": payload["training"]["validation_seed"],
-                "validation_travel_time": payload["training"]["validation_travel_time"],
-                "episodes_at_best": payload["training"]["episodes"], "episodes_trained": summary["episodes"],
-                "command": f"python -m tsc_goda.online --scenario {s} --episodes {summary['episodes']} --workers 2"}
-    print(s, index[s])
-index_file.write_text(json.dumps(dict(sorted(index.items())), indent=2) + "\n")
+    args = json.loads((run / "config.json").read_text())["args"]
+    entry = {"file": target.name, "validation_seed": payload["training"]["validation_seed"],
+             "validation_travel_time": payload["training"]["validation_travel_time"],
+             "episodes_at_best": payload["training"]["episodes"], "episodes_trained": summary["episodes"],
+             "training_seed": args["seed"], **extra, "command": command(args)}
+    index_file = WEIGHTS / "index.json"
+    index = json.loads(index_file.read_text()) if index_file.is_file() else {}
+    index[scenario] = entry
+    index_file.write_text(json.dumps(dict(sorted(index.items())), indent=2) + "\n")
+    return entry
+
+
+def main(argv: list[str]) -> None:
+    runs = Path(argv[0])
+    names = argv[1:] or sorted(p.name for p in runs.iterdir() if (p / "advanced_colight.pt").is_file())
+    for s in names:
+        print(s, ship(s, runs / s))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
