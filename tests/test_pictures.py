@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from tests.conftest import ROOT, run_cli, write_csv
@@ -83,6 +84,12 @@ def test_report_draws_queue_maps_and_travel_time_curves(evals, tmp_path):
     assert "travel_time_curves_jinan_1_fixed_time.png" in names
     for p in rep["figures"]:
         assert p.stat().st_size > 5000
+    # a cell's curves drawn on their own name the logs' exploration rate (results/counterfactual/curves.py)
+    from tsc_goda.report import plot_learning_curves
+
+    (tmp_path / "cell").mkdir()
+    drawn = plot_learning_curves(pd.DataFrame(rows), tmp_path / "cell", epsilon=0.1)
+    assert [p.name for p in drawn] == ["travel_time_curves_jinan_1_fixed_time_eps0.1.png"]
 
 
 def test_travel_time_curve_of_a_training_run(single_log, tmp_path):

@@ -387,9 +387,10 @@ def _travel_time_curves(sub: pd.DataFrame) -> dict:
     return found
 
 
-def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
+def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = None) -> list[Path]:
     """Per (scenario, log): travel time vs gradient step where the runs have travel-time curves (mean over seeds,
-    a band of +-1 std only where there are several seeds), else the training loss."""
+    a band of +-1 std only where there are several seeds), else the training loss. `epsilon`, where given, is the
+    logs' exploration rate, named in the title and the file name."""
     plt = _plt()
     if "policy" not in df:
         return []
@@ -427,8 +428,11 @@ def plot_learning_curves(df: pd.DataFrame, out: Path) -> list[Path]:
             ax.set_xlabel("gradient step")
             ax.set_ylabel("average travel time (s)")
             ax.legend(title="training data", fontsize=7)
-        fig.suptitle(f"Travel-time learning curves: {scen}, {ctrl} log")
-        _save(fig, out / f"travel_time_curves_{scen}_{ctrl}.png", paths)
+        eps = "" if epsilon is None else f" (ε {epsilon:g})"
+        sep = "\n" if len(learners) == 1 else " "  # one panel is too narrow for the title on one line
+        fig.suptitle(f"Travel-time learning curves:{sep}{scen}, {ctrl} log{eps}")
+        _save(fig, out / f"travel_time_curves_{scen}_{ctrl}{'' if epsilon is None else f'_eps{epsilon:g}'}.png",
+              paths)
     if paths:
         return paths
     return plot_loss_curves(df, out)

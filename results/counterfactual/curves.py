@@ -1,0 +1,104 @@
+"""Travel-time learning curves of one (scenario, log) cell: each training set's policies, snapshot by snapshot.
+
+    python results/counterfactual/curves.py --log LOG/dataset.npz --set synther=AUG/dataset.npz \
+        --set counterfactual=AUG2/dataset.npz --learner cql --work WORK --out results/counterfactual/pictures
+
+For every training set (`none`, the log alone, always; each `--set NAME=PATH` the log + that set) and training seed,
+`tsc_goda.train` writes a policy snapshot every `--snapshot-every` steps (WORK/<learner>/<name>_s<seed>/), and
+`tsc_goda.curve` evaluates each snapshot on `--episodes` SUMO episodes from `--eval-seed`. Both skip what is done,
+so the same command continues after a crash. Two runs go side by side (`--jobs`); each trains on one thread.
+
+Writes OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png (`tsc_goda.report.plot_learning_curves`: mean over the
+seeds, a band of ±1 std) and OUT/travel_time_curves_<scenario>_<log>_eps<ε>_<learner>.json (per set: steps, mean,
+std, seeds, the evaluation, the training set's folder name).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+from tsc_goda import data  # noqa: E402
+from tsc_goda.curve import read_curve  # noqa: E402
+from tsc_goda.report import plot_learning_curves  # noqa: E402
+
+# the evidence grid's learners and budgets (experiments/paper_tsc_cpu.toml)
+LEARNERS = {"cql": (["--algo", "cql"], 10000), "bcq_tau0.1": (["--algo", "bcq", "--bcq-threshold", "0.1"], 5000),
+            "bcq": (["--algo", "bcq"], 5000)}
+
+
+def run_one(learner: str, log: str, extra: str | None, seed: int, run: Path, args) -> Path:
+    algo, steps = LEARNERS[learner]
+    steps = args.steps or steps
+    if not (run / "policy.pt").is_file():
+        cmd = [sys.executable, "-m", "tsc_goda.train", *algo, "--dataset", log,
+               *(["--dataset", extra] if extra else []),
+               "--steps", str(steps), "--seed", str(seed), "--snapshot-every", str(args.snapshot_every or steps // 5),
+               "--threads", "1", "--quiet", "--overwrite", "--out", str(run)]
+        subprocess.run(cmd, check=True, cwd=ROOT)
+    subprocess.run([sys.executable, "-m", "tsc_goda.curve", str(run), "--episodes", str(args.episodes), "--seed",
+                    str(args.eval_seed), "--quiet"], check=True, cwd=ROOT)
+    return run
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--log", required=True)
+    p.add_argument("--set", action="append", default=[], metavar="NAME=PATH", help="a training set beside the log "
+                   "(NAME: none, synther, goda, goda_paper, counterfactual, ...)")
+    p.add_argument("--learner", action="append", choices=sorted(LEARNERS), help="default: cql")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--steps", type=int, default=None, help="default: the evidence grid's budget of the learner")
+    p.add_argument("--snapshot-every", type=int, default=None, help="default: a fifth of the steps")
+    p.add_argument("--episodes", type=int, default=1)
+    p.add_argument("--eval-seed", type=int, default=100)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--work", type=Path, required=True)
+    p.add_argument("--out", type=Path, required=True)
+    a = p.parse_args(argv)
+    sets = {"none": None}
+    for s in a.set:
+        name, _, path = s.partition("=")
+        if not path:
+            p.error(f"--set wants NAME=PATH; got {s!r}")
+        sets[name] = path
+    _, meta = data.load(a.log)
+    scenario, controller = meta["scenario"]["name"], meta["controller"]["controller"]
+    epsilon = float(meta["controller"].get("epsilon", 0.0))
+    learners = a.learner or ["cql"]
+    jobs = [(ln, name, s) for ln in learners for name in sets for s in a.seeds]
+    with ThreadPoolExecutor(a.jobs) as pool:
+        runs = list(pool.map(lambda j: run_one(j[0], a.log, sets[j[1]], j[2], a.work / j[0] / f"{j[1]}_s{j[2]}", a),
+                             jobs))
+    rows = [{"scenario": scenario, "controller": controller, "learner": ln, "augmentation": name, "seed": s,
+             "policy": str(run / "policy.pt")} for (ln, name, s), run in zip(jobs, runs, strict=True)]
+    a.out.mkdir(parents=True, exist_ok=True)
+    print(plot_learning_curves(pd.DataFrame(rows), a.out, epsilon=epsilon))
+    for ln in learners:
+        values = {}
+        for name in sets:
+            curves = [read_curve(a.work / ln / f"{name}_s{s}") for s in a.seeds]
+            steps = sorted(set.intersection(*[{int(r["step"]) for r in c} for c in curves]))
+            ys = np.array([[next(float(r["average_travel_time"]) for r in c if int(r["step"]) == st) for st in steps]
+                           for c in curves])
+            values[name] = {"steps": steps, "mean": np.round(ys.mean(0), 1).tolist(),
+                            "std": np.round(ys.std(0, ddof=1), 1).tolist(), "seeds": a.seeds,
+                            "evaluation": f"{a.episodes} episode{'s' if a.episodes > 1 else ''}, SUMO seed "
+                                          f"{a.eval_seed}{'+' if a.episodes > 1 else ''}, per snapshot",
+                            "training_set": Path(sets[name]).parent.parent.name if sets[name] else None}
+        path = a.out / f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_{ln}.json"
+        path.write_text(json.dumps(values, indent=1) + "\n")
+        print("wrote", path)
+
+
+if __name__ == "__main__":
+    main()
