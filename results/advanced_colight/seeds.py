@@ -22,7 +22,6 @@ import argparse
 import csv
 import json
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -31,6 +30,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # ship_weights beside it
+from ship_weights import copy_run_file  # noqa: E402
+
 from tsc_goda.online import validations  # noqa: E402
 from tsc_goda.report import t_quantile  # noqa: E402
 from tsc_goda.scenarios.generator import sha256  # noqa: E402
@@ -70,7 +71,7 @@ def collect_runs(runs: Path) -> dict[str, dict[int, Path]]:
         dest = OUT / run.name
         dest.mkdir(parents=True, exist_ok=True)
         for f in ("config.json", "summary.json", "learning_curve.csv"):
-            shutil.copyfile(run / f, dest / f)
+            copy_run_file(run, f, dest)
         evaluate(s, "advanced_colight", {"weights": str(run / "advanced_colight.pt")}, dest / "evaluation.json")
         evaluate(s, "advanced_max_pressure", {}, OUT / f"{s}_advanced_max_pressure.json")
         done.setdefault(s, {})[k] = run

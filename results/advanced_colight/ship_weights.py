@@ -20,13 +20,23 @@ HERE = Path(__file__).resolve().parent
 RUN_FILES = ("learning_curve.csv", "learning_curve.png", "summary.json", "config.json")
 
 
+def copy_run_file(run: Path, name: str, dest: Path) -> None:
+    """A run's file into `dest`; config.json with its --out as RUNS/<run folder>, not this machine's path."""
+    if name != "config.json":
+        shutil.copyfile(run / name, dest / name)
+        return
+    cfg = json.loads((run / name).read_text())
+    cfg["args"]["out"] = f"RUNS/{run.name}"
+    (dest / name).write_text(json.dumps(cfg, indent=2) + "\n")
+
+
 def command(args: dict) -> str:
     """The `tsc_goda.online` command line that trains a run with these arguments (its config.json's `args`)."""
     cmd = (f"python -m tsc_goda.online --algo advanced_colight --scenario {args['scenario']} "
            f"--episodes {args['episodes']}")
     if args.get("until_flat") is not None:
         cmd += f" --until-flat {args['until_flat']}"
-    if args.get("seed"):
+    if args.get("seed", 0):
         cmd += f" --seed {args['seed']}"
     return cmd + f" --workers {args['workers']}"
 
@@ -42,13 +52,13 @@ def ship(scenario: str, run: Path, **extra) -> dict:
     out = HERE / scenario
     out.mkdir(exist_ok=True)
     for f in RUN_FILES:
-        shutil.copyfile(run / f, out / f)
+        copy_run_file(run, f, out)
     summary = json.loads((run / "summary.json").read_text())
     args = json.loads((run / "config.json").read_text())["args"]
     entry = {"file": target.name, "validation_seed": payload["training"]["validation_seed"],
              "validation_travel_time": payload["training"]["validation_travel_time"],
              "episodes_at_best": payload["training"]["episodes"], "episodes_trained": summary["episodes"],
-             "training_seed": args["seed"], **extra, "command": command(args)}
+             "training_seed": args.get("seed", 0), **extra, "command": command(args)}
     index_file = WEIGHTS / "index.json"
     index = json.loads(index_file.read_text()) if index_file.is_file() else {}
     index[scenario] = entry
@@ -59,8 +69,9 @@ def ship(scenario: str, run: Path, **extra) -> dict:
 def main(argv: list[str]) -> None:
     runs = Path(argv[0])
     names = argv[1:] or sorted(p.name for p in runs.iterdir() if (p / "advanced_colight.pt").is_file())
-    for s in names:
-        print(s, ship(s, runs / s))
+    for name in names:  # the scenario is the run's own, whatever its folder is called
+        scenario = json.loads((runs / name / "config.json").read_text())["args"]["scenario"]
+        print(scenario, ship(scenario, runs / name))
 
 
 if __name__ == "__main__":

@@ -29,11 +29,20 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 from tsc_goda import data  # noqa: E402
 from tsc_goda.curve import read_curve  # noqa: E402
-from tsc_goda.report import plot_learning_curves  # noqa: E402
+from tsc_goda.report import AUG_LABELS, plot_learning_curves  # noqa: E402
 
 # the evidence grid's learners and budgets (experiments/paper_tsc_cpu.toml)
 LEARNERS = {"cql": (["--algo", "cql"], 10000), "bcq_tau0.1": (["--algo", "bcq", "--bcq-threshold", "0.1"], 5000),
             "bcq": (["--algo", "bcq"], 5000)}
+
+
+def set_name(path: str | None) -> str | None:
+    """A training set's name in the values file: a grid cache's augment/<key>/aug/dataset.npz by its key, another
+    dataset.npz by its folder; None for the log alone."""
+    if not path:
+        return None
+    folder = Path(path).parent
+    return folder.parent.name if folder.name == "aug" else folder.name
 
 
 def run_one(learner: str, log: str, extra: str | None, seed: int, run: Path, args) -> Path:
@@ -54,7 +63,7 @@ def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--log", required=True)
     p.add_argument("--set", action="append", default=[], metavar="NAME=PATH", help="a training set beside the log "
-                   "(NAME: none, synther, goda, goda_paper, counterfactual, ...)")
+                   "(NAME: one of the grid's augmentations, e.g. synther, goda, goda_paper, counterfactual)")
     p.add_argument("--learner", action="append", choices=sorted(LEARNERS), help="default: cql")
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     p.add_argument("--steps", type=int, default=None, help="default: the evidence grid's budget of the learner")
@@ -70,6 +79,8 @@ def main(argv=None) -> None:
         name, _, path = s.partition("=")
         if not path:
             p.error(f"--set wants NAME=PATH; got {s!r}")
+        if name not in AUG_LABELS:  # the figure draws the grid's training sets only
+            p.error(f"--set name {name!r} is none of {', '.join(AUG_LABELS)}")
         sets[name] = path
     _, meta = data.load(a.log)
     scenario, controller = meta["scenario"]["name"], meta["controller"]["controller"]
@@ -91,10 +102,11 @@ def main(argv=None) -> None:
             ys = np.array([[next(float(r["average_travel_time"]) for r in c if int(r["step"]) == st) for st in steps]
                            for c in curves])
             values[name] = {"steps": steps, "mean": np.round(ys.mean(0), 1).tolist(),
-                            "std": np.round(ys.std(0, ddof=1), 1).tolist(), "seeds": a.seeds,
+                            "std": np.round(ys.std(0, ddof=1), 1).tolist() if len(a.seeds) > 1 else None,
+                            "seeds": a.seeds,
                             "evaluation": f"{a.episodes} episode{'s' if a.episodes > 1 else ''}, SUMO seed "
                                           f"{a.eval_seed}{'+' if a.episodes > 1 else ''}, per snapshot",
-                            "training_set": Path(sets[name]).parent.parent.name if sets[name] else None}
+                            "training_set": set_name(sets[name])}
         path = a.out / f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_{ln}.json"
         path.write_text(json.dumps(values, indent=1) + "\n")
         print("wrote", path)
