@@ -60,6 +60,17 @@ def test_whiskers_only_where_there_is_a_spread():
     assert s[0] == pytest.approx(7.071, abs=1e-3) and np.isnan(s[1])
 
 
+def test_curve_matrix_keeps_the_steps_every_seed_has_and_aligns_them():
+    from tsc_goda.report import curve_matrix
+
+    a = [{"step": "0", "average_travel_time": "900"}, {"step": "2000", "average_travel_time": "300"},
+         {"step": "4000", "average_travel_time": "280"}]
+    b = [{"step": "4000", "average_travel_time": "290"}, {"step": "0", "average_travel_time": "950"}]  # out of order
+    steps, ys = curve_matrix([a, b])
+    assert steps == [0, 4000]
+    assert ys.tolist() == [[900.0, 280.0], [950.0, 290.0]]
+
+
 def test_report_draws_queue_maps_and_travel_time_curves(evals, tmp_path):
     rows, runs = [], {}
     for aug, ev in (("none", evals["ft"]), ("goda", evals["mp"])):

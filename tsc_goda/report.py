@@ -387,6 +387,13 @@ def _travel_time_curves(sub: pd.DataFrame) -> dict:
     return found
 
 
+def curve_matrix(runs: list[list[dict]]) -> tuple[list[int], np.ndarray]:
+    """The steps every seed's curve holds, and the travel times there: an array (seeds, steps)."""
+    steps = sorted(set.intersection(*[{int(r["step"]) for r in rows} for rows in runs]))
+    at = [{int(r["step"]): float(r["average_travel_time"]) for r in rows} for rows in runs]
+    return steps, np.array([[a[st] for st in steps] for a in at])
+
+
 def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = None) -> list[Path]:
     """Per (scenario, log): travel time vs gradient step where the runs have travel-time curves (mean over seeds,
     a band of +-1 std only where there are several seeds), else the training loss. `epsilon`, where given, is the
@@ -407,9 +414,7 @@ def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = No
                 runs = curves.get((ln, a))
                 if not runs:
                     continue
-                steps = sorted(set.intersection(*[{int(r["step"]) for r in rows} for rows in runs]))
-                ys = np.array([[next(float(r["average_travel_time"]) for r in rows if int(r["step"]) == st)
-                                for st in steps] for rows in runs])
+                steps, ys = curve_matrix(runs)
                 later = np.array(steps) > 0
                 trained += list(ys[:, later].ravel())
                 untrained += list(ys[:, ~later].ravel())

@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 from tsc_goda import data  # noqa: E402
 from tsc_goda.curve import read_curve  # noqa: E402
-from tsc_goda.report import AUG_LABELS, plot_learning_curves  # noqa: E402
+from tsc_goda.report import AUG_LABELS, curve_matrix, plot_learning_curves  # noqa: E402
 
 # the evidence grid's learners and budgets (experiments/paper_tsc_cpu.toml)
 LEARNERS = {"cql": (["--algo", "cql"], 10000), "bcq_tau0.1": (["--algo", "bcq", "--bcq-threshold", "0.1"], 5000),
@@ -98,9 +98,7 @@ def main(argv=None) -> None:
         values = {}
         for name in sets:
             curves = [read_curve(a.work / ln / f"{name}_s{s}") for s in a.seeds]
-            steps = sorted(set.intersection(*[{int(r["step"]) for r in c} for c in curves]))
-            ys = np.array([[next(float(r["average_travel_time"]) for r in c if int(r["step"]) == st) for st in steps]
-                           for c in curves])
+            steps, ys = curve_matrix(curves)
             values[name] = {"steps": steps, "mean": np.round(ys.mean(0), 1).tolist(),
                             "std": np.round(ys.std(0, ddof=1), 1).tolist() if len(a.seeds) > 1 else None,
                             "seeds": a.seeds,
