@@ -1,6 +1,7 @@
 import csv
 import json
 import os
+import re
 from pathlib import Path
 
 import pytest
@@ -139,6 +140,43 @@ def test_rerun_is_all_cached_and_extension_computes_only_the_new(local_run, tmp_
     extended = run_grid(_grid(seeds=(0, 1)), out, "local", workers=2, quiet=True)
     assert extended["computed"] == 4  # two trainings and two evaluations for seed 1
     assert len(_rows(out / "results.csv")) == 4
+
+
+def test_curves_snapshot_every_training_and_evaluate_each_snapshot_for_the_report(local_run, tmp_path):
+    """[curves]: each training run writes snapshots and a curve task evaluates them into the run's
+    travel_time_curve.csv, which the report draws as travel-time learning curves; the other tasks (collect,
+    augment, evaluations of the behaviour controller) come from the cache, and a grid without [curves] keeps its
+    trainings' cache keys."""
+    import shutil
+
+    from tsc_goda.experiment import plan
+    from tsc_goda.report import make_report
+
+    out, _ = local_run
+    grid = _grid()
+    with_curves = validate_grid(dict(_grid(), curves={"snapshot_every": 50}))
+    trains = {t.hash for w in plan(grid, tmp_path)[0] for t in w if t.stage == "train"}
+    waves = plan(with_curves, tmp_path)[0]
+    curve_trains = [t for w in waves for t in w if t.stage == "train"]
+    assert all(t.args[t.args.index("--snapshot-every") + 1] == "50" for t in curve_trains)
+    assert not trains & {t.hash for t in curve_trains}  # snapshots are in the key: those runs are trained again
+    curves = [t for w in waves for t in w if t.stage == "curve"]
+    assert sorted(c.deps[0] for c in curves) == sorted(t.hash for t in curve_trains)
+    assert {(c.key["episodes"], c.key["seed"]) for c in curves} == {(1, 100)}  # [evaluate]'s seed by default
+    run = tmp_path / "curves"
+    shutil.copytree(out / "cache", run / "cache")
+    stats = run_grid(with_curves, run, "local", workers=2, quiet=True)
+    assert stats["computed"] == 6  # 2 trainings, their 2 evaluations and 2 curves
+    for r in _rows(run / "results.csv"):
+        steps = [int(row["step"]) for row in _rows(Path(r["policy"]).with_name("travel_time_curve.csv"))]
+        assert steps == [0, 50, 100]
+    names = {p.name for p in make_report(run, tmp_path / "rep")["figures"]}
+    assert "travel_time_curves_single_intersection_fixed_time.png" in names
+    for bad, message in (({"episodes": 2}, "[curves] needs snapshot_every"),
+                         ({"snapshot_every": 0}, "[curves] snapshot_every must be a positive integer; got 0"),
+                         ({"snapshot_every": 50, "episode": 2}, "'episode' is not a setting of [curves]")):
+        with pytest.raises(UsageError, match=re.escape(message)):
+            validate_grid(dict(_grid(), curves=bad))
 
 
 def test_ray_executor_gives_the_local_results(local_run, tmp_path):

@@ -95,9 +95,12 @@ SECTION_KEYS = {
 AUGMENT_METHOD_TABLES = ("synther", "goda", "counterfactual")
 """[augment.<method>]: settings for one generator alone (`steps = 20000` for the counterfactual dynamics model while
 SynthER and GODA keep the profile's budget); goda's table serves goda_paper too, synther's synther_paper"""
+CURVES_KEYS = ("snapshot_every", "episodes", "seed")
+"""[curves]: every training run writes a snapshot every `snapshot_every` steps and `tsc_goda.curve` evaluates each one
+on `episodes` SUMO episodes from `seed` (default: [evaluate]'s), so the report draws travel-time learning curves"""
 GRID_KEYS = ("scenarios", "controllers", "augmentations", "learners", "seeds", "log_fractions",
              "reference_controllers", "view_learners", "learner_variants", "variants", *SECTION_KEYS, "train",
-             "observations")
+             "observations", "curves")
 STAGE_CHECKED = ("tsc_goda.collect", "tsc_goda.augment", "tsc_goda.train", "tsc_goda.evaluate")
 """stages whose command lines the grid puts through the stage's own parser and option checks before it runs any"""
 
@@ -233,6 +236,18 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
             raise _not_a_setting(name, "[observations]", k, ("default", *ALGOS))
         if v not in OBSERVATIONS:
             raise unknown("observation", v, OBSERVATIONS)
+    curves = grid.get("curves")
+    if curves is not None:
+        if not isinstance(curves, dict):
+            raise UsageError(f"{name}: 'curves' must be a table ([curves])")
+        for k, v in curves.items():
+            if k not in CURVES_KEYS:
+                raise _not_a_setting(name, "[curves]", k, CURVES_KEYS)
+            if isinstance(v, bool) or not isinstance(v, int) or (k != "seed" and v < 1):
+                what = "an integer" if k == "seed" else "a positive integer"
+                raise UsageError(f"{name}: [curves] {k} must be {what}; got {v!r}")
+        if "snapshot_every" not in curves:
+            raise UsageError(f"{name}: [curves] needs snapshot_every (the steps between two evaluated snapshots)")
     for k, v in grid["train"].items():
         if isinstance(v, dict) and k not in ALGOS:
             raise UsageError(f"{name}: [train.{k}] is not a learner's table (learners: {', '.join(ALGOS)})")
@@ -491,10 +506,13 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += ["--precision", ak["precision"]]
                 a = add(1, a)
                 datasets.append(str(out(a) / "aug" / "dataset.npz"))
+            curves = grid.get("curves")
             for seed in grid["seeds"]:
                 tk = {"algo": algo_of(grid, learner), "datasets": [src.hash] + ([a.hash] if a else []),
                       "steps": int(trn.get("steps", 20000)), "seed": int(seed),
                       "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
+                if curves:  # only then in the key: a grid without [curves] keeps its trainings' cache
+                    tk["snapshot_every"] = int(curves["snapshot_every"])
                 t = Task("train", tk, [], [src.hash] + ([a.hash] if a else []), uses_torch=True,
                          origin=f"learner '{learner}' ([train], [train.{tk['algo']}]" + (
                              f", [learner_variants.{learner}])" if learner != tk["algo"] else ")"))
@@ -505,7 +523,17 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 for k, v in tk["params"].items():  # a true switch (synthetic_only = true) is its flag alone
                     flag = f"--{k.replace('_', '-')}"
                     t.args += [flag] if v is True else [] if v is False else [flag, str(v)]
+                if curves:
+                    t.args += ["--snapshot-every", str(tk["snapshot_every"])]
                 t = add(2, t)
+                cur = None
+                if curves:  # the curve is written into the training run's folder, where the report reads it
+                    ck = {"run": t.hash, "episodes": int(curves.get("episodes", 1)),
+                          "seed": int(curves.get("seed", ev.get("seed", 100)))}
+                    cur = Task("curve", ck, [], [t.hash], uses_torch=True, origin="[curves]")
+                    cur.args = ["tsc_goda.curve", str(out(t) / "run"), "--episodes", str(ck["episodes"]), "--seed",
+                                str(ck["seed"]), "--quiet"]
+                    cur = add(3, cur)
                 ek = {"policy": t.hash, "scenario": skey, "episodes": episodes,
                       "seed": int(ev.get("seed", 100))}
                 e = Task("evaluate", ek, [], [t.hash], uses_torch=True, origin="[evaluate]")
@@ -518,7 +546,8 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                              "learner": learner,
                              "log": str(log), "seed": seed, "tasks": {
                                  "collect": c.hash, "augment": a.hash if a else None, "train": t.hash,
-                                 "evaluate": e.hash, "behavior": behavior[controller]}})
+                                 "evaluate": e.hash, "behavior": behavior[controller],
+                                 **({"curve": cur.hash} if cur else {})}})
     return rows
 
 
@@ -576,7 +605,7 @@ def run_task(args: list[str], out_dir: str, threads: int, key: dict) -> dict:
     return info
 
 
-COST_GUESS = {"collect": 150.0, "subset": 5.0, "augment": 300.0, "train": 45.0, "evaluate": 30.0}
+COST_GUESS = {"collect": 150.0, "subset": 5.0, "augment": 300.0, "train": 45.0, "evaluate": 30.0, "curve": 90.0}
 """seconds per stage on 2 cores (jinan_1, the cpu budgets; results/throughput/): only their order matters"""
 
 
