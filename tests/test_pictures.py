@@ -95,12 +95,34 @@ def test_report_draws_queue_maps_and_travel_time_curves(evals, tmp_path):
     assert "travel_time_curves_jinan_1_fixed_time.png" in names
     for p in rep["figures"]:
         assert p.stat().st_size > 5000
-    # a cell's curves drawn on their own name the logs' exploration rate (results/counterfactual/curves.py)
+    # a cell's curves drawn on their own name the logs' exploration rate (results/learning_curves/curves.py)
     from tsc_goda.report import plot_learning_curves
 
     (tmp_path / "cell").mkdir()
     drawn = plot_learning_curves(pd.DataFrame(rows), tmp_path / "cell", epsilon=0.1)
     assert [p.name for p in drawn] == ["travel_time_curves_jinan_1_fixed_time_eps0.1.png"]
+
+
+def test_learning_curves_draw_the_logs_controller_and_max_pressure(tmp_path, monkeypatch):
+    from tsc_goda import report
+
+    rows = []
+    for seed in (0, 1):
+        run = tmp_path / f"run_{seed}"
+        run.mkdir()
+        write_csv(run / "travel_time_curve.csv", [{"step": s, "average_travel_time": 300 - s / 100 + seed if s
+                                                   else 1200.0} for s in (0, 1000, 2000)])  # untrained: off the axis
+        rows.append({"scenario": "jinan_1", "controller": "fixed_time", "augmentation": "none", "learner": "cql",
+                     "seed": seed, "policy": str(run / "policy.pt")})
+    beh = pd.DataFrame([{"scenario": "jinan_1", "controller": "fixed_time", "average_travel_time": 378.2},
+                        {"scenario": "jinan_1", "controller": "max_pressure", "average_travel_time": 251.0}])
+    figs = []
+    monkeypatch.setattr(report, "_save", lambda fig, path, paths: figs.append(fig))
+    report.plot_learning_curves(pd.DataFrame(rows), tmp_path, beh=beh)
+    labels = [ln.get_label() for ln in figs[0].axes[0].get_lines()]
+    assert "the log's controller (378 s)" in labels and "max pressure (251 s)" in labels, labels
+    lo, hi = figs[0].axes[0].get_ylim()
+    assert 251 > lo > 200 and 378 < hi < 1200  # the axis fits the trained snapshots and both lines
 
 
 def test_travel_time_curve_of_a_training_run(single_log, tmp_path):
@@ -618,3 +640,31 @@ def test_pictures_of_a_grid_cell_delay_maps_and_the_network_over_time(single_log
     res = run_cli("tsc_goda.pictures", grid, "--scenario", "jinan_1", "--log", "fixed_time", "--learner", "cql",
                   "--out", out)
     assert res.returncode == 2 and "no rows" in res.stderr
+
+
+def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp_path):
+    """results/learning_curves/summary.py: per set the first, best and last snapshot, its drift from the first to
+    the last; SynthER − Original and GODA − SynthER at the first and last trained snapshot with Welch intervals;
+    Bonferroni over each family."""
+    def curve(base, slope):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s
+        ys = [[900.0 + k, base + k, base + slope + k] for k in range(3)]
+        return {"steps": [0, 2000, 4000], "per_seed": ys}
+    cell = {"scenario": "jinan_1", "controller": "fixed_time", "epsilon": 0.0, "learner": "cql",
+            "sets": {"none": curve(350, 10), "synther": curve(290, 0), "goda": curve(280, 60)}}
+    (tmp_path / "travel_time_curves_jinan_1_fixed_time_eps0_cql.json").write_text(json.dumps(cell))
+    script = ROOT / "results" / "learning_curves" / "summary.py"
+    res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    md = (tmp_path / "summary.md").read_text()
+    # GODA: first 280-282, best at 2000, last 340-342
+    assert "| GODA | 281.0 ± 1.0 (2000) | 281.0 ± 1.0 (2000) | 341.0 ± 1.0 (4000) |" in md, md
+    assert "| Original | 351.0 ± 1.0 (2000) | 351.0 ± 1.0 (2000) | 361.0 ± 1.0 (4000) |" in md, md
+    # the drift last − first trained snapshot, paired over the seeds (no spread here: a zero-width interval)
+    assert "| GODA | 2000 → 4000 | +60.0 [+60.0, +60.0] † |" in md, md
+    assert "Bonferroni over the 3 sets (each at 98.33 %)" in md
+    rows = json.loads((tmp_path / "summary.json").read_text())
+    got = {(r["a"], r["b"], r["step"]): r["difference"] for r in rows}
+    assert got == {("synther", "none", 2000): -60.0, ("synther", "none", 4000): -70.0,
+                   ("goda", "synther", 2000): -10.0, ("goda", "synther", 4000): 50.0}
+    assert "Bonferroni over the 4 differences (each at 98.75 %)" in md
+    assert all(r["low"] < r["difference"] < r["high"] for r in rows)

@@ -394,10 +394,12 @@ def curve_matrix(runs: list[list[dict]]) -> tuple[list[int], np.ndarray]:
     return steps, np.array([[a[st] for st in steps] for a in at])
 
 
-def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = None) -> list[Path]:
+def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = None,
+                         beh: pd.DataFrame | None = None) -> list[Path]:
     """Per (scenario, log): travel time vs gradient step where the runs have travel-time curves (mean over seeds,
     a band of +-1 std only where there are several seeds), else the training loss. `epsilon`, where given, is the
-    logs' exploration rate, named in the title and the file name."""
+    logs' exploration rate, named in the title and the file name. `beh` (behavior.csv's columns): the log's own
+    controller and max pressure drawn as lines, as on the travel-time bars."""
     plt = _plt()
     if "policy" not in df:
         return []
@@ -424,6 +426,13 @@ def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = No
                 if len(runs) > 1:
                     sd = ys.std(0, ddof=1)
                     ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
+            if beh is not None and "average_travel_time" in beh:
+                for key, label, color, style in BAR_REFERENCES:
+                    value = _controller_value(beh, scen, ctrl if key == "log" else key, "average_travel_time")
+                    if (key != "log" and key == ctrl) or np.isnan(value):
+                        continue  # a max-pressure log's controller is drawn once
+                    ax.axhline(value, color=color, linestyle=style, linewidth=1.2, label=f"{label} ({value:.0f} s)")
+                    trained.append(value)
             title = learner_label(ln)
             if trained and untrained and max(untrained) > 1.5 * max(trained):
                 span = max(trained) - min(trained)
@@ -1267,7 +1276,7 @@ def make_report(results: str | Path, out: str | Path) -> dict:
     if align_md:
         md += "\n" + align_md
     figs = (head_figs + plot_travel_times(df, out, beh) + plot_reward_distributions(df, out)
-            + plot_learning_curves(df, out) + plot_delay_maps(df, out) + size_figs)
+            + plot_learning_curves(df, out, beh=beh) + plot_delay_maps(df, out) + size_figs)
     return {"table": out / "travel_time.md", "csv": out / "travel_time.csv", "figures": figs, "markdown": md}
 
 

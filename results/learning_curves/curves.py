@@ -1,7 +1,7 @@
 """Travel-time learning curves of one (scenario, log) cell: each training set's policies, snapshot by snapshot.
 
-    python results/counterfactual/curves.py --log LOG/dataset.npz --set synther=AUG/dataset.npz \
-        --set counterfactual=AUG2/dataset.npz --learner cql --work WORK --out results/counterfactual/pictures
+    python results/learning_curves/curves.py --log LOG/dataset.npz --set synther=AUG/dataset.npz \
+        --set goda=AUG2/dataset.npz --learner cql --work WORK --out results/learning_curves
 
 For every training set (`none`, the log alone, always; each `--set NAME=PATH` the log + that set) and training seed,
 `tsc_goda.train` writes a policy snapshot every `--snapshot-every` steps (WORK/<learner>/<name>_s<seed>/), and
@@ -9,8 +9,10 @@ For every training set (`none`, the log alone, always; each `--set NAME=PATH` th
 so the same command continues after a crash. Two runs go side by side (`--jobs`); each trains on one thread.
 
 Writes OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png (`tsc_goda.report.plot_learning_curves`: mean over the
-seeds, a band of ±1 std) and OUT/travel_time_curves_<scenario>_<log>_eps<ε>_<learner>.json (per set: steps, mean,
-std, seeds, the evaluation, the training set's folder name).
+seeds, a band of ±1 std, lines for the log's controller and max pressure on the same episodes) and
+OUT/travel_time_curves_<scenario>_<log>_eps<ε>_<learner>.json: the cell (scenario, log, ε, learner), the controllers'
+levels, and per set its steps, mean, std, each seed's values, the evaluation and the training set's folder name.
+`summary.py` compares the sets from those.
 """
 
 from __future__ import annotations
@@ -59,6 +61,22 @@ def run_one(learner: str, log: str, extra: str | None, seed: int, run: Path, arg
     return run
 
 
+def controller_levels(scenario: str, controller: str, args) -> pd.DataFrame:
+    """The log's controller and max pressure on the snapshots' own episodes (WORK/controllers/, kept): the lines
+    the figure draws for reference, as behavior.csv's rows."""
+    rows = []
+    for c in dict.fromkeys((controller, "max_pressure")):
+        path = args.work / "controllers" / f"{c}_seed{args.eval_seed}_episodes{args.episodes}.json"
+        if not path.is_file():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            subprocess.run([sys.executable, "-m", "tsc_goda.evaluate", "--scenario", scenario, "--controller", c,
+                            "--episodes", str(args.episodes), "--seed", str(args.eval_seed), "--quiet", "--json",
+                            str(path)], check=True, cwd=ROOT)
+        rows.append({"scenario": scenario, "controller": c,
+                     "average_travel_time": json.loads(path.read_text())["average_travel_time"]})
+    return pd.DataFrame(rows)
+
+
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--log", required=True)
@@ -93,7 +111,8 @@ def main(argv=None) -> None:
     rows = [{"scenario": scenario, "controller": controller, "learner": ln, "augmentation": name, "seed": s,
              "policy": str(run / "policy.pt")} for (ln, name, s), run in zip(jobs, runs, strict=True)]
     a.out.mkdir(parents=True, exist_ok=True)
-    print(plot_learning_curves(pd.DataFrame(rows), a.out, epsilon=epsilon))
+    beh = controller_levels(scenario, controller, a)
+    print(plot_learning_curves(pd.DataFrame(rows), a.out, epsilon=epsilon, beh=beh))
     for ln in learners:
         values = {}
         for name in sets:
@@ -101,12 +120,14 @@ def main(argv=None) -> None:
             steps, ys = curve_matrix(curves)
             values[name] = {"steps": steps, "mean": np.round(ys.mean(0), 1).tolist(),
                             "std": np.round(ys.std(0, ddof=1), 1).tolist() if len(a.seeds) > 1 else None,
-                            "seeds": a.seeds,
+                            "seeds": a.seeds, "per_seed": np.round(ys, 3).tolist(),
                             "evaluation": f"{a.episodes} episode{'s' if a.episodes > 1 else ''}, SUMO seed "
                                           f"{a.eval_seed}{'+' if a.episodes > 1 else ''}, per snapshot",
                             "training_set": set_name(sets[name])}
         path = a.out / f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_{ln}.json"
-        path.write_text(json.dumps(values, indent=1) + "\n")
+        cell = {"scenario": scenario, "controller": controller, "epsilon": epsilon, "learner": ln, "sets": values,
+                "controllers": {r.controller: round(float(r.average_travel_time), 1) for r in beh.itertuples()}}
+        path.write_text(json.dumps(cell, indent=1) + "\n")
         print("wrote", path)
 
 
