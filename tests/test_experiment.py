@@ -159,6 +159,7 @@ def test_curves_snapshot_every_training_and_evaluate_each_snapshot_for_the_repor
     waves = plan(with_curves, tmp_path)[0]
     curve_trains = [t for w in waves for t in w if t.stage == "train"]
     assert all(t.args[t.args.index("--snapshot-every") + 1] == "50" for t in curve_trains)
+    assert trains == {p.name for p in (out / "cache" / "train").iterdir()}  # without [curves]: the keys as before
     assert not trains & {t.hash for t in curve_trains}  # snapshots are in the key: those runs are trained again
     curves = [t for w in waves for t in w if t.stage == "curve"]
     assert sorted(c.deps[0] for c in curves) == sorted(t.hash for t in curve_trains)
@@ -177,6 +178,12 @@ def test_curves_snapshot_every_training_and_evaluate_each_snapshot_for_the_repor
                          ({"snapshot_every": 50, "episode": 2}, "'episode' is not a setting of [curves]")):
         with pytest.raises(UsageError, match=re.escape(message)):
             validate_grid(dict(_grid(), curves=bad))
+    with pytest.raises(UsageError, match=re.escape("snapshot_every is [curves]' setting")):
+        validate_grid(dict(_grid(), curves={"snapshot_every": 50}, train={"steps": 100, "snapshot_every": 10}))
+    # another curve setting is another training, so a cached curve never stands for another setting's
+    other = validate_grid(dict(_grid(), curves={"snapshot_every": 50, "seed": 200}))
+    assert not {t.hash for w in plan(other, tmp_path)[0] for t in w if t.stage == "train"} & {
+        t.hash for t in curve_trains}
 
 
 def test_ray_executor_gives_the_local_results(local_run, tmp_path):

@@ -646,8 +646,8 @@ def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp
     """results/learning_curves/summary.py: per set the first, best and last snapshot, its drift from the first to
     the last; SynthER − Original and GODA − SynthER at the first and last trained snapshot with Welch intervals;
     Bonferroni over each family."""
-    def curve(base, slope):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s
-        ys = [[900.0 + k, base + k, base + slope + k] for k in range(3)]
+    def curve(base, slope):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s, and 2k at the last step
+        ys = [[900.0 + k, base + k, base + slope + 2 * k] for k in range(3)]
         return {"steps": [0, 2000, 4000], "per_seed": ys}
     cell = {"scenario": "jinan_1", "controller": "fixed_time", "epsilon": 0.0, "learner": "cql",
             "sets": {"none": curve(350, 10), "synther": curve(290, 0), "goda": curve(280, 60)}}
@@ -656,15 +656,15 @@ def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp
     res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     md = (tmp_path / "summary.md").read_text()
-    # GODA: first 280-282, best at 2000, last 340-342
-    assert "| GODA | 281.0 ± 1.0 (2000) | 281.0 ± 1.0 (2000) | 341.0 ± 1.0 (4000) |" in md, md
-    assert "| Original | 351.0 ± 1.0 (2000) | 351.0 ± 1.0 (2000) | 361.0 ± 1.0 (4000) |" in md, md
-    # the drift last − first trained snapshot, paired over the seeds (no spread here: a zero-width interval)
-    assert "| GODA | 2000 → 4000 | +60.0 [+60.0, +60.0] † |" in md, md
+    # GODA: first 280-282, best at 2000, last 340-344
+    assert "| GODA | 281.0 ± 1.0 (2000) | 281.0 ± 1.0 (2000) | 342.0 ± 2.0 (4000) |" in md, md
+    assert "| Original | 351.0 ± 1.0 (2000) | 351.0 ± 1.0 (2000) | 362.0 ± 2.0 (4000) |" in md, md
+    # the drift last − first trained snapshot, paired over the seeds: 60, 61, 62 s, so +61 ± t(0.9917, 2) / sqrt(3)
+    assert "| GODA | 2000 → 4000 | +61.0 [+56.6, +65.4] † |" in md, md
     assert "Bonferroni over the 3 sets (each at 98.33 %)" in md
     rows = json.loads((tmp_path / "summary.json").read_text())
     got = {(r["a"], r["b"], r["step"]): r["difference"] for r in rows}
-    assert got == {("synther", "none", 2000): -60.0, ("synther", "none", 4000): -70.0,
+    assert got == {("synther", "none", 2000): -60.0, ("synther", "none", 4000): -70.0,  # seeds paired away
                    ("goda", "synther", 2000): -10.0, ("goda", "synther", 4000): 50.0}
     assert "Bonferroni over the 4 differences (each at 98.75 %)" in md
     assert all(r["low"] < r["difference"] < r["high"] for r in rows)

@@ -248,6 +248,11 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
                 raise UsageError(f"{name}: [curves] {k} must be {what}; got {v!r}")
         if "snapshot_every" not in curves:
             raise UsageError(f"{name}: [curves] needs snapshot_every (the steps between two evaluated snapshots)")
+        tables = [grid.get("train", {}), *[v for v in grid.get("train", {}).values() if isinstance(v, dict)],
+                  *grid.get("learner_variants", {}).values()]
+        if any(isinstance(t, dict) and "snapshot_every" in t for t in tables):
+            raise UsageError(f"{name}: snapshot_every is [curves]' setting; a grid with [curves] may not set it in "
+                             "[train] or a learner's table")
     for k, v in grid["train"].items():
         if isinstance(v, dict) and k not in ALGOS:
             raise UsageError(f"{name}: [train.{k}] is not a learner's table (learners: {', '.join(ALGOS)})")
@@ -513,6 +518,10 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                       "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
                 if curves:  # only then in the key: a grid without [curves] keeps its trainings' cache
                     tk["snapshot_every"] = int(curves["snapshot_every"])
+                    # the curve is written into the training's folder: one training per curve setting, so a
+                    # changed setting cannot leave another setting's curve behind a cached curve task
+                    tk["curve"] = {"episodes": int(curves.get("episodes", 1)),
+                                   "seed": int(curves.get("seed", ev.get("seed", 100)))}
                 t = Task("train", tk, [], [src.hash] + ([a.hash] if a else []), uses_torch=True,
                          origin=f"learner '{learner}' ([train], [train.{tk['algo']}]" + (
                              f", [learner_variants.{learner}])" if learner != tk["algo"] else ")"))
@@ -528,8 +537,7 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                 t = add(2, t)
                 cur = None
                 if curves:  # the curve is written into the training run's folder, where the report reads it
-                    ck = {"run": t.hash, "episodes": int(curves.get("episodes", 1)),
-                          "seed": int(curves.get("seed", ev.get("seed", 100)))}
+                    ck = {"run": t.hash, **tk["curve"]}
                     cur = Task("curve", ck, [], [t.hash], uses_torch=True, origin="[curves]")
                     cur.args = ["tsc_goda.curve", str(out(t) / "run"), "--episodes", str(ck["episodes"]), "--seed",
                                 str(ck["seed"]), "--quiet"]

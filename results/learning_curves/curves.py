@@ -6,7 +6,8 @@
 For every training set (`none`, the log alone, always; each `--set NAME=PATH` the log + that set) and training seed,
 `tsc_goda.train` writes a policy snapshot every `--snapshot-every` steps (WORK/<learner>/<name>_s<seed>/), and
 `tsc_goda.curve` evaluates each snapshot on `--episodes` SUMO episodes from `--eval-seed`. Both skip what is done,
-so the same command continues after a crash. Two runs go side by side (`--jobs`); each trains on one thread.
+so the same command continues after a crash. Give each cell its own WORK folder. Two runs go side by side
+(`--jobs`); each trains on one thread.
 
 Writes OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png (`tsc_goda.report.plot_learning_curves`: mean over the
 seeds, a band of ±1 std, lines for the log's controller and max pressure on the same episodes) and
@@ -66,7 +67,7 @@ def controller_levels(scenario: str, controller: str, args) -> pd.DataFrame:
     the figure draws for reference, as behavior.csv's rows."""
     rows = []
     for c in dict.fromkeys((controller, "max_pressure")):
-        path = args.work / "controllers" / f"{c}_seed{args.eval_seed}_episodes{args.episodes}.json"
+        path = args.work / "controllers" / f"{scenario}_{c}_seed{args.eval_seed}_episodes{args.episodes}.json"
         if not path.is_file():
             path.parent.mkdir(parents=True, exist_ok=True)
             subprocess.run([sys.executable, "-m", "tsc_goda.evaluate", "--scenario", scenario, "--controller", c,

@@ -42,15 +42,21 @@ def comparisons(cell: dict) -> list[tuple[str, str, int]]:
     """(a, b, step) for a − b: SynthER − Original and each other augmented set − SynthER, at the first trained and
     the last snapshot."""
     sets = cell["sets"]
-    first_steps = [st for st in sets["none"]["steps"] if st > 0]
     pairs = [("synther", "none")] if "synther" in sets else []
     pairs += [(n, "synther") for n in sets if n not in ("none", "synther") and "synther" in sets]
-    return [(a, b, st) for a, b in pairs for st in (first_steps[0], first_steps[-1])]
+    out = []
+    for a, b in pairs:  # the trained snapshots both sets have
+        both = sorted(st for st in set(sets[a]["steps"]) & set(sets[b]["steps"]) if st > 0)
+        out += [(a, b, both[0]), (a, b, both[-1])]
+    return out
 
 
 def paired_drift(first: np.ndarray, last: np.ndarray, level: float) -> tuple[float, float, float]:
-    """last − first over the same seeds' runs: the mean and a t interval on the per-seed differences."""
+    """last − first over the same seeds' runs: the mean and a t interval on the per-seed differences (NaN bounds where
+    they do not vary: no spread measured, no interval, as `welch_diff`)."""
     d = last - first
+    if len(d) < 2 or np.ptp(d) == 0:
+        return float(d.mean()), float("nan"), float("nan")
     half = t_quantile(1 - (1 - level) / 2, len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))
     return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
 
