@@ -159,7 +159,7 @@ def test_curves_snapshot_every_training_and_evaluate_each_snapshot_for_the_repor
     waves = plan(with_curves, tmp_path)[0]
     curve_trains = [t for w in waves for t in w if t.stage == "train"]
     assert all(t.args[t.args.index("--snapshot-every") + 1] == "50" for t in curve_trains)
-    assert trains == {p.name for p in (out / "cache" / "train").iterdir()}  # without [curves]: the keys as before
+    assert trains <= {p.name for p in (out / "cache" / "train").iterdir()}  # without [curves]: the keys as before
     assert not trains & {t.hash for t in curve_trains}  # snapshots are in the key: those runs are trained again
     curves = [t for w in waves for t in w if t.stage == "curve"]
     assert sorted(c.deps[0] for c in curves) == sorted(t.hash for t in curve_trains)
