@@ -248,7 +248,7 @@ def validate_grid(grid: dict, name: str = "grid") -> dict:
                 raise UsageError(f"{name}: [curves] {k} must be {what}; got {v!r}")
         if "snapshot_every" not in curves:
             raise UsageError(f"{name}: [curves] needs snapshot_every (the steps between two evaluated snapshots)")
-        tables = [grid.get("train", {}), *[v for v in grid.get("train", {}).values() if isinstance(v, dict)],
+        tables = [grid["train"], *[v for v in grid["train"].values() if isinstance(v, dict)],
                   *grid.get("learner_variants", {}).values()]
         if any(isinstance(t, dict) and "snapshot_every" in t for t in tables):
             raise UsageError(f"{name}: snapshot_every is [curves]' setting; a grid with [curves] may not set it in "
@@ -434,6 +434,13 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
     """The augment, train and evaluate tasks of one log (`src`: the collection `c` or a subset of it)."""
     rows = []
     skey = scenario_key(scenario)
+    # [curves] in every training's key: a curve is written into its training's folder, so one training per curve
+    # setting, and a changed setting cannot leave another setting's curve behind a cached curve task
+    curves, table = None, grid.get("curves")
+    if table:
+        curves = {"snapshot_every": int(table["snapshot_every"]),
+                  "curve": {"episodes": int(table.get("episodes", 1)),
+                            "seed": int(table.get("seed", ev.get("seed", 100)))}}
     for learner in grid["learners"]:
         obs = observation_for(grid, learner)
         trn = train_settings(grid, learner)
@@ -511,17 +518,12 @@ def _log_runs(grid, scenario, controller, c, src, fraction, views, behavior, aug
                     a.args += ["--precision", ak["precision"]]
                 a = add(1, a)
                 datasets.append(str(out(a) / "aug" / "dataset.npz"))
-            curves = grid.get("curves")
             for seed in grid["seeds"]:
                 tk = {"algo": algo_of(grid, learner), "datasets": [src.hash] + ([a.hash] if a else []),
                       "steps": int(trn.get("steps", 20000)), "seed": int(seed),
                       "params": {k: v for k, v in dict(trn, **trn_over).items() if k != "steps"}}
                 if curves:  # only then in the key: a grid without [curves] keeps its trainings' cache
-                    tk["snapshot_every"] = int(curves["snapshot_every"])
-                    # the curve is written into the training's folder: one training per curve setting, so a
-                    # changed setting cannot leave another setting's curve behind a cached curve task
-                    tk["curve"] = {"episodes": int(curves.get("episodes", 1)),
-                                   "seed": int(curves.get("seed", ev.get("seed", 100)))}
+                    tk.update(curves)
                 t = Task("train", tk, [], [src.hash] + ([a.hash] if a else []), uses_torch=True,
                          origin=f"learner '{learner}' ([train], [train.{tk['algo']}]" + (
                              f", [learner_variants.{learner}])" if learner != tk["algo"] else ")"))

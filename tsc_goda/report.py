@@ -286,6 +286,22 @@ BAR_REFERENCES = (("log", "the log's controller", "black", "--"), ("max_pressure
 """reference lines on the travel-time bars: the behaviour log's own controller and max pressure, where evaluated"""
 
 
+def reference_lines(ax, beh: pd.DataFrame | None, scenario: str, controller: str) -> list[float]:
+    """Draw BAR_REFERENCES on `ax` (the log's controller, then max pressure unless that is the log's controller)
+    where `beh` has them on this scenario; returns the values drawn, for the axis fit."""
+    drawn = []
+    if beh is None or "average_travel_time" not in beh:
+        return drawn
+    for key, label, color, style in BAR_REFERENCES:
+        if key != "log" and key == controller:
+            continue  # a max-pressure log's controller is drawn once
+        value = _controller_value(beh, scenario, controller if key == "log" else key, "average_travel_time")
+        if not np.isnan(value):
+            ax.axhline(value, color=color, linestyle=style, linewidth=1.2, label=f"{label} ({value:.0f} s)")
+            drawn.append(value)
+    return drawn
+
+
 def plot_travel_times(df: pd.DataFrame, out: Path, beh: pd.DataFrame | None = None) -> list[Path]:
     """Per (scenario, log): bars of the mean average travel time over seeds per learner and training set, whiskers
     ± one std over the seeds, the y axis fitted to the bars and the reference lines (it does not start at 0: the
@@ -306,16 +322,9 @@ def plot_travel_times(df: pd.DataFrame, out: Path, beh: pd.DataFrame | None = No
             lows += [mu - (0 if np.isnan(sd) else sd) for mu, sd in zip(means, sds, strict=True) if not np.isnan(mu)]
             highs += [mu + (0 if np.isnan(sd) else sd) for mu, sd in zip(means, sds, strict=True) if not np.isnan(mu)]
             seeds |= {len(x) for x in m if len(x)}
-        if beh is not None and "average_travel_time" in beh:
-            for key, label, color, style in BAR_REFERENCES:
-                value = _controller_value(beh, scen, ctrl if key == "log" else key, "average_travel_time")
-                if key != "log" and key == ctrl:
-                    continue  # the log's controller is drawn already
-                if not np.isnan(value):
-                    ax.axhline(value, color=color, linestyle=style, linewidth=1.2,
-                               label=f"{label} ({value:.0f} s)")
-                    lows.append(value)
-                    highs.append(value)
+        drawn = reference_lines(ax, beh, scen, ctrl)
+        lows += drawn
+        highs += drawn
         if lows:
             pad = 0.08 * max(max(highs) - min(lows), 1.0)
             ax.set_ylim(min(lows) - pad, max(highs) + pad)
@@ -426,13 +435,7 @@ def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = No
                 if len(runs) > 1:
                     sd = ys.std(0, ddof=1)
                     ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
-            if beh is not None and "average_travel_time" in beh:
-                for key, label, color, style in BAR_REFERENCES:
-                    value = _controller_value(beh, scen, ctrl if key == "log" else key, "average_travel_time")
-                    if (key != "log" and key == ctrl) or np.isnan(value):
-                        continue  # a max-pressure log's controller is drawn once
-                    ax.axhline(value, color=color, linestyle=style, linewidth=1.2, label=f"{label} ({value:.0f} s)")
-                    trained.append(value)
+            trained += reference_lines(ax, beh, scen, ctrl)
             title = learner_label(ln)
             if trained and untrained and max(untrained) > 1.5 * max(trained):
                 span = max(trained) - min(trained)

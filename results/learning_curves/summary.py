@@ -21,7 +21,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
-from tsc_goda.report import AUG_LABELS, learner_label, t_quantile, welch_diff  # noqa: E402
+from tsc_goda.report import AUG_LABELS, _mean_sd, learner_label, t_quantile, welch_diff  # noqa: E402
 
 
 def read_cells(folder: Path) -> list[dict]:
@@ -65,10 +65,6 @@ def cell_name(c: dict) -> str:
     return f"{c['scenario']} {c['controller']} ε {c['epsilon']:g}"
 
 
-def fmt(x: np.ndarray) -> str:
-    return f"{x.mean():.1f} ± {x.std(ddof=1):.1f}"
-
-
 def summary(cells: list[dict], level: float = 0.95) -> tuple[str, list[dict]]:
     """The markdown and the differences' rows (cell, learner, a, b, step, difference, interval)."""
     lines = ["# Travel-time learning curves: what they say", "",
@@ -82,8 +78,8 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, list[dict]]:
             means = [at(s, st).mean() for st in trained]
             best = trained[int(np.argmin(means))]
             lines.append(f"| {cell_name(c)} | {learner_label(c['learner'])} | {AUG_LABELS.get(name, name)} | "
-                         f"{fmt(at(s, trained[0]))} ({trained[0]}) | {fmt(at(s, best))} ({best}) | "
-                         f"{fmt(at(s, trained[-1]))} ({trained[-1]}) |")
+                         f"{_mean_sd(at(s, trained[0]))} ({trained[0]}) | {_mean_sd(at(s, best))} ({best}) | "
+                         f"{_mean_sd(at(s, trained[-1]))} ({trained[-1]}) |")
     drifts = [(c, name, s) for c in cells for name, s in c["sets"].items()]
     drift_level = 1 - (1 - level) / max(len(drifts), 1)
     lines += ["", f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made it "
