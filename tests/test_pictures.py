@@ -662,9 +662,41 @@ def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp
     # the drift last − first trained snapshot, paired over the seeds: 60, 61, 62 s, so +61 ± t(0.9917, 2) / sqrt(3)
     assert "| GODA | 2000 → 4000 | +61.0 [+56.6, +65.4] † |" in md, md
     assert "Bonferroni over the 3 sets (each at 98.33 %)" in md
-    rows = json.loads((tmp_path / "summary.json").read_text())
+    rows = json.loads((tmp_path / "summary.json").read_text())["differences"]
     got = {(r["a"], r["b"], r["step"]): r["difference"] for r in rows}
     assert got == {("synther", "none", 2000): -60.0, ("synther", "none", 4000): -70.0,  # seeds paired away
                    ("goda", "synther", 2000): -10.0, ("goda", "synther", 4000): 50.0}
     assert "Bonferroni over the 4 differences (each at 98.75 %)" in md
     assert all(r["low"] < r["difference"] < r["high"] for r in rows)
+
+
+def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp_path):
+    """summary.py pooled over the cells: each cell's relative drift and relative difference between sets, averaged
+    over the cells, with a bootstrap over the cells and then the seeds, so the interval spans the cells' spread."""
+    def curve(base, slope):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s, and 2k at the last step
+        return {"steps": [0, 2000, 4000], "per_seed": [[900.0 + k, base + k, base + slope + 2 * k] for k in range(3)]}
+    for scenario, none in (("jinan_1", 350), ("hangzhou_1", 390)):
+        cell = {"scenario": scenario, "controller": "fixed_time", "epsilon": 0.0, "learner": "cql",
+                "sets": {"none": curve(none, 10), "synther": curve(290, 0)}}
+        (tmp_path / f"travel_time_curves_{scenario}_fixed_time_eps0_cql.json").write_text(json.dumps(cell))
+    script = ROOT / "results" / "learning_curves" / "summary.py"
+    res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    numbers = json.loads((tmp_path / "summary.json").read_text())
+    between = {r["snapshot"]: r for r in numbers["pooled_between"]}
+    assert set(between) == {"first", "budget"} and all(r["cells"] == 2 for r in between.values())
+    # SynthER − Original at 2000: 291 vs 351 (-17.09 %) and vs 391 (-25.58 %); at 4000: 292 vs 362 and vs 402
+    assert between["first"]["difference_pct"] == pytest.approx(-21.33, abs=0.01)
+    assert between["budget"]["difference_pct"] == pytest.approx(-23.35, abs=0.01)
+    # resampling the two cells spans both cells' values, and the seeds (290-292 vs 350-352, ...) bound each cell's
+    for r, (lo, hi) in ((between["first"], ((-26.0, -25.2), (-17.6, -16.6))),
+                        (between["budget"], ((-28.2, -26.5), (-20.3, -18.3)))):
+        assert lo[0] <= r["low_pct"] <= lo[1] and hi[0] <= r["high_pct"] <= hi[1], r
+    drift = {r["set"]: r for r in numbers["pooled_drift"]}
+    # the log alone: +10, 11, 12 s on 351 and on 391 s; SynthER: +0, 1, 2 s on 291
+    assert drift["none"]["drift_pct"] == pytest.approx((100 * 11 / 351 + 100 * 11 / 391) / 2, abs=0.01)
+    assert drift["synther"]["drift_pct"] == pytest.approx(100 / 291, abs=0.01)
+    # both cells' SynthER runs are alike, so only the seeds (+0, 1, 2 s) give the drift its interval
+    assert 0 <= drift["synther"]["low_pct"] < 0.3 and 0.4 < drift["synther"]["high_pct"] <= 100 * 2 / 291
+    md = (tmp_path / "summary.md").read_text()
+    assert "| CQL | SynthER − Original | budget | 2 | -23.4 [" in md and "Bonferroni over the 2 rows" in md, md

@@ -8,6 +8,14 @@ differences, each Bonferroni-corrected over its own rows: each set's drift from 
 last (a paired t interval over the training seeds: does the budget help or hurt?), and between sets at those two
 snapshots, SynthER − Original and every other augmented set − SynthER (Welch's interval over the training seeds).
 The intervals resample nothing else: one augmentation draw, one SUMO episode per snapshot.
+
+Then the same two questions pooled over the cells, per learner, in % (each cell's relative value, averaged over the
+cells): a set's drift, and the differences between sets at the first trained snapshot and at the budget. Their
+intervals are hierarchical percentile bootstraps (the cells resampled, then each picked cell's training seeds:
+paired for a drift, each set's apart for a difference), each family Bonferroni-corrected over its rows. They say how
+far the average would move over other cells and seeds like these; the cells are one draw of each set. With a
+handful of cells a percentile bootstrap is too narrow (it cannot reach past the cells it has), so each row names
+its number of cells.
 """
 
 from __future__ import annotations
@@ -21,7 +29,14 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
-from tsc_goda.report import AUG_LABELS, _mean_sd, learner_label, t_quantile, welch_diff  # noqa: E402
+from tsc_goda.report import (  # noqa: E402
+    AUG_LABELS,
+    _mean_sd,
+    hierarchical_draws,
+    learner_label,
+    t_quantile,
+    welch_diff,
+)
 
 
 def read_cells(folder: Path) -> list[dict]:
@@ -61,12 +76,77 @@ def paired_drift(first: np.ndarray, last: np.ndarray, level: float) -> tuple[flo
     return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
 
 
+def _order(name: str) -> int:
+    """A training set's place in the tables: the grid's order of augmentations."""
+    return list(AUG_LABELS).index(name) if name in AUG_LABELS else len(AUG_LABELS)
+
+
+def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
+    """Per (learner, set): the mean over the cells of 100 (last − first trained snapshot) / first, each cell's value
+    the mean of its seeds' paired changes, with a hierarchical bootstrap interval (the cells resampled, then each
+    picked cell's seeds), Bonferroni over the rows."""
+    groups: dict[tuple[str, str], list[np.ndarray]] = {}
+    for c in cells:
+        for name, s in c["sets"].items():
+            trained = [st for st in s["steps"] if st > 0]
+            first, last = at(s, trained[0]), at(s, trained[-1])
+            groups.setdefault((c["learner"], name), []).append(100 * (last - first) / first.mean())
+    corrected = 1 - (1 - level) / max(len(groups), 1)
+    rng = np.random.default_rng(seed)
+    rows = []
+    for (ln, name), per_cell in sorted(groups.items(), key=lambda g: (g[0][0], _order(g[0][1]))):
+        pick = rng.integers(0, len(per_cell), (n_boot, len(per_cell)))
+        draws = np.empty(pick.shape)
+        for i, d in enumerate(per_cell):
+            where = pick == i
+            draws[where] = d[rng.integers(0, len(d), (int(where.sum()), len(d)))].mean(1)
+        lo, hi = np.quantile(draws.mean(1), [(1 - corrected) / 2, 1 - (1 - corrected) / 2])
+        rows.append({"learner": ln, "set": name, "cells": len(per_cell),
+                     "drift_pct": round(float(np.mean([d.mean() for d in per_cell])), 2),
+                     "low_pct": round(float(lo), 2), "high_pct": round(float(hi), 2)})
+    return rows
+
+
+def pooled_between(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
+    """Per (learner, a − b, first trained snapshot or budget): the mean over the cells that have both sets of
+    100 (mean a − mean b) / mean b, with `report.hierarchical_draws`' interval (the cells, then each set's seeds),
+    Bonferroni over the rows."""
+    groups: dict[tuple[str, str, str, str], list] = {}
+    for c in cells:
+        for a, b, st in comparisons(c):
+            both = [x for x in c["sets"][a]["steps"] if x > 0 and x in c["sets"][b]["steps"]]
+            when = "first" if st == both[0] else "budget"
+            groups.setdefault((c["learner"], a, b, when), []).append((at(c["sets"][a], st), at(c["sets"][b], st)))
+    corrected = 1 - (1 - level) / max(len(groups), 1)
+    rng = np.random.default_rng(seed)
+    rows = []
+    for (ln, a, b, when), pairs in sorted(groups.items(), key=lambda g: (g[0][0], _order(g[0][1]), g[0][3] != "first")):
+        lo, hi = np.quantile(hierarchical_draws(pairs, rng, n_boot), [(1 - corrected) / 2, 1 - (1 - corrected) / 2])
+        rel = np.mean([100 * (x.mean() - y.mean()) / y.mean() for x, y in pairs])
+        rows.append({"learner": ln, "a": a, "b": b, "snapshot": when, "cells": len(pairs),
+                     "difference_pct": round(float(rel), 2), "low_pct": round(float(lo), 2),
+                     "high_pct": round(float(hi), 2)})
+    return rows
+
+
+def _section(intro: str, header: list[str], rows: list[tuple[list, float, float, float]]) -> list[str]:
+    """A table's lines: the intro, the header, and per row its cells then `value [low, high]`, † where the interval
+    excludes 0."""
+    lines = ["", f"{intro}; † where the interval excludes 0:", "", "| " + " | ".join(header) + " |",
+             "|" + "---|" * len(header)]
+    for cells, d, lo, hi in rows:
+        mark = " †" if lo > 0 or hi < 0 else ""
+        lines.append("| " + " | ".join(map(str, cells)) + f" | {d:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark} |")
+    return lines
+
+
 def cell_name(c: dict) -> str:
     return f"{c['scenario']} {c['controller']} ε {c['epsilon']:g}"
 
 
-def summary(cells: list[dict], level: float = 0.95) -> tuple[str, list[dict]]:
-    """The markdown and the differences' rows (cell, learner, a, b, step, difference, interval)."""
+def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
+    """The markdown and its numbers: the per-cell differences' rows (cell, learner, a, b, step, difference,
+    interval) and the pooled drifts and differences."""
     lines = ["# Travel-time learning curves: what they say", "",
              "Average travel time (s), mean ± std over the training seeds; each snapshot on one SUMO episode "
              "(the values files name the seed). Written by `summary.py` from the `travel_time_curves_*.json` here.", "",
@@ -82,16 +162,16 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, list[dict]]:
                          f"{_mean_sd(at(s, trained[-1]))} ({trained[-1]}) |")
     drifts = [(c, name, s) for c in cells for name, s in c["sets"].items()]
     drift_level = 1 - (1 - level) / max(len(drifts), 1)
-    lines += ["", f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made it "
-              f"slower), a paired t {100 * level:g} % interval over the training seeds, Bonferroni over the "
-              f"{len(drifts)} sets (each at {100 * drift_level:.2f} %); † where it excludes 0:", "",
-              "| cell | learner | training data | steps | drift [interval] |", "|---|---|---|---|---|"]
+    table = []
     for c, name, s in drifts:
         trained = [st for st in s["steps"] if st > 0]
         d, lo, hi = paired_drift(at(s, trained[0]), at(s, trained[-1]), drift_level)
-        mark = " †" if lo > 0 or hi < 0 else ""
-        lines.append(f"| {cell_name(c)} | {learner_label(c['learner'])} | {AUG_LABELS.get(name, name)} | "
-                     f"{trained[0]} → {trained[-1]} | {d:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark} |")
+        table.append(([cell_name(c), learner_label(c["learner"]), AUG_LABELS.get(name, name),
+                       f"{trained[0]} → {trained[-1]}"], d, lo, hi))
+    lines += _section(f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made it "
+                      f"slower), a paired t {100 * level:g} % interval over the training seeds, Bonferroni over the "
+                      f"{len(drifts)} sets (each at {100 * drift_level:.2f} %)",
+                      ["cell", "learner", "training data", "steps", "drift [interval]"], table)
     pairs = [(c, a, b, st) for c in cells for a, b, st in comparisons(c)]
     corrected = 1 - (1 - level) / max(len(pairs), 1)
     rows = []
@@ -99,15 +179,27 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, list[dict]]:
         d, lo, hi = welch_diff([at(c["sets"][a], st)], [at(c["sets"][b], st)], level=corrected)
         rows.append({"cell": cell_name(c), "learner": c["learner"], "a": a, "b": b, "step": st,
                      "difference": round(d, 1), "low": round(lo, 1), "high": round(hi, 1)})
-    lines += ["", f"Between sets (s; negative: the first set's policies are faster), Welch {100 * level:g} % intervals "
-              f"over the training seeds, Bonferroni over the {len(rows)} differences (each at "
-              f"{100 * corrected:.2f} %); † where the interval excludes 0:", "",
-              "| cell | learner | difference | step | a − b [interval] |", "|---|---|---|---|---|"]
-    for r in rows:
-        mark = " †" if r["low"] > 0 or r["high"] < 0 else ""
-        lines.append(f"| {r['cell']} | {learner_label(r['learner'])} | {AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]} | "
-                     f"{r['step']} | {r['difference']:+.1f} [{r['low']:+.1f}, {r['high']:+.1f}]{mark} |")
-    return "\n".join(lines) + "\n", rows
+    lines += _section(f"Between sets (s; negative: the first set's policies are faster), Welch {100 * level:g} % "
+                      f"intervals over the training seeds, Bonferroni over the {len(rows)} differences (each at "
+                      f"{100 * corrected:.2f} %)", ["cell", "learner", "difference", "step", "a − b [interval]"],
+                      [([r["cell"], learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}",
+                         r["step"]], r["difference"], r["low"], r["high"]) for r in rows])
+    drift = pooled_drift(cells, level)
+    lines += _section(f"Pooled over the cells, per learner: the drift in % of the first trained snapshot, the mean "
+                      f"over the cells with a hierarchical bootstrap {100 * level:g} % interval (the cells resampled, "
+                      f"then each cell's training seeds, paired), Bonferroni over the {len(drift)} rows",
+                      ["learner", "training data", "cells", "drift, % [interval]"],
+                      [([learner_label(r["learner"]), AUG_LABELS.get(r["set"], r["set"]), r["cells"]],
+                        r["drift_pct"], r["low_pct"], r["high_pct"]) for r in drift])
+    between = pooled_between(cells, level)
+    lines += _section(f"Pooled between sets, per learner: a − b in % of b at the first trained snapshot and at the "
+                      f"budget (the last one), the mean over the cells that have both, a hierarchical bootstrap "
+                      f"{100 * level:g} % interval (the cells resampled, then each set's seeds), Bonferroni over the "
+                      f"{len(between)} rows", ["learner", "difference", "snapshot", "cells", "a − b, % [interval]"],
+                      [([learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}",
+                         r["snapshot"], r["cells"]], r["difference_pct"], r["low_pct"], r["high_pct"])
+                       for r in between])
+    return "\n".join(lines) + "\n", {"differences": rows, "pooled_drift": drift, "pooled_between": between}
 
 
 def main(argv=None) -> None:
@@ -115,10 +207,10 @@ def main(argv=None) -> None:
     p.add_argument("--folder", type=Path, default=HERE)
     p.add_argument("--out", type=Path, default=None, help="default: FOLDER/summary.md (and summary.json)")
     a = p.parse_args(argv)
-    text, rows = summary(read_cells(a.folder))
+    text, numbers = summary(read_cells(a.folder))
     out = a.out or a.folder / "summary.md"
     out.write_text(text)
-    out.with_suffix(".json").write_text(json.dumps(rows, indent=1) + "\n")
+    out.with_suffix(".json").write_text(json.dumps(numbers, indent=1) + "\n")
     print("wrote", out, "and", out.with_suffix(".json"))
 
 
