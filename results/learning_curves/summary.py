@@ -62,7 +62,7 @@ def comparisons(cell: dict) -> list[tuple[str, str, int]]:
     out = []
     for a, b in pairs:  # the trained snapshots both sets have
         both = sorted(st for st in set(sets[a]["steps"]) & set(sets[b]["steps"]) if st > 0)
-        out += [(a, b, both[0]), (a, b, both[-1])]
+        out += [(a, b, both[0])] + ([(a, b, both[-1])] if len(both) > 1 else [])  # one shared step: once
     return out
 
 
