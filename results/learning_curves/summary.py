@@ -32,6 +32,7 @@ sys.path.insert(0, str(HERE.parents[1]))
 from tsc_goda.report import (  # noqa: E402
     AUG_LABELS,
     _mean_sd,
+    _resample,
     hierarchical_draws,
     learner_label,
     t_quantile,
@@ -53,16 +54,16 @@ def at(s: dict, step: int) -> np.ndarray:
     return np.array([row[s["steps"].index(step)] for row in s["per_seed"]], float)
 
 
-def comparisons(cell: dict) -> list[tuple[str, str, int]]:
-    """(a, b, step) for a − b: SynthER − Original and each other augmented set − SynthER, at the first trained and
-    the last snapshot."""
+def comparisons(cell: dict) -> list[tuple[str, str, int, str]]:
+    """(a, b, step, "first" or "budget") for a − b: SynthER − Original and each other augmented set − SynthER, at
+    the first trained and the last snapshot both sets have (once where they share one)."""
     sets = cell["sets"]
     pairs = [("synther", "none")] if "synther" in sets else []
     pairs += [(n, "synther") for n in sets if n not in ("none", "synther") and "synther" in sets]
     out = []
     for a, b in pairs:  # the trained snapshots both sets have
         both = sorted(st for st in set(sets[a]["steps"]) & set(sets[b]["steps"]) if st > 0)
-        out += [(a, b, both[0])] + ([(a, b, both[-1])] if len(both) > 1 else [])  # one shared step: once
+        out += [(a, b, both[0], "first")] + ([(a, b, both[-1], "budget")] if len(both) > 1 else [])
     return out
 
 
@@ -99,7 +100,7 @@ def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, s
         draws = np.empty(pick.shape)
         for i, d in enumerate(per_cell):
             where = pick == i
-            draws[where] = d[rng.integers(0, len(d), (int(where.sum()), len(d)))].mean(1)
+            draws[where] = _resample(d, rng, int(where.sum()))
         lo, hi = np.quantile(draws.mean(1), [(1 - corrected) / 2, 1 - (1 - corrected) / 2])
         rows.append({"learner": ln, "set": name, "cells": len(per_cell),
                      "drift_pct": round(float(np.mean([d.mean() for d in per_cell])), 2),
@@ -113,9 +114,7 @@ def pooled_between(cells: list[dict], level: float = 0.95, n_boot: int = 10_000,
     Bonferroni over the rows."""
     groups: dict[tuple[str, str, str, str], list] = {}
     for c in cells:
-        for a, b, st in comparisons(c):
-            both = [x for x in c["sets"][a]["steps"] if x > 0 and x in c["sets"][b]["steps"]]
-            when = "first" if st == both[0] else "budget"
+        for a, b, st, when in comparisons(c):
             groups.setdefault((c["learner"], a, b, when), []).append((at(c["sets"][a], st), at(c["sets"][b], st)))
     corrected = 1 - (1 - level) / max(len(groups), 1)
     rng = np.random.default_rng(seed)
@@ -172,7 +171,7 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
                       f"slower), a paired t {100 * level:g} % interval over the training seeds, Bonferroni over the "
                       f"{len(drifts)} sets (each at {100 * drift_level:.2f} %)",
                       ["cell", "learner", "training data", "steps", "drift [interval]"], table)
-    pairs = [(c, a, b, st) for c in cells for a, b, st in comparisons(c)]
+    pairs = [(c, a, b, st) for c in cells for a, b, st, _ in comparisons(c)]
     corrected = 1 - (1 - level) / max(len(pairs), 1)
     rows = []
     for c, a, b, st in pairs:
