@@ -145,6 +145,49 @@ def test_travel_time_curve_of_a_training_run(single_log, tmp_path):
     assert res.returncode == 2 and "does not exist" in res.stderr
 
 
+def test_learning_curve_cell_grows_by_a_set_without_its_earlier_runs(single_log, tmp_path):
+    """results/learning_curves/curves.py --add: it trains and evaluates the named set only, keeps the sets the cell's
+    values file holds, and draws the figure from the file; it refuses a cell that is not there or was evaluated
+    otherwise."""
+    meta = json.loads((single_log / "metadata.json").read_text())
+    scen, ctrl = meta["scenario"]["name"], meta["controller"]["controller"]
+    eps = float(meta["controller"]["epsilon"])
+    out = tmp_path / "out"
+    out.mkdir()
+    none = {"steps": [0, 100, 200], "mean": [900.0, 51.0, 52.0], "std": [0.0, 1.0, 1.0],
+            "seeds": [0, 1], "per_seed": [[900.0, 50.0, 51.0], [900.0, 52.0, 53.0]],
+            "evaluation": "1 episode, SUMO seed 100, per snapshot", "training_set": None}
+    values = out / f"travel_time_curves_{scen}_{ctrl}_eps{eps:g}_cql.json"
+    cell = {"scenario": scen, "controller": ctrl, "epsilon": eps, "learner": "cql", "sets": {"none": none},
+            "controllers": {ctrl: 60.0, "max_pressure": 55.0}}
+    script = ROOT / "results" / "learning_curves" / "curves.py"
+    extra = tmp_path / "my_set" / "aug"
+    extra.mkdir(parents=True)
+    shutil.copy(single_log / "dataset.npz", extra / "dataset.npz")
+    shutil.copy(single_log / "metadata.json", extra / "metadata.json")
+    cmd = [sys.executable, str(script), "--log", str(single_log / "dataset.npz"), "--set",
+           f"synther={extra / 'dataset.npz'}", "--add", "--steps", "200", "--snapshot-every", "100", "--seeds", "0",
+           "1", "--work", str(tmp_path / "work"), "--out", str(out)]
+    res = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode != 0 and "is not there" in res.stderr, res.stderr
+    values.write_text(json.dumps({**cell, "sets": {"none": {**none, "evaluation": "3 episodes, SUMO seed 100+"}}}))
+    res = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode != 0 and "--eval-seed" in res.stderr, res.stderr
+    values.write_text(json.dumps(cell))
+    res = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert res.returncode == 0, res.stderr
+    assert not (tmp_path / "work" / "cql" / "none_s0").exists()  # the log alone is not run again
+    got = json.loads(values.read_text())
+    assert list(got["sets"]) == ["none", "synther"] and got["sets"]["none"] == none
+    assert got["controllers"] == cell["controllers"]
+    syn = got["sets"]["synther"]
+    assert syn["steps"] == [0, 100, 200] and syn["training_set"] == "my_set" and len(syn["per_seed"]) == 2
+    for seed, ys in zip((0, 1), syn["per_seed"], strict=True):  # each seed's curve, as tsc_goda.curve wrote it
+        rows = list(csv.DictReader(open(tmp_path / "work" / "cql" / f"synther_s{seed}" / "travel_time_curve.csv")))
+        assert ys == pytest.approx([float(r["average_travel_time"]) for r in rows], abs=1e-3)
+    assert (out / f"travel_time_curves_{scen}_{ctrl}_eps{eps:g}.png").stat().st_size > 5000
+
+
 def test_ablation_summary_has_one_figure_per_ablation_and_synther_differences(tmp_path):
     """results/ablations/ablation_tables.py: a figure per ablation family (with the default GODA beside it), the table's
     GODA - Original and GODA - SynthER columns, r_hat / min-L2 from each run's quality.json."""
@@ -675,15 +718,35 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
     over the cells, with a bootstrap over the cells and then the seeds, so the interval spans the cells' spread."""
     def curve(base, slope):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s, and 2k at the last step
         return {"steps": [0, 2000, 4000], "per_seed": [[900.0 + k, base + k, base + slope + 2 * k] for k in range(3)]}
+    cells = []
     for scenario, none in (("jinan_1", 350), ("hangzhou_1", 390)):
-        cell = {"scenario": scenario, "controller": "fixed_time", "epsilon": 0.0, "learner": "cql",
-                "sets": {"none": curve(none, 10), "synther": curve(290, 0)}}
-        (tmp_path / f"travel_time_curves_{scenario}_fixed_time_eps0_cql.json").write_text(json.dumps(cell))
+        for ln, base in (("cql", none), ("bcq_tau0.1", 350)):  # BCQ's two cells alike: only its seeds vary
+            cells.append({"scenario": scenario, "controller": "fixed_time", "epsilon": 0.0, "learner": ln,
+                          "sets": {"none": curve(base, 10), "synther": curve(290, 0)}})
+            (tmp_path / f"travel_time_curves_{scenario}_fixed_time_eps0_{ln}.json").write_text(json.dumps(cells[-1]))
     script = ROOT / "results" / "learning_curves" / "summary.py"
     res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     numbers = json.loads((tmp_path / "summary.json").read_text())
-    between = {r["snapshot"]: r for r in numbers["pooled_between"]}
+    bcq = {r["snapshot"]: r for r in numbers["pooled_between"] if r["learner"] == "bcq_tau0.1"}
+    # alike cells leave only the seeds to resample: 290-292 against 350-352 at 2000 steps, -17.6 … -16.6 %
+    assert -17.6 <= bcq["first"]["low_pct"] < -17.3 and -16.9 < bcq["first"]["high_pct"] <= -16.5, bcq
+    # each family is Bonferroni-corrected: 4 differences (2 learners x first, budget), 4 drifts (2 learners x 2 sets)
+    import importlib.util
+
+    from tsc_goda.report import hierarchical_draws
+
+    spec = importlib.util.spec_from_file_location("learning_curves_summary", script)
+    summary = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(summary)
+
+    pairs = [(summary.at(c["sets"]["synther"], 2000), summary.at(c["sets"]["none"], 2000)) for c in cells
+             if c["learner"] == "bcq_tau0.1"]  # the first row: BCQ's first snapshot, drawn first from seed 0
+    q = np.quantile(hierarchical_draws(pairs, np.random.default_rng(0), 10_000), [0.05 / 8, 1 - 0.05 / 8])
+    assert [bcq["first"]["low_pct"], bcq["first"]["high_pct"]] == pytest.approx(np.round(q, 2).tolist(), abs=0.005)
+    d = next(r for r in numbers["pooled_drift"] if r["learner"] == "bcq_tau0.1" and r["set"] == "none")
+    assert 100 * 10 / 351 <= d["low_pct"] < 100 * 11 / 351 < d["high_pct"] <= 100 * 12 / 351
+    between = {r["snapshot"]: r for r in numbers["pooled_between"] if r["learner"] == "cql"}
     assert set(between) == {"first", "budget"} and all(r["cells"] == 2 for r in between.values())
     # SynthER − Original at 2000: 291 vs 351 (-17.09 %) and vs 391 (-25.58 %); at 4000: 292 vs 362 and vs 402
     assert between["first"]["difference_pct"] == pytest.approx(-21.33, abs=0.01)
@@ -692,11 +755,11 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
     for r, (lo, hi) in ((between["first"], ((-26.0, -25.2), (-17.6, -16.6))),
                         (between["budget"], ((-28.2, -26.5), (-20.3, -18.3)))):
         assert lo[0] <= r["low_pct"] <= lo[1] and hi[0] <= r["high_pct"] <= hi[1], r
-    drift = {r["set"]: r for r in numbers["pooled_drift"]}
+    drift = {r["set"]: r for r in numbers["pooled_drift"] if r["learner"] == "cql"}
     # the log alone: +10, 11, 12 s on 351 and on 391 s; SynthER: +0, 1, 2 s on 291
     assert drift["none"]["drift_pct"] == pytest.approx((100 * 11 / 351 + 100 * 11 / 391) / 2, abs=0.01)
     assert drift["synther"]["drift_pct"] == pytest.approx(100 / 291, abs=0.01)
     # both cells' SynthER runs are alike, so only the seeds (+0, 1, 2 s) give the drift its interval
     assert 0 <= drift["synther"]["low_pct"] < 0.3 and 0.4 < drift["synther"]["high_pct"] <= 100 * 2 / 291
     md = (tmp_path / "summary.md").read_text()
-    assert "| CQL | SynthER − Original | budget | 2 | -23.4 [" in md and "Bonferroni over the 2 rows" in md, md
+    assert "| CQL | SynthER − Original | budget | 2 | -23.4 [" in md and "Bonferroni over the 4 rows" in md, md

@@ -409,50 +409,59 @@ def plot_learning_curves(df: pd.DataFrame, out: Path, epsilon: float | None = No
     a band of +-1 std only where there are several seeds), else the training loss. `epsilon`, where given, is the
     logs' exploration rate, named in the title and the file name. `beh` (behavior.csv's columns): the log's own
     controller and max pressure drawn as lines, as on the travel-time bars."""
-    plt = _plt()
     if "policy" not in df:
         return []
     paths = []
     for (scen, ctrl), sub in df.groupby(["scenario", "controller"], sort=False):
         curves = _travel_time_curves(sub)
-        if not curves:
-            continue
-        learners = list(dict.fromkeys(ln for ln, _ in curves))
-        fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
-        for ax, ln in zip(axes[0], learners, strict=True):
-            trained, untrained = [], []  # the y axis is fitted to the trained snapshots; step 0 may lie above it
-            for a in AUG_LABELS:
-                runs = curves.get((ln, a))
-                if not runs:
-                    continue
-                steps, ys = curve_matrix(runs)
-                later = np.array(steps) > 0
-                trained += list(ys[:, later].ravel())
-                untrained += list(ys[:, ~later].ravel())
-                color = f"C{list(AUG_LABELS).index(a)}"
-                ax.plot(steps, ys.mean(0), "o-", ms=3, color=color, label=f"{AUG_LABELS[a]} ({len(runs)} seed"
-                        f"{'s' if len(runs) > 1 else ''})")
-                if len(runs) > 1:
-                    sd = ys.std(0, ddof=1)
-                    ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
-            trained += reference_lines(ax, beh, scen, ctrl)
-            title = learner_label(ln)
-            if trained and untrained and max(untrained) > 1.5 * max(trained):
-                span = max(trained) - min(trained)
-                ax.set_ylim(min(trained) - 0.1 * span, max(trained) + 0.25 * span)
-                title += f" (step 0, untrained: {np.mean(untrained):.0f} s, above the axis)"
-            ax.set_title(title, fontsize=9)
-            ax.set_xlabel("gradient step")
-            ax.set_ylabel("average travel time (s)")
-            ax.legend(title="training data", fontsize=7)
-        eps = "" if epsilon is None else f" (ε {epsilon:g})"
-        sep = "\n" if len(learners) == 1 else " "  # one panel is too narrow for the title on one line
-        fig.suptitle(f"Travel-time learning curves:{sep}{scen}, {ctrl} log{eps}")
-        _save(fig, out / f"travel_time_curves_{scen}_{ctrl}{'' if epsilon is None else f'_eps{epsilon:g}'}.png",
-              paths)
+        if curves:
+            paths.append(draw_learning_curves(scen, ctrl, {k: curve_matrix(runs) for k, runs in curves.items()},
+                                              out, epsilon=epsilon, beh=beh))
     if paths:
         return paths
     return plot_loss_curves(df, out)
+
+
+def draw_learning_curves(scen: str, ctrl: str, curves: dict[tuple[str, str], tuple[list[int], np.ndarray]],
+                         out: Path, epsilon: float | None = None, beh: pd.DataFrame | None = None) -> Path:
+    """One (scenario, log)'s travel-time learning curves, a panel per learner: `curves` {(learner, training set):
+    (steps, travel times of shape (seeds, steps))}, as `curve_matrix` returns them or a curves values file holds
+    them (`results/learning_curves/curves.py`). Writes OUT/travel_time_curves_<scen>_<ctrl>[_eps<ε>].png."""
+    plt = _plt()
+    learners = list(dict.fromkeys(ln for ln, _ in curves))
+    fig, axes = plt.subplots(1, len(learners), figsize=(4.2 * len(learners), 3.6), squeeze=False)
+    for ax, ln in zip(axes[0], learners, strict=True):
+        trained, untrained = [], []  # the y axis is fitted to the trained snapshots; step 0 may lie above it
+        for a in AUG_LABELS:
+            if (ln, a) not in curves:
+                continue
+            steps, ys = curves[(ln, a)]
+            ys, n = np.asarray(ys, dtype=float), len(ys)
+            later = np.array(steps) > 0
+            trained += list(ys[:, later].ravel())
+            untrained += list(ys[:, ~later].ravel())
+            color = f"C{list(AUG_LABELS).index(a)}"
+            ax.plot(steps, ys.mean(0), "o-", ms=3, color=color, label=f"{AUG_LABELS[a]} ({n} seed"
+                    f"{'s' if n > 1 else ''})")
+            if n > 1:
+                sd = ys.std(0, ddof=1)
+                ax.fill_between(steps, ys.mean(0) - sd, ys.mean(0) + sd, color=color, alpha=0.2, lw=0)
+        trained += reference_lines(ax, beh, scen, ctrl)
+        title = learner_label(ln)
+        if trained and untrained and max(untrained) > 1.5 * max(trained):
+            span = max(trained) - min(trained)
+            ax.set_ylim(min(trained) - 0.1 * span, max(trained) + 0.25 * span)
+            title += f" (step 0, untrained: {np.mean(untrained):.0f} s, above the axis)"
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("gradient step")
+        ax.set_ylabel("average travel time (s)")
+        ax.legend(title="training data", fontsize=7)
+    eps = "" if epsilon is None else f" (ε {epsilon:g})"
+    sep = "\n" if len(learners) == 1 else " "  # one panel is too narrow for the title on one line
+    fig.suptitle(f"Travel-time learning curves:{sep}{scen}, {ctrl} log{eps}")
+    path = out / f"travel_time_curves_{scen}_{ctrl}{'' if epsilon is None else f'_eps{epsilon:g}'}.png"
+    _save(fig, path, [])
+    return path
 
 
 def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str = "goda") -> list[Path]:

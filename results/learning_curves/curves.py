@@ -9,11 +9,14 @@ For every training set (`none`, the log alone, always; each `--set NAME=PATH` th
 so the same command continues after a crash. Give each cell its own WORK folder. Two runs go side by side
 (`--jobs`); each trains on one thread.
 
-Writes OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png (`tsc_goda.report.plot_learning_curves`: mean over the
-seeds, a band of ±1 std, lines for the log's controller and max pressure on the same episodes) and
-OUT/travel_time_curves_<scenario>_<log>_eps<ε>_<learner>.json: the cell (scenario, log, ε, learner), the controllers'
-levels, and per set its steps, mean, std, each seed's values, the evaluation and the training set's folder name.
-`summary.py` compares the sets from those.
+Writes OUT/travel_time_curves_<scenario>_<log>_eps<ε>_<learner>.json: the cell (scenario, log, ε, learner), the
+controllers' levels, and per set its steps, mean, std, each seed's values, the evaluation and the training set's
+folder name; and, drawn from those files, OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png
+(`tsc_goda.report.draw_learning_curves`: mean over the seeds, a band of ±1 std, lines for the log's controller and
+max pressure on the same episodes). `summary.py` compares the sets from the values files.
+
+`--add` grows a committed cell without its earlier runs: it trains and evaluates only the `--set`s named and adds
+them to the cell's values files (a set of the same name is replaced), then redraws the figure from them.
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 from tsc_goda import data  # noqa: E402
 from tsc_goda.curve import read_curve  # noqa: E402
-from tsc_goda.report import AUG_LABELS, curve_matrix, plot_learning_curves  # noqa: E402
+from tsc_goda.report import AUG_LABELS, curve_matrix, draw_learning_curves  # noqa: E402
 
 # the evidence grid's learners and budgets (experiments/paper_tsc_cpu.toml)
 LEARNERS = {"cql": (["--algo", "cql"], 10000), "bcq_tau0.1": (["--algo", "bcq", "--bcq-threshold", "0.1"], 5000),
@@ -78,6 +81,36 @@ def controller_levels(scenario: str, controller: str, args) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def values_path(out: Path, scenario: str, controller: str, epsilon: float, learner: str) -> Path:
+    return out / f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_{learner}.json"
+
+
+def set_values(work: Path, learner: str, name: str, path: str | None, a) -> dict:
+    """One training set's entry in a values file, from its runs' travel_time_curve.csv."""
+    steps, ys = curve_matrix([read_curve(work / learner / f"{name}_s{s}") for s in a.seeds])
+    return {"steps": steps, "mean": np.round(ys.mean(0), 1).tolist(),
+            "std": np.round(ys.std(0, ddof=1), 1).tolist() if len(a.seeds) > 1 else None,
+            "seeds": a.seeds, "per_seed": np.round(ys, 3).tolist(), "evaluation": evaluation(a),
+            "training_set": set_name(path)}
+
+
+def evaluation(a) -> str:
+    more = a.episodes > 1
+    return f"{a.episodes} episode{'s' if more else ''}, SUMO seed {a.eval_seed}{'+' if more else ''}, per snapshot"
+
+
+def held(path: Path, a) -> dict:
+    """A cell's values file that --add extends: it must be there and evaluated as this command evaluates."""
+    if not path.is_file():
+        raise SystemExit(f"--add extends a cell's values file, and {path} is not there: run the cell without --add")
+    cell = json.loads(path.read_text())
+    other = {v["evaluation"] for v in cell["sets"].values()} - {evaluation(a)}
+    if other:
+        raise SystemExit(f"{path} holds sets evaluated on {sorted(other)}, not on {evaluation(a)!r}: give its "
+                         "--episodes and --eval-seed")
+    return cell
+
+
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--log", required=True)
@@ -90,46 +123,50 @@ def main(argv=None) -> None:
     p.add_argument("--episodes", type=int, default=1)
     p.add_argument("--eval-seed", type=int, default=100)
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--add", action="store_true", help="run the --set(s) only, not the log alone, and add them to the "
+                   "cell's values files in --out (which must be there): the sets those hold are kept, one of the "
+                   "same name is replaced, and the figure is redrawn from the files, so a cell grows without its "
+                   "earlier runs")
     p.add_argument("--work", type=Path, required=True)
     p.add_argument("--out", type=Path, required=True)
     a = p.parse_args(argv)
-    sets = {"none": None}
+    sets = {} if a.add else {"none": None}
     for s in a.set:
         name, _, path = s.partition("=")
         if not path:
             p.error(f"--set wants NAME=PATH; got {s!r}")
-        if name not in AUG_LABELS:  # the figure draws the grid's training sets only
-            p.error(f"--set name {name!r} is none of {', '.join(AUG_LABELS)}")
+        if name not in AUG_LABELS or (a.add and name == "none"):  # the figure draws the grid's training sets only
+            p.error(f"--set name {name!r} is none of {', '.join(n for n in AUG_LABELS if n != 'none')}")
         sets[name] = path
+    if a.add and not sets:
+        p.error("--add wants at least one --set")
     _, meta = data.load(a.log)
     scenario, controller = meta["scenario"]["name"], meta["controller"]["controller"]
     epsilon = float(meta["controller"].get("epsilon", 0.0))
     learners = a.learner or ["cql"]
+    cells = {ln: held(values_path(a.out, scenario, controller, epsilon, ln), a) for ln in learners} if a.add else {}
     jobs = [(ln, name, s) for ln in learners for name in sets for s in a.seeds]
     with ThreadPoolExecutor(a.jobs) as pool:
-        runs = list(pool.map(lambda j: run_one(j[0], a.log, sets[j[1]], j[2], a.work / j[0] / f"{j[1]}_s{j[2]}", a),
-                             jobs))
-    rows = [{"scenario": scenario, "controller": controller, "learner": ln, "augmentation": name, "seed": s,
-             "policy": str(run / "policy.pt")} for (ln, name, s), run in zip(jobs, runs, strict=True)]
+        list(pool.map(lambda j: run_one(j[0], a.log, sets[j[1]], j[2], a.work / j[0] / f"{j[1]}_s{j[2]}", a), jobs))
     a.out.mkdir(parents=True, exist_ok=True)
-    beh = controller_levels(scenario, controller, a)
-    print(plot_learning_curves(pd.DataFrame(rows), a.out, epsilon=epsilon, beh=beh))
+    if a.add:  # the levels the cell was drawn with (the same evaluation, checked above)
+        levels = next(iter(cells.values()))["controllers"]
+    else:
+        levels = {r.controller: round(float(r.average_travel_time), 1)
+                  for r in controller_levels(scenario, controller, a).itertuples()}
     for ln in learners:
-        values = {}
-        for name in sets:
-            curves = [read_curve(a.work / ln / f"{name}_s{s}") for s in a.seeds]
-            steps, ys = curve_matrix(curves)
-            values[name] = {"steps": steps, "mean": np.round(ys.mean(0), 1).tolist(),
-                            "std": np.round(ys.std(0, ddof=1), 1).tolist() if len(a.seeds) > 1 else None,
-                            "seeds": a.seeds, "per_seed": np.round(ys, 3).tolist(),
-                            "evaluation": f"{a.episodes} episode{'s' if a.episodes > 1 else ''}, SUMO seed "
-                                          f"{a.eval_seed}{'+' if a.episodes > 1 else ''}, per snapshot",
-                            "training_set": set_name(sets[name])}
-        path = a.out / f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_{ln}.json"
-        cell = {"scenario": scenario, "controller": controller, "epsilon": epsilon, "learner": ln, "sets": values,
-                "controllers": {r.controller: round(float(r.average_travel_time), 1) for r in beh.itertuples()}}
-        path.write_text(json.dumps(cell, indent=1) + "\n")
+        values = dict(cells[ln]["sets"]) if ln in cells else {}
+        values.update({name: set_values(a.work, ln, name, sets[name], a) for name in sets})
+        values = dict(sorted(values.items(), key=lambda kv: list(AUG_LABELS).index(kv[0])))
+        cells[ln] = {"scenario": scenario, "controller": controller, "epsilon": epsilon, "learner": ln,
+                     "sets": values, "controllers": levels}
+        path = values_path(a.out, scenario, controller, epsilon, ln)
+        path.write_text(json.dumps(cells[ln], indent=1) + "\n")
         print("wrote", path)
+    curves = {(ln, name): (v["steps"], np.array(v["per_seed"]))
+              for ln, c in cells.items() for name, v in c["sets"].items()}
+    beh = pd.DataFrame([{"scenario": scenario, "controller": c, "average_travel_time": v} for c, v in levels.items()])
+    print("wrote", draw_learning_curves(scenario, controller, curves, a.out, epsilon=epsilon, beh=beh))
 
 
 if __name__ == "__main__":
