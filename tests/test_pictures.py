@@ -145,7 +145,7 @@ def test_travel_time_curve_of_a_training_run(single_log, tmp_path):
     assert res.returncode == 2 and "does not exist" in res.stderr
 
 
-def test_learning_curve_cell_grows_by_a_set_without_its_earlier_runs(single_log, tmp_path):
+def test_learning_curve_cell_grows_by_a_set_without_its_earlier_runs(single_log, tmp_path, monkeypatch):
     """results/learning_curves/curves.py --add: it trains and evaluates the named set only, keeps the sets the cell's
     values file holds, and draws the figure from the file; it refuses a cell that is not there or was evaluated
     otherwise."""
@@ -174,8 +174,21 @@ def test_learning_curve_cell_grows_by_a_set_without_its_earlier_runs(single_log,
     res = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     assert res.returncode != 0 and "--eval-seed" in res.stderr, res.stderr
     values.write_text(json.dumps(cell))
-    res = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=600)
-    assert res.returncode == 0, res.stderr
+    dl = {**cell, "learner": "datalight"}  # the cell's DataLight, from its own view's log: drawn beside, not changed
+    (out / values.name.replace("_cql.", "_datalight.")).write_text(json.dumps(dl))
+    import importlib.util
+
+    from tsc_goda import report
+
+    spec = importlib.util.spec_from_file_location("learning_curves_curves", script)
+    curves = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(curves)
+    drawn = []
+    monkeypatch.setattr(curves, "draw_learning_curves",
+                        lambda *args, **kw: drawn.append(args[2]) or report.draw_learning_curves(*args, **kw))
+    curves.main(cmd[2:])
+    assert sorted(drawn[0]) == [("cql", "none"), ("cql", "synther"), ("datalight", "none")]
+    assert json.loads((out / values.name.replace("_cql.", "_datalight.")).read_text()) == dl
     assert not (tmp_path / "work" / "cql" / "none_s0").exists()  # the log alone is not run again
     got = json.loads(values.read_text())
     assert list(got["sets"]) == ["none", "synther"] and got["sets"]["none"] == none

@@ -11,9 +11,9 @@ so the same command continues after a crash. Give each cell its own WORK folder.
 
 Writes OUT/travel_time_curves_<scenario>_<log>_eps<ε>_<learner>.json: the cell (scenario, log, ε, learner), the
 controllers' levels, and per set its steps, mean, std, each seed's values, the evaluation and the training set's
-folder name; and, drawn from those files, OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png
-(`tsc_goda.report.draw_learning_curves`: mean over the seeds, a band of ±1 std, lines for the log's controller and
-max pressure on the same episodes). `summary.py` compares the sets from the values files.
+folder name. Then OUT/travel_time_curves_<scenario>_<log>_eps<ε>.png, drawn from every learner's values file of the
+cell in OUT (`tsc_goda.report.draw_learning_curves`: mean over the seeds, a band of ±1 std, lines for the log's
+controller and max pressure on the same episodes). `summary.py` compares the sets from the values files.
 
 `--add` grows a committed cell without its earlier runs: it trains and evaluates only the `--set`s named and adds
 them to the cell's values files (a set of the same name is replaced), then redraws the figure from them.
@@ -38,8 +38,10 @@ from tsc_goda.curve import read_curve  # noqa: E402
 from tsc_goda.report import AUG_LABELS, curve_matrix, draw_learning_curves  # noqa: E402
 
 # the evidence grid's learners and budgets (experiments/paper_tsc_cpu.toml)
+# (DataLight reads the datalight observation: give it a log collected with --observation datalight, or the grid's
+# log/views/datalight/dataset.npz, and sets made from that log)
 LEARNERS = {"cql": (["--algo", "cql"], 10000), "bcq_tau0.1": (["--algo", "bcq", "--bcq-threshold", "0.1"], 5000),
-            "bcq": (["--algo", "bcq"], 5000)}
+            "bcq": (["--algo", "bcq"], 5000), "datalight": (["--algo", "datalight"], 5000)}
 
 
 def set_name(path: str | None) -> str | None:
@@ -163,8 +165,12 @@ def main(argv=None) -> None:
         path = values_path(a.out, scenario, controller, epsilon, ln)
         path.write_text(json.dumps(cells[ln], indent=1) + "\n")
         print("wrote", path)
-    curves = {(ln, name): (v["steps"], np.array(v["per_seed"]))
-              for ln, c in cells.items() for name, v in c["sets"].items()}
+    for path in a.out.glob(f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_*.json"):
+        other = json.loads(path.read_text())  # the cell's other learners (another view's log: DataLight) too
+        if other.get("learner") in LEARNERS and other["learner"] not in cells:
+            cells[other["learner"]] = other
+    curves = {(ln, name): (cells[ln]["sets"][name]["steps"], np.array(cells[ln]["sets"][name]["per_seed"]))
+              for ln in LEARNERS if ln in cells for name in cells[ln]["sets"]}
     beh = pd.DataFrame([{"scenario": scenario, "controller": c, "average_travel_time": v} for c, v in levels.items()])
     print("wrote", draw_learning_curves(scenario, controller, curves, a.out, epsilon=epsilon, beh=beh))
 
