@@ -172,10 +172,12 @@ def test_learning_curve_cell_grows_by_a_set_without_its_earlier_runs(single_log,
     assert res.returncode != 0 and "is not there" in res.stderr, res.stderr
     values.write_text(json.dumps({**cell, "sets": {"none": {**none, "evaluation": "3 episodes, SUMO seed 100+"}}}))
     res = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    assert res.returncode != 0 and "--eval-seed" in res.stderr, res.stderr
+    assert res.returncode != 0 and "holds sets evaluated on" in res.stderr, res.stderr
     values.write_text(json.dumps(cell))
     dl = {**cell, "learner": "datalight"}  # the cell's DataLight, from its own view's log: drawn beside, not changed
     (out / values.name.replace("_cql.", "_datalight.")).write_text(json.dumps(dl))
+    other = {**cell, "learner": "bcq", "sets": {"none": {**none, "evaluation": "3 episodes, SUMO seed 100+"}}}
+    (out / values.name.replace("_cql.", "_bcq.")).write_text(json.dumps(other))  # evaluated otherwise: left out
     import importlib.util
 
     from tsc_goda import report

@@ -16,7 +16,8 @@ cell in OUT (`tsc_goda.report.draw_learning_curves`: mean over the seeds, a band
 controller and max pressure on the same episodes). `summary.py` compares the sets from the values files.
 
 `--add` grows a committed cell without its earlier runs: it trains and evaluates only the `--set`s named and adds
-them to the cell's values files (a set of the same name is replaced), then redraws the figure from them.
+them to the cell's values files (a set of the same name is replaced), then redraws the figure from them. Runs
+already in WORK are reused as they are (a set replaced with another file wants a new WORK).
 """
 
 from __future__ import annotations
@@ -110,7 +111,17 @@ def held(path: Path, a) -> dict:
     if other:
         raise SystemExit(f"{path} holds sets evaluated on {sorted(other)}, not on {evaluation(a)!r}: give its "
                          "--episodes and --eval-seed")
+    seeds = {tuple(v["seeds"]) for v in cell["sets"].values()} - {tuple(a.seeds)}
+    if seeds:
+        raise SystemExit(f"{path} holds sets of training seeds {sorted(seeds)}, not {a.seeds}: give its --seeds")
     return cell
+
+
+def same_cell(cell: dict, other: dict, a) -> bool:
+    """Whether another learner's values file belongs in this cell's figure: the same cell, evaluated alike, with the
+    same reference levels."""
+    return (all(other.get(k) == cell[k] for k in ("scenario", "controller", "epsilon", "controllers"))
+            and all(v.get("evaluation") == evaluation(a) for v in other.get("sets", {}).values()))
 
 
 def main(argv=None) -> None:
@@ -137,8 +148,9 @@ def main(argv=None) -> None:
         name, _, path = s.partition("=")
         if not path:
             p.error(f"--set wants NAME=PATH; got {s!r}")
-        if name not in AUG_LABELS or (a.add and name == "none"):  # the figure draws the grid's training sets only
-            p.error(f"--set name {name!r} is none of {', '.join(n for n in AUG_LABELS if n != 'none')}")
+        if name not in AUG_LABELS or name == "none":  # the figure draws the grid's training sets only
+            p.error(f"--set name {name!r} is none of {', '.join(n for n in AUG_LABELS if n != 'none')} (the log "
+                    "alone is always there)")
         sets[name] = path
     if a.add and not sets:
         p.error("--add wants at least one --set")
@@ -153,13 +165,16 @@ def main(argv=None) -> None:
     a.out.mkdir(parents=True, exist_ok=True)
     if a.add:  # the levels the cell was drawn with (the same evaluation, checked above)
         levels = next(iter(cells.values()))["controllers"]
+        if any(c["controllers"] != levels for c in cells.values()):
+            raise SystemExit(f"the cell's values files in {a.out} hold different controller levels: rerun the cell")
     else:
         levels = {r.controller: round(float(r.average_travel_time), 1)
                   for r in controller_levels(scenario, controller, a).itertuples()}
     for ln in learners:
         values = dict(cells[ln]["sets"]) if ln in cells else {}
         values.update({name: set_values(a.work, ln, name, sets[name], a) for name in sets})
-        values = dict(sorted(values.items(), key=lambda kv: list(AUG_LABELS).index(kv[0])))
+        values = dict(sorted(values.items(), key=lambda kv: list(AUG_LABELS).index(kv[0]) if kv[0] in AUG_LABELS
+                             else len(AUG_LABELS)))
         cells[ln] = {"scenario": scenario, "controller": controller, "epsilon": epsilon, "learner": ln,
                      "sets": values, "controllers": levels}
         path = values_path(a.out, scenario, controller, epsilon, ln)
@@ -168,7 +183,10 @@ def main(argv=None) -> None:
     for path in a.out.glob(f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_*.json"):
         other = json.loads(path.read_text())  # the cell's other learners (another view's log: DataLight) too
         if other.get("learner") in LEARNERS and other["learner"] not in cells:
-            cells[other["learner"]] = other
+            if same_cell(cells[learners[0]], other, a):
+                cells[other["learner"]] = other
+            else:
+                print(f"left out of the figure: {path} (another evaluation or other controller levels)")
     curves = {(ln, name): (cells[ln]["sets"][name]["steps"], np.array(cells[ln]["sets"][name]["per_seed"]))
               for ln in LEARNERS if ln in cells for name in cells[ln]["sets"]}
     beh = pd.DataFrame([{"scenario": scenario, "controller": c, "average_travel_time": v} for c, v in levels.items()])
