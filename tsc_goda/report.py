@@ -22,6 +22,13 @@ AUG_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_pa
               "synther_paper": "SynthER-paper", "counterfactual": "Counterfactual"}
 """`synther_paper`: SynthER's samples alone (the paper's protocol for its baselines), `goda_paper`: GODA as the paper
 has it, on the log + its samples"""
+
+
+def aug_order(name: str) -> int:
+    """A training set's place in tables: AUG_LABELS' order, a name it does not hold last."""
+    return list(AUG_LABELS).index(name) if name in AUG_LABELS else len(AUG_LABELS)
+
+
 LEARNER_LABELS = {"bc": "BC", "bcq": "BCQ", "cql": "CQL", "datalight": "DataLight"}
 """how the report spells the learners: tsc_goda.algos.ALGOS's class names (a test keeps the two equal; spelled out
 here so that the report does not import torch); a grid's [learner_variants] keep their suffix as written"""

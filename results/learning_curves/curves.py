@@ -36,7 +36,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 from tsc_goda import data  # noqa: E402
 from tsc_goda.curve import read_curve  # noqa: E402
-from tsc_goda.report import AUG_LABELS, curve_matrix, draw_learning_curves  # noqa: E402
+from tsc_goda.report import AUG_LABELS, aug_order, curve_matrix, draw_learning_curves  # noqa: E402
 
 # the evidence grid's learners and budgets (experiments/paper_tsc_cpu.toml)
 # (DataLight reads the datalight observation: give it a log collected with --observation datalight, or the grid's
@@ -173,14 +173,13 @@ def main(argv=None) -> None:
     for ln in learners:
         values = dict(cells[ln]["sets"]) if ln in cells else {}
         values.update({name: set_values(a.work, ln, name, sets[name], a) for name in sets})
-        values = dict(sorted(values.items(), key=lambda kv: list(AUG_LABELS).index(kv[0]) if kv[0] in AUG_LABELS
-                             else len(AUG_LABELS)))
+        values = dict(sorted(values.items(), key=lambda kv: aug_order(kv[0])))
         cells[ln] = {"scenario": scenario, "controller": controller, "epsilon": epsilon, "learner": ln,
                      "sets": values, "controllers": levels}
         path = values_path(a.out, scenario, controller, epsilon, ln)
         path.write_text(json.dumps(cells[ln], indent=1) + "\n")
         print("wrote", path)
-    for path in a.out.glob(f"travel_time_curves_{scenario}_{controller}_eps{epsilon:g}_*.json"):
+    for path in a.out.glob(values_path(Path(), scenario, controller, epsilon, "*").name):
         other = json.loads(path.read_text())  # the cell's other learners (another view's log: DataLight) too
         if other.get("learner") in LEARNERS and other["learner"] not in cells:
             if same_cell(cells[learners[0]], other, a):

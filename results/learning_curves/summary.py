@@ -33,6 +33,7 @@ from tsc_goda.report import (  # noqa: E402
     AUG_LABELS,
     _mean_sd,
     _resample,
+    aug_order,
     hierarchical_draws,
     learner_label,
     t_quantile,
@@ -77,11 +78,6 @@ def paired_drift(first: np.ndarray, last: np.ndarray, level: float) -> tuple[flo
     return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
 
 
-def _order(name: str) -> int:
-    """A training set's place in the tables: the grid's order of augmentations."""
-    return list(AUG_LABELS).index(name) if name in AUG_LABELS else len(AUG_LABELS)
-
-
 def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
     """Per (learner, set): the mean over the cells of 100 (last − first trained snapshot) / first, each cell's value
     the mean of its seeds' paired changes, with a hierarchical bootstrap interval (the cells resampled, then each
@@ -95,7 +91,7 @@ def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, s
     corrected = 1 - (1 - level) / max(len(groups), 1)
     rng = np.random.default_rng(seed)
     rows = []
-    for (ln, name), per_cell in sorted(groups.items(), key=lambda g: (g[0][0], _order(g[0][1]))):
+    for (ln, name), per_cell in sorted(groups.items(), key=lambda g: (g[0][0], aug_order(g[0][1]))):
         pick = rng.integers(0, len(per_cell), (n_boot, len(per_cell)))
         draws = np.empty(pick.shape)
         for i, d in enumerate(per_cell):
@@ -119,7 +115,8 @@ def pooled_between(cells: list[dict], level: float = 0.95, n_boot: int = 10_000,
     corrected = 1 - (1 - level) / max(len(groups), 1)
     rng = np.random.default_rng(seed)
     rows = []
-    for (ln, a, b, when), pairs in sorted(groups.items(), key=lambda g: (g[0][0], _order(g[0][1]), g[0][3] != "first")):
+    for (ln, a, b, when), pairs in sorted(groups.items(),
+                                          key=lambda g: (g[0][0], aug_order(g[0][1]), g[0][3] != "first")):
         lo, hi = np.quantile(hierarchical_draws(pairs, rng, n_boot), [(1 - corrected) / 2, 1 - (1 - corrected) / 2])
         rel = np.mean([100 * (x.mean() - y.mean()) / y.mean() for x, y in pairs])
         rows.append({"learner": ln, "a": a, "b": b, "snapshot": when, "cells": len(pairs),
