@@ -761,6 +761,19 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
     assert [bcq["first"]["low_pct"], bcq["first"]["high_pct"]] == pytest.approx(np.round(q, 2).tolist(), abs=0.005)
     d = next(r for r in numbers["pooled_drift"] if r["learner"] == "bcq_tau0.1" and r["set"] == "none")
     assert 100 * 10 / 351 <= d["low_pct"] < 100 * 11 / 351 < d["high_pct"] <= 100 * 12 / 351
+    # the drift family's own level: its first row (BCQ, the log alone) drawn first from seed 0, cells then seeds,
+    # at 1 - 0.05 / 4 (2 learners x 2 sets); the seeds' +10, 11, 12 s leave the 95 % and the corrected bounds apart
+    per_cell = [100 * (summary.at(c["sets"]["none"], 4000) - summary.at(c["sets"]["none"], 2000))
+                / summary.at(c["sets"]["none"], 2000).mean() for c in cells if c["learner"] == "bcq_tau0.1"]
+    rng = np.random.default_rng(0)
+    pick = rng.integers(0, 2, (10_000, 2))
+    draws = np.empty(pick.shape)
+    for i, x in enumerate(per_cell):
+        draws[pick == i] = x[rng.integers(0, 3, (int((pick == i).sum()), 3))].mean(1)
+    q = np.quantile(draws.mean(1), [0.05 / 8, 1 - 0.05 / 8])
+    assert [d["low_pct"], d["high_pct"]] == pytest.approx(np.round(q, 2).tolist(), abs=0.005), (d, q)
+    assert [d["low_pct"], d["high_pct"]] != pytest.approx(
+        np.round(np.quantile(draws.mean(1), [0.025, 0.975]), 2).tolist(), abs=0.005)
     between = {r["snapshot"]: r for r in numbers["pooled_between"] if r["learner"] == "cql"}
     assert set(between) == {"first", "budget"} and all(r["cells"] == 2 for r in between.values())
     # SynthER − Original at 2000: 291 vs 351 (-17.09 %) and vs 391 (-25.58 %); at 4000: 292 vs 362 and vs 402
