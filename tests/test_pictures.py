@@ -1,4 +1,4 @@
-"""Pictures: network queue maps (and difference maps), travel-time learning curves, whiskers only where a spread is;
+"""Pictures: network delay maps (and difference maps), travel-time learning curves, whiskers only where a spread is;
 and the evaluation's per-intersection values and episode return they are drawn from."""
 
 import csv
@@ -6,6 +6,7 @@ import json
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -71,7 +72,7 @@ def test_curve_matrix_keeps_the_steps_every_seed_has_and_aligns_them():
     assert ys.tolist() == [[900.0, 280.0], [950.0, 290.0]]
 
 
-def test_report_draws_queue_maps_and_travel_time_curves(evals, tmp_path):
+def test_report_draws_delay_maps_and_travel_time_curves(evals, tmp_path, monkeypatch):
     rows, runs = [], {}
     for aug, ev in (("none", evals["ft"]), ("goda", evals["mp"])):
         for seed in (0, 1):
@@ -91,10 +92,33 @@ def test_report_draws_queue_maps_and_travel_time_curves(evals, tmp_path):
     write_csv(res / "results.csv", rows)
     rep = make_report(res, tmp_path / "rep")
     names = {p.name for p in rep["figures"]}
-    assert "queue_map_jinan_1_fixed_time_cql.png" in names
+    assert "delay_map_jinan_1_fixed_time_cql.png" in names
     assert "travel_time_curves_jinan_1_fixed_time.png" in names
     for p in rep["figures"]:
         assert p.stat().st_size > 5000
+    # the map is the delay one: GODA's policies' absolute delay beside the mean over Original's, per TLS
+    from tsc_goda import pictures
+
+    drawn_with = []
+    monkeypatch.setattr(pictures, "plot_delay_map", lambda net, runs, ref, title, label, out: drawn_with.append(
+        (runs, ref, label)) or out)
+    make_report(res, tmp_path / "rep2")
+    (runs_of, ref, label), = drawn_with
+    ft, mp = (json.loads(evals[k].read_text())["per_intersection"] for k in ("ft", "mp"))
+    assert len(runs_of) == 2 and runs_of[0]["per_intersection"] == mp  # GODA's rows are the max-pressure runs
+    assert ref["per_intersection"] == {t: {"delay": pytest.approx(v["delay"])} for t, v in ft.items()}
+    assert "Original" in label and all(v["delay"] > 0 for v in mp.values())
+    # evaluations without per-intersection delay (older grids: queue only) draw no map
+    for r in rows:
+        m = json.loads(Path(r["evaluation"]).read_text())
+        for v in m["per_intersection"].values():
+            v.pop("delay")
+        r["evaluation"] = str(tmp_path / f"queue_only_{r['augmentation']}.json")
+        Path(r["evaluation"]).write_text(json.dumps(m))
+    write_csv(res / "results.csv", rows)
+    drawn_with.clear()
+    make_report(res, tmp_path / "rep3")
+    assert drawn_with == []
     # a cell's curves drawn on their own name the logs' exploration rate (results/learning_curves/curves.py)
     from tsc_goda.report import plot_learning_curves
 

@@ -370,7 +370,7 @@ def test_the_whole_pipeline_runs_on_a_real_shaped_network(tmp_path):
     assert "| corridor | fixed_time |" in table and (tmp_path / "report" / "headline.md").is_file()
     delay = (tmp_path / "report" / "delay.md").read_text()
     assert "| corridor | fixed_time | CQL | GODA |" in delay and "| corridor | fixed_time | behaviour |" in delay
-    assert any(p.name.startswith("queue_map_corridor") for p in (tmp_path / "report").iterdir())
+    assert any(p.name.startswith("delay_map_corridor") for p in (tmp_path / "report").iterdir())
 
 
 def test_the_real_shaped_networks_rebuild_identically(tmp_path):

@@ -245,7 +245,7 @@ def test_report_regenerates_from_a_results_csv_whose_runs_are_gone(tmp_path):
     rep = make_report(res, tmp_path / "rep")
     names = {p.name for p in rep["figures"]}
     assert any(n.startswith("travel_time_jinan_1") for n in names)
-    assert not any(n.startswith(("loss_curves_", "rewards_", "queue_map_")) for n in names)  # nothing to draw
+    assert not any(n.startswith(("loss_curves_", "rewards_", "delay_map_")) for n in names)  # nothing to draw
     assert (tmp_path / "rep" / "statistics.md").exists()
 
 

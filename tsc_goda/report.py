@@ -472,40 +472,34 @@ def draw_learning_curves(scen: str, ctrl: str, curves: dict[tuple[str, str], tup
 
 
 def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str = "goda") -> list[Path]:
-    """Per (scenario, log, learner): the network with each intersection coloured by the difference in mean queue
-    between policies trained on `of` and on `versus` data (means over seeds), where the evaluations hold
-    per-intersection values."""
+    """Per (scenario, log, learner): `tsc_goda.pictures.plot_delay_map` of the policies trained on `of` data, the
+    network coloured by their mean delay per vehicle per intersection (s/veh), its difference from the mean over
+    `versus`'s policies, and that difference's std over `of`'s policies, TLS ids on the nodes. Drawn where both
+    sets' evaluations hold per-intersection delay (evaluations record it; older ones, queue only, are skipped)."""
     import json
 
     from tsc_goda import netmap
+    from tsc_goda.pictures import plot_delay_map
 
     if "evaluation" not in df:
         return []
-    plt = _plt()
     paths = []
     for (scen, ctrl, ln), sub in df.groupby(["scenario", "controller", "learner"], sort=False):
-        means, net_file = {}, None
+        evals = {}
         for aug in (of, versus):
-            evals = []
-            for p in sub[sub.augmentation == aug]["evaluation"]:
-                p = Path(str(p))
-                if p.is_file():
-                    m = json.loads(p.read_text())
-                    if "per_intersection" in m:
-                        evals.append(m)
-            if not evals:
-                break
-            tls = list(evals[0]["per_intersection"])
-            means[aug] = {a: float(np.mean([m["per_intersection"][a]["mean_queue"] for m in evals])) for a in tls}
-            net_file = netmap.net_file_of(evals[0])
-        if len(means) < 2:
+            evals[aug] = [m for p in sub[sub.augmentation == aug]["evaluation"] if Path(str(p)).is_file()
+                          for m in [json.loads(Path(str(p)).read_text())]
+                          if m.get("per_intersection") and all("delay" in v for v in m["per_intersection"].values())]
+        if not evals[of] or not evals[versus]:
             continue
-        diff = {a: means[of][a] - means[versus][a] for a in means[of]}
-        fig, ax = plt.subplots(figsize=(6.5, 5))
-        netmap.draw(ax, net_file, diff, "mean queue difference (halting vehicles)", diverging=True)
-        ax.set_title(f"{scen}, {ctrl} log, {learner_label(ln)}: {AUG_LABELS[of]} - {AUG_LABELS[versus]} (blue: "
-                     f"{AUG_LABELS[of]} queues less)", fontsize=8)
-        _save(fig, out / f"queue_map_{scen}_{ctrl}_{ln}.png", paths)
+        tls = list(evals[versus][0]["per_intersection"])
+        base = {"per_intersection": {t: {"delay": float(np.mean([m["per_intersection"][t]["delay"]
+                                                                  for m in evals[versus]]))} for t in tls}}
+        path = out / f"delay_map_{scen}_{ctrl}_{ln}.png"
+        plot_delay_map(netmap.net_file_of(evals[of][0]), evals[of], base,
+                       f"{scen}, {ctrl} log, {learner_label(ln)} on {AUG_LABELS[of]}",
+                       f"{AUG_LABELS[versus]} (its {len(evals[versus])} policies' mean)", path)
+        paths.append(path)
     return paths
 
 
