@@ -131,6 +131,7 @@ def test_an_export_carries_what_minari_users_need(single_log, tmp_path):
     n = len(ep.actions)
     assert np.array_equal(ep.infos["timestep"], np.arange(n + 1)) and (ep.infos["intersection"] == 0).all()
     assert np.allclose(np.diff(ep.infos["sim_time"]), 15.0)
+    assert [t.decode() for t in ep.infos["tls_id"]] == ["intersection_1_1"] * (n + 1)
     (em,) = ds.storage.get_episode_metadata([0])
     assert em["tls_id"] == "intersection_1_1" and int(em["sumo_seed"]) == 3 and int(em["first_step"]) == 0
     assert {r.split("==")[0] for r in raw["requirements"]} == {"eclipse-sumo", "libsumo", "tsc_goda"}
@@ -208,9 +209,13 @@ def test_combined_exports_import_with_their_metadata_restored_and_episodes_apart
             warnings.simplefilter("ignore")
             minari.combine_datasets([minari.load_dataset(f"tsc_goda/single_intersection/fixed_time-v{v}")
                                      for v in (0, 1)], "tsc_goda/single_intersection/both-v0")
+            listed = minari.list_local_datasets()  # Minari's own listing finds the exports and their combination
     finally:
         os.environ.pop("MINARI_DATASETS_PATH")
-    assert "tsc_goda_metadata" not in _load(root, "tsc_goda/single_intersection/both-v0").storage.metadata
+    assert {f"tsc_goda/single_intersection/{n}" for n in ("fixed_time-v0", "fixed_time-v1", "both-v0")} <= set(listed)
+    both = _load(root, "tsc_goda/single_intersection/both-v0")
+    assert "tsc_goda_metadata" not in both.storage.metadata
+    assert next(both.iterate_episodes()).infos["tls_id"][0].decode() == "intersection_1_1"  # per-step infos kept
     run_cli("tsc_goda.data", "import", "--dataset-id", "tsc_goda/single_intersection/both-v0", "--root", root,
             "--out", tmp_path / "both", check=True)
     a, meta_a = data.load(single_log)

@@ -10,8 +10,8 @@ Discrete(phases).
 What travels with it, so that Minari's own functions work on it:
 - ids `tsc_goda/<scenario>/<controller>-v0` (the exploration rate and the controller in `algorithm_name` and the
   metadata);
-- per step, `infos` with the SUMO episode, the intersection index, the decision step and the simulation time
-  (numbers: they survive `minari.combine_datasets`); per episode, Minari's episode metadata (SUMO seed, TLS id,
+- per step, `infos` with the SUMO episode, the intersection index, the decision step, the simulation time and the
+  TLS id (bytes; all survive `minari.combine_datasets`); per episode, Minari's episode metadata (SUMO seed, TLS id,
   intersection, first step) and its `seed`;
 - `eval_env_spec`: `tsc_goda/TrafficSignal-v0` (`tsc_goda.env.gym_env`) on the log's network and settings, one
   shared policy for every TLS, whose episode return is the mean per-intersection return, the scale of the dataset's
@@ -50,8 +50,9 @@ from tsc_goda.errors import UsageError
 META_KEY = "tsc_goda_metadata"
 EPISODES_KEY = "tsc_goda_episodes"
 """exports before per-step infos held the (episode, intersection, first step) of each episode here"""
-INFO_KEYS = ("episode", "intersection", "timestep", "sim_time")
-"""per-step infos of an export: SUMO episode, intersection index, decision step, simulation time (s)"""
+INFO_KEYS = ("episode", "intersection", "timestep", "sim_time", "tls_id")
+"""per-step infos of an export: SUMO episode, intersection index, decision step, simulation time (s), TLS id (bytes;
+where the log names its intersections)"""
 REFERENCE_CONTROLLERS = ("fixed_time", "max_pressure", "advanced_max_pressure", "advanced_colight")
 """the controllers whose returns give ref_min_score (fixed time) and ref_max_score (the best of them)"""
 REQUIREMENTS = ("eclipse-sumo", "libsumo", "tsc_goda")
@@ -245,7 +246,10 @@ def export_minari(dataset: str | Path, out: str | Path, dataset_id: str | None =
             actions=list(arrays["actions"][rows]), rewards=list(arrays["rewards"][rows].astype(np.float64)),
             terminations=list(arrays["terminations"][rows]), truncations=list(arrays["truncations"][rows]),
             infos={"episode": np.full(len(steps), e, np.int64), "intersection": np.full(len(steps), i, np.int64),
-                   "timestep": steps.astype(np.int64), "sim_time": (begin + delta * steps).astype(np.float64)}))
+                   "timestep": steps.astype(np.int64), "sim_time": (begin + delta * steps).astype(np.float64),
+                   # bytes: Minari's HDF5 storage takes no str arrays (b"J1".decode() gives the id)
+                   **({"tls_id": np.full(len(steps), str(tls_ids[i]).encode())}
+                      if i < len(tls_ids) else {})}))
         episode_meta.append({"episode": e, "intersection": i, "first_step": int(ts[0]),
                              **({"sumo_seed": seed} if seed is not None else {}),
                              **({"tls_id": str(tls_ids[i])} if i < len(tls_ids) else {})})
