@@ -87,6 +87,13 @@ def test_report_draws_delay_maps_and_travel_time_curves(evals, tmp_path, monkeyp
             rows.append({"scenario": "jinan_1", "controller": "fixed_time", "augmentation": aug, "learner": "cql",
                          "seed": seed, "average_travel_time": 290 + seed, "policy": str(run / "policy.pt"),
                          "evaluation": str(ev)})
+    # Original's second run: twice the delays, and one TLS its evaluation lacks (left out of the map)
+    m = json.loads(evals["ft"].read_text())
+    del m["per_intersection"]["intersection_4_3"]
+    for v in m["per_intersection"].values():
+        v["delay"] *= 2
+    rows[1]["evaluation"] = str(tmp_path / "ft_twice.json")
+    Path(rows[1]["evaluation"]).write_text(json.dumps(m))
     res = tmp_path / "res"
     res.mkdir()
     write_csv(res / "results.csv", rows)
@@ -105,8 +112,11 @@ def test_report_draws_delay_maps_and_travel_time_curves(evals, tmp_path, monkeyp
     make_report(res, tmp_path / "rep2")
     (runs_of, ref, label), = drawn_with
     ft, mp = (json.loads(evals[k].read_text())["per_intersection"] for k in ("ft", "mp"))
+    del mp["intersection_4_3"]
     assert len(runs_of) == 2 and runs_of[0]["per_intersection"] == mp  # GODA's rows are the max-pressure runs
-    assert ref["per_intersection"] == {t: {"delay": pytest.approx(v["delay"])} for t, v in ft.items()}
+    # the mean over Original's two runs, on the 11 TLSs both have
+    assert ref["per_intersection"] == {t: {"delay": pytest.approx(1.5 * v["delay"])} for t, v in ft.items()
+                                       if t != "intersection_4_3"}
     assert "Original" in label and all(v["delay"] > 0 for v in mp.values())
     # evaluations without per-intersection delay (older grids: queue only) draw no map
     for r in rows:
@@ -763,10 +773,16 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
             cells.append({"scenario": scenario, "controller": "fixed_time", "epsilon": 0.0, "learner": ln,
                           "sets": {"none": curve(base, 10), "synther": curve(290, 0)}})
             (tmp_path / f"travel_time_curves_{scenario}_fixed_time_eps0_{ln}.json").write_text(json.dumps(cells[-1]))
+    # a learner on one cell has its per-cell rows but no pooled one (nor a place in the pooled families' Bonferroni)
+    one = {"scenario": "jinan_1", "controller": "fixed_time", "epsilon": 0.0, "learner": "datalight",
+           "sets": {"none": curve(300, 10), "synther": curve(250, 0)}}
+    (tmp_path / "travel_time_curves_jinan_1_fixed_time_eps0_datalight.json").write_text(json.dumps(one))
     script = ROOT / "results" / "learning_curves" / "summary.py"
     res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     numbers = json.loads((tmp_path / "summary.json").read_text())
+    assert not [r for r in numbers["pooled_drift"] + numbers["pooled_between"] if r["learner"] == "datalight"]
+    assert {r["learner"] for r in numbers["differences"]} >= {"datalight"}
     bcq = {r["snapshot"]: r for r in numbers["pooled_between"] if r["learner"] == "bcq_tau0.1"}
     # alike cells leave only the seeds to resample: 290-292 against 350-352 at 2000 steps, -17.6 … -16.6 %
     assert -17.6 <= bcq["first"]["low_pct"] < -17.3 and -16.9 < bcq["first"]["high_pct"] <= -16.5, bcq
@@ -787,6 +803,8 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
     assert 100 * 10 / 351 <= d["low_pct"] < 100 * 11 / 351 < d["high_pct"] <= 100 * 12 / 351
     # the drift family's own level: its first row (BCQ, the log alone) drawn first from seed 0, cells then seeds,
     # at 1 - 0.05 / 4 (2 learners x 2 sets); the seeds' +10, 11, 12 s leave the 95 % and the corrected bounds apart
+    # (the draws are discrete, so nearby levels give the same bounds; BCQ's two cells are alike, so their order in
+    # per_cell does not matter)
     per_cell = [100 * (summary.at(c["sets"]["none"], 4000) - summary.at(c["sets"]["none"], 2000))
                 / summary.at(c["sets"]["none"], 2000).mean() for c in cells if c["learner"] == "bcq_tau0.1"]
     rng = np.random.default_rng(0)

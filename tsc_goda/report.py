@@ -492,11 +492,14 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
                           if m.get("per_intersection") and all("delay" in v for v in m["per_intersection"].values())]
         if not evals[of] or not evals[versus]:
             continue
-        tls = list(evals[versus][0]["per_intersection"])
-        base = {"per_intersection": {t: {"delay": float(np.mean([m["per_intersection"][t]["delay"]
-                                                                  for m in evals[versus]]))} for t in tls}}
+        # the TLSs every evaluation of both sets has; a TLS no vehicle drove to in a run (NaN) is left out of its mean
+        runs = evals[of] + evals[versus]
+        tls = [t for t in runs[0]["per_intersection"] if all(t in m["per_intersection"] for m in runs)]
+        base = {"per_intersection": {t: {"delay": float(np.nanmean([m["per_intersection"][t]["delay"]
+                                                                     for m in evals[versus]]))} for t in tls}}
+        mine = [{"per_intersection": {t: m["per_intersection"][t] for t in tls}} for m in evals[of]]
         path = out / f"delay_map_{scen}_{ctrl}_{ln}.png"
-        plot_delay_map(netmap.net_file_of(evals[of][0]), evals[of], base,
+        plot_delay_map(netmap.net_file_of(evals[of][0]), mine, base,
                        f"{scen}, {ctrl} log, {learner_label(ln)} on {AUG_LABELS[of]}",
                        f"{AUG_LABELS[versus]} (its {len(evals[versus])} policies' mean)", path)
         paths.append(path)

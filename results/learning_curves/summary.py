@@ -15,7 +15,7 @@ intervals are hierarchical percentile bootstraps (the cells resampled, then each
 paired for a drift, each set's apart for a difference), each family Bonferroni-corrected over its rows. They say how
 far the average would move over other cells and seeds like these; the cells are one draw of each set. With a
 handful of cells a percentile bootstrap is too narrow (it cannot reach past the cells it has), so each row names
-its number of cells.
+its number of cells, and a (learner, set) on one cell only has no pooled row.
 """
 
 from __future__ import annotations
@@ -68,6 +68,11 @@ def comparisons(cell: dict) -> list[tuple[str, str, int, str]]:
     return out
 
 
+MIN_CELLS = 2
+"""a pooled row needs this many cells: one cell's bootstrap resamples its 3 seeds only, narrower than its own t
+interval (its per-cell rows say what it shows)"""
+
+
 def paired_drift(first: np.ndarray, last: np.ndarray, level: float) -> tuple[float, float, float]:
     """last − first over the same seeds' runs: the mean and a t interval on the per-seed differences (NaN bounds where
     they do not vary: no spread measured, no interval, as `welch_diff`)."""
@@ -88,6 +93,7 @@ def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, s
             trained = [st for st in s["steps"] if st > 0]
             first, last = at(s, trained[0]), at(s, trained[-1])
             groups.setdefault((c["learner"], name), []).append(100 * (last - first) / first.mean())
+    groups = {k: v for k, v in groups.items() if len(v) >= MIN_CELLS}
     corrected = 1 - (1 - level) / max(len(groups), 1)
     rng = np.random.default_rng(seed)
     rows = []
@@ -112,6 +118,7 @@ def pooled_between(cells: list[dict], level: float = 0.95, n_boot: int = 10_000,
     for c in cells:
         for a, b, st, when in comparisons(c):
             groups.setdefault((c["learner"], a, b, when), []).append((at(c["sets"][a], st), at(c["sets"][b], st)))
+    groups = {k: v for k, v in groups.items() if len(v) >= MIN_CELLS}
     corrected = 1 - (1 - level) / max(len(groups), 1)
     rng = np.random.default_rng(seed)
     rows = []
@@ -183,7 +190,8 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
     drift = pooled_drift(cells, level)
     lines += _section(f"Pooled over the cells, per learner: the drift in % of the first trained snapshot, the mean "
                       f"over the cells with a hierarchical bootstrap {100 * level:g} % interval (the cells resampled, "
-                      f"then each cell's training seeds, paired), Bonferroni over the {len(drift)} rows",
+                      f"then each cell's training seeds, paired), Bonferroni over the {len(drift)} rows (a learner's "
+                      f"set on fewer than {MIN_CELLS} cells has none)",
                       ["learner", "training data", "cells", "drift, % [interval]"],
                       [([learner_label(r["learner"]), AUG_LABELS.get(r["set"], r["set"]), r["cells"]],
                         r["drift_pct"], r["low_pct"], r["high_pct"]) for r in drift])
@@ -191,7 +199,8 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
     lines += _section(f"Pooled between sets, per learner: a − b in % of b at the first trained snapshot and at the "
                       f"budget (the last one), the mean over the cells that have both, a hierarchical bootstrap "
                       f"{100 * level:g} % interval (the cells resampled, then each set's seeds), Bonferroni over the "
-                      f"{len(between)} rows", ["learner", "difference", "snapshot", "cells", "a − b, % [interval]"],
+                      f"{len(between)} rows (none on fewer than {MIN_CELLS} cells)",
+                      ["learner", "difference", "snapshot", "cells", "a − b, % [interval]"],
                       [([learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}",
                          r["snapshot"], r["cells"]], r["difference_pct"], r["low_pct"], r["high_pct"])
                        for r in between])
