@@ -112,11 +112,20 @@ def test_report_draws_delay_maps_and_travel_time_curves(evals, tmp_path, monkeyp
     make_report(res, tmp_path / "rep2")
     (runs_of, ref, label), = drawn_with
     ft, mp = (json.loads(evals[k].read_text())["per_intersection"] for k in ("ft", "mp"))
-    del mp["intersection_4_3"]
     assert len(runs_of) == 2 and runs_of[0]["per_intersection"] == mp  # GODA's rows are the max-pressure runs
     # the mean over Original's two runs, on the 11 TLSs both have
     assert ref["per_intersection"] == {t: {"delay": pytest.approx(1.5 * v["delay"])} for t, v in ft.items()
                                        if t != "intersection_4_3"}
+    # the map draws the TLSs the reference and every run have: here a run lacks one the reference has
+    from tsc_goda import netmap
+
+    monkeypatch.undo()
+    panels = []
+    monkeypatch.setattr(netmap, "draw", lambda ax, net, values, *a, **k: panels.append(values))
+    short = {"per_intersection": {t: v for t, v in mp.items() if t != "intersection_1_1"}}
+    pictures.plot_delay_map(netmap.net_file_of(runs_of[0]), [runs_of[0], short], {"per_intersection": ft}, "t",
+                            label, tmp_path / "m.png")
+    assert len(panels) == 3 and all(set(v) == set(mp) - {"intersection_1_1"} for v in panels)
     assert "Original" in label and all(v["delay"] > 0 for v in mp.values())
     # evaluations without per-intersection delay (older grids: queue only) draw no map
     for r in rows:

@@ -40,7 +40,7 @@ def _evaluate(job: dict, folder: Path, episodes: int, seed: int) -> dict:
     path = folder / f"{key}.json"
     if path.is_file():
         data = json.loads(path.read_text())
-        if "series" in data and all("delay" in v for v in data.get("per_intersection", {}).values()):
+        if "series" in data and has_delay(data):
             return data
     cmd = [sys.executable, "-m", "tsc_goda.evaluate", "--episodes", str(episodes), "--seed", str(seed), "--quiet",
            "--json", str(path)]
@@ -56,6 +56,20 @@ def _evaluate(job: dict, folder: Path, episodes: int, seed: int) -> dict:
 
 def _per_tls(metrics: dict, field: str) -> dict[str, float]:
     return {t: float(v[field]) for t, v in metrics["per_intersection"].items() if field in v}
+
+
+def has_delay(metrics: dict) -> bool:
+    """Whether an evaluation holds each intersection's delay (those written before it was recorded hold queues)."""
+    per = metrics.get("per_intersection") or {}
+    return bool(per) and all("delay" in v for v in per.values())
+
+
+def mean_delay(runs: list[dict]) -> dict:
+    """The evaluations' mean delay per intersection, as an evaluation's `per_intersection`, over the TLSs every run
+    has; a run's NaN (no vehicle drove to that TLS) is left out of its mean."""
+    tls = [t for t in runs[0]["per_intersection"] if all(t in m["per_intersection"] for m in runs)]
+    return {"per_intersection": {t: {"delay": float(np.nanmean([m["per_intersection"][t]["delay"] for m in runs]))}
+                                 for t in tls}}
 
 
 def _clock(ax, span: float) -> None:
@@ -74,7 +88,7 @@ def plot_delay_map(net_file, policy_runs: list[dict], reference: dict, title: st
     from tsc_goda.report import _plt
 
     plt = _plt()
-    tls = list(reference["per_intersection"])
+    tls = [t for t in reference["per_intersection"] if all(t in m["per_intersection"] for m in policy_runs)]
     ref = _per_tls(reference, "delay")
     runs = np.array([[_per_tls(m, "delay")[t] for t in tls] for m in policy_runs])
     diff = runs - np.array([ref[t] for t in tls])
@@ -179,8 +193,7 @@ def main(argv=None) -> int:
     net = (resolve(sumocfg=args.scenario) if args.scenario.endswith(".sumocfg") else resolve(args.scenario)).net_file
     if args.versus is not None:  # the mean over the baseline set's policies, per intersection
         base = runs[args.versus]
-        versus = {"per_intersection": {t: {"delay": float(np.mean([_per_tls(r, "delay")[t] for r in base]))}
-                                       for t in base[0]["per_intersection"]}}
+        versus = mean_delay(base)
         versus_label = SET_LABELS.get(args.versus, args.versus)
     paths = [plot_delay_map(net, runs[best], versus, f"{args.scenario}, {args.log} log, {args.learner} on "
                             f"{SET_LABELS.get(best, best)} (the fastest set)", versus_label,

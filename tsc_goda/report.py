@@ -478,8 +478,7 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
     sets' evaluations hold per-intersection delay (evaluations record it; older ones, queue only, are skipped)."""
     import json
 
-    from tsc_goda import netmap
-    from tsc_goda.pictures import plot_delay_map
+    from tsc_goda import netmap, pictures
 
     if "evaluation" not in df:
         return []
@@ -488,20 +487,14 @@ def plot_delay_maps(df: pd.DataFrame, out: Path, versus: str = "none", of: str =
         evals = {}
         for aug in (of, versus):
             evals[aug] = [m for p in sub[sub.augmentation == aug]["evaluation"] if Path(str(p)).is_file()
-                          for m in [json.loads(Path(str(p)).read_text())]
-                          if m.get("per_intersection") and all("delay" in v for v in m["per_intersection"].values())]
+                          for m in [json.loads(Path(str(p)).read_text())] if pictures.has_delay(m)]
         if not evals[of] or not evals[versus]:
             continue
-        # the TLSs every evaluation of both sets has; a TLS no vehicle drove to in a run (NaN) is left out of its mean
-        runs = evals[of] + evals[versus]
-        tls = [t for t in runs[0]["per_intersection"] if all(t in m["per_intersection"] for m in runs)]
-        base = {"per_intersection": {t: {"delay": float(np.nanmean([m["per_intersection"][t]["delay"]
-                                                                     for m in evals[versus]]))} for t in tls}}
-        mine = [{"per_intersection": {t: m["per_intersection"][t] for t in tls}} for m in evals[of]]
         path = out / f"delay_map_{scen}_{ctrl}_{ln}.png"
-        plot_delay_map(netmap.net_file_of(evals[of][0]), mine, base,
-                       f"{scen}, {ctrl} log, {learner_label(ln)} on {AUG_LABELS[of]}",
-                       f"{AUG_LABELS[versus]} (its {len(evals[versus])} policies' mean)", path)
+        # the map keeps the TLSs every evaluation of both sets has
+        pictures.plot_delay_map(netmap.net_file_of(evals[of][0]), evals[of], pictures.mean_delay(evals[versus]),
+                                f"{scen}, {ctrl} log, {learner_label(ln)} on {AUG_LABELS[of]}",
+                                f"{AUG_LABELS[versus]} (its {len(evals[versus])} policies' mean)", path)
         paths.append(path)
     return paths
 
