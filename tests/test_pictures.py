@@ -2,6 +2,7 @@
 and the evaluation's per-intersection values and episode return they are drawn from."""
 
 import csv
+import hashlib
 import json
 import shutil
 import subprocess
@@ -735,6 +736,12 @@ def test_pictures_of_a_grid_cell_delay_maps_and_the_network_over_time(single_log
     summary = json.loads((out / "pictures_single_intersection_fixed_time_cql.json").read_text())
     assert summary["best"] == "none" and summary["sets"]["none"]["policies"] == 2
     assert set(summary["sets"]["none"]["delay_per_intersection"]) == {"intersection_1_1"}
+    evaluated = [json.loads((out / "evaluations" / (hashlib.sha256(
+        (tmp_path / f"cql{seed}" / "policy.pt").read_bytes() + json.dumps(["single_intersection", 1, summary["seed"]])
+        .encode()).hexdigest()[:16] + ".json")).read_text()) for seed in (0, 1)]
+    delays = [m["per_intersection"]["intersection_1_1"]["delay"] for m in evaluated]
+    assert delays[0] != delays[1]  # the two policies differ, so the summary is their mean and not one of them
+    assert summary["sets"]["none"]["delay_per_intersection"]["intersection_1_1"] == pytest.approx(np.mean(delays))
     for name in summary["figures"]:
         assert (out / name).stat().st_size > 10_000
     assert len(list((out / "evaluations").glob("*.json"))) == 3  # the controller and the two policies, kept

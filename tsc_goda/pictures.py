@@ -203,8 +203,8 @@ def main(argv=None) -> int:
                             f"{args.scenario}, {args.log} log, {args.learner}", out / f"network_over_time_{tag}.png")]
     summary = {"reference": {"controller": args.log, "average_travel_time": ref["average_travel_time"]},
                "sets": {s: {"policies": len(rs), "average_travel_time": float(mean_att[s]),
-                            "delay_per_intersection": {t: float(np.mean([_per_tls(r, "delay")[t] for r in rs]))
-                                                       for t in rs[0]["per_intersection"]}}
+                            "delay_per_intersection": {t: (None if np.isnan(v["delay"]) else v["delay"])
+                                                       for t, v in mean_delay(rs)["per_intersection"].items()}}
                         for s, rs in runs.items()},
                "best": best, "episodes": args.episodes, "seed": args.seed, "figures": [p.name for p in paths]}
     (out / f"pictures_{tag}.json").write_text(json.dumps(summary, indent=1) + "\n")
