@@ -736,12 +736,18 @@ def test_pictures_of_a_grid_cell_delay_maps_and_the_network_over_time(single_log
     summary = json.loads((out / "pictures_single_intersection_fixed_time_cql.json").read_text())
     assert summary["best"] == "none" and summary["sets"]["none"]["policies"] == 2
     assert set(summary["sets"]["none"]["delay_per_intersection"]) == {"intersection_1_1"}
-    evaluated = [json.loads((out / "evaluations" / (hashlib.sha256(
-        (tmp_path / f"cql{seed}" / "policy.pt").read_bytes() + json.dumps(["single_intersection", 1, summary["seed"]])
-        .encode()).hexdigest()[:16] + ".json")).read_text()) for seed in (0, 1)]
-    delays = [m["per_intersection"]["intersection_1_1"]["delay"] for m in evaluated]
-    assert delays[0] != delays[1]  # the two policies differ, so the summary is their mean and not one of them
+    cached = [out / "evaluations" / (hashlib.sha256((tmp_path / f"cql{seed}" / "policy.pt").read_bytes() + json.dumps(
+        ["single_intersection", 1, summary["seed"]]).encode()).hexdigest()[:16] + ".json") for seed in (0, 1)]
+    delays = [json.loads(f.read_text())["per_intersection"]["intersection_1_1"]["delay"] for f in cached]
     assert summary["sets"]["none"]["delay_per_intersection"]["intersection_1_1"] == pytest.approx(np.mean(delays))
+    # one policy's evaluation without vehicles at the TLS (NaN): the set's delay is the other's, as the map takes it
+    second = json.loads(cached[1].read_text())
+    second["per_intersection"]["intersection_1_1"]["delay"] = float("nan")
+    cached[1].write_text(json.dumps(second))
+    run_cli("tsc_goda.pictures", grid, "--scenario", "single_intersection", "--log", "fixed_time", "--learner", "cql",
+            "--episodes", "1", "--out", out, check=True)  # the cached evaluations are reused
+    summary = json.loads((out / "pictures_single_intersection_fixed_time_cql.json").read_text())
+    assert summary["sets"]["none"]["delay_per_intersection"]["intersection_1_1"] == pytest.approx(delays[0])
     for name in summary["figures"]:
         assert (out / name).stat().st_size > 10_000
     assert len(list((out / "evaluations").glob("*.json"))) == 3  # the controller and the two policies, kept
