@@ -2,7 +2,6 @@
 and the evaluation's per-intersection values and episode return they are drawn from."""
 
 import csv
-import hashlib
 import json
 import shutil
 import subprocess
@@ -736,8 +735,12 @@ def test_pictures_of_a_grid_cell_delay_maps_and_the_network_over_time(single_log
     summary = json.loads((out / "pictures_single_intersection_fixed_time_cql.json").read_text())
     assert summary["best"] == "none" and summary["sets"]["none"]["policies"] == 2
     assert set(summary["sets"]["none"]["delay_per_intersection"]) == {"intersection_1_1"}
-    cached = [out / "evaluations" / (hashlib.sha256((tmp_path / f"cql{seed}" / "policy.pt").read_bytes() + json.dumps(
-        ["single_intersection", 1, summary["seed"]]).encode()).hexdigest()[:16] + ".json") for seed in (0, 1)]
+    from tsc_goda import pictures
+
+    cached = [pictures.evaluation_path({"policy": str(tmp_path / f"cql{seed}" / "policy.pt"),
+                                        "scenario": "single_intersection"}, out / "evaluations", 1, summary["seed"])
+              for seed in (0, 1)]
+    assert all(f.is_file() for f in cached)
     delays = [json.loads(f.read_text())["per_intersection"]["intersection_1_1"]["delay"] for f in cached]
     assert summary["sets"]["none"]["delay_per_intersection"]["intersection_1_1"] == pytest.approx(np.mean(delays))
     # one policy's evaluation without vehicles at the TLS (NaN): the set's delay is the other's, as the map takes it

@@ -33,11 +33,17 @@ SET_LABELS = {"none": "Original", "synther": "SynthER", "goda": "GODA", "goda_pa
               "synther_paper": "SynthER-paper", "counterfactual": "Counterfactual"}
 
 
+def evaluation_path(job: dict, folder: Path, episodes: int, seed: int) -> Path:
+    """Where `_evaluate` keeps a job's evaluation: keyed by the policy file's content (or the controller's name), the
+    scenario, the episodes and the seed."""
+    what = Path(job["policy"]).read_bytes() if "policy" in job else job["controller"].encode()
+    key = hashlib.sha256(what + json.dumps([job["scenario"], episodes, seed]).encode()).hexdigest()[:16]
+    return folder / f"{key}.json"
+
+
 def _evaluate(job: dict, folder: Path, episodes: int, seed: int) -> dict:
     """One policy's or controller's evaluation with per-intersection delay and series, reused when there."""
-    what = Path(job["policy"]).read_bytes() if "policy" in job else job["controller"].encode()  # a policy by content
-    key = hashlib.sha256(what + json.dumps([job["scenario"], episodes, seed]).encode()).hexdigest()[:16]
-    path = folder / f"{key}.json"
+    path = evaluation_path(job, folder, episodes, seed)
     if path.is_file():
         data = json.loads(path.read_text())
         if "series" in data and has_delay(data):
@@ -64,10 +70,15 @@ def has_delay(metrics: dict) -> bool:
     return bool(per) and all("delay" in v for v in per.values())
 
 
+def common_tls(runs: list[dict]) -> list[str]:
+    """The TLSs every evaluation in `runs` has, in the first one's order."""
+    return [t for t in runs[0]["per_intersection"] if all(t in m["per_intersection"] for m in runs[1:])]
+
+
 def mean_delay(runs: list[dict]) -> dict:
     """The evaluations' mean delay per intersection, as an evaluation's `per_intersection`, over the TLSs every run
     has; a run's NaN (no vehicle drove to that TLS) is left out of its mean."""
-    tls = [t for t in runs[0]["per_intersection"] if all(t in m["per_intersection"] for m in runs)]
+    tls = common_tls(runs)
     return {"per_intersection": {t: {"delay": float(np.nanmean([m["per_intersection"][t]["delay"] for m in runs]))}
                                  for t in tls}}
 
@@ -88,7 +99,7 @@ def plot_delay_map(net_file, policy_runs: list[dict], reference: dict, title: st
     from tsc_goda.report import _plt
 
     plt = _plt()
-    tls = [t for t in reference["per_intersection"] if all(t in m["per_intersection"] for m in policy_runs)]
+    tls = common_tls([reference, *policy_runs])
     ref = _per_tls(reference, "delay")
     runs = np.array([[_per_tls(m, "delay")[t] for t in tls] for m in policy_runs])
     diff = runs - np.array([ref[t] for t in tls])
