@@ -858,3 +858,46 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
     assert 0 <= drift["synther"]["low_pct"] < 0.3 and 0.4 < drift["synther"]["high_pct"] <= 100 * 2 / 291
     md = (tmp_path / "summary.md").read_text()
     assert "| CQL | SynthER − Original | budget | 2 | -23.4 [" in md and "Bonferroni over the 4 rows" in md, md
+
+
+def test_learning_curve_summary_tests_the_controller_split_on_new_cells_only(tmp_path):
+    """summary.py's split named in advance: GODA − SynthER at the budget by the log's controller, the cells it was
+    seen on (EXPLORATORY) described apart, a verdict from the cells added since, and none under MIN_CONFIRM."""
+    def curve(base):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s
+        return {"steps": [0, 2000, 4000], "per_seed": [[900.0 + k, base + 5 + k, base + k] for k in range(3)]}
+
+    def write(scenario, controller, eps, learner, goda):
+        cell = {"scenario": scenario, "controller": controller, "epsilon": eps, "learner": learner,
+                "sets": {"none": curve(320), "synther": curve(300), "goda": curve(goda)}}
+        (tmp_path / f"travel_time_curves_{scenario}_{controller}_eps{eps:g}_{learner}.json").write_text(
+            json.dumps(cell))
+    # exploratory (committed when the split was named): GODA far behind on responsive logs, against the prediction
+    for scenario, controller in (("jinan_1", "max_pressure"), ("jinan_2", "advanced_max_pressure")):
+        write(scenario, controller, 0.1, "cql", 360)
+    # new cells: responsive logs with GODA 30-40 s ahead (predicted), fixed-time logs with GODA ahead (not predicted)
+    for scenario, goda in (("jinan_3", 260), ("jinan_2", 270), ("hangzhou_2", 265)):
+        write(scenario, "max_pressure", 0.1, "cql", goda)
+        write(scenario, "fixed_time", 0.0, "cql", goda)
+    write("jinan_3", "max_pressure", 0.1, "bcq_tau0.1", 260)  # one new cell: no verdict
+    script = ROOT / "results" / "learning_curves" / "summary.py"
+    res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    rows = {(r["learner"], r["group"], r["cells_of"]): r
+            for r in json.loads((tmp_path / "summary.json").read_text())["controller_split"]}
+    assert len(rows) == 8  # 2 learners x 2 groups x (exploratory, test), empty ones included
+    explored = rows["cql", "responsive", "exploratory"]
+    assert explored["cells"] == 2 and explored["with_predicted_sign"] == 0 and "verdict" not in explored
+    assert explored["difference_pct"] == pytest.approx(100 * 60 / 301, abs=0.01)  # 361 vs 301
+    test = rows["cql", "responsive", "test"]
+    assert test["cells"] == 3 and test["with_predicted_sign"] == 3 and test["verdict"] == "supported", test
+    assert test["difference_pct"] == pytest.approx(100 * np.mean([-40, -30, -35]) / 301, abs=0.01)
+    assert test["high_pct"] < 0
+    fixed = rows["cql", "fixed_time", "test"]
+    assert fixed["cells"] == 3 and fixed["with_predicted_sign"] == 0 and fixed["verdict"] == "contradicted", fixed
+    assert rows["bcq_tau0.1", "responsive", "test"]["verdict"] == "too few cells"
+    assert rows["bcq_tau0.1", "fixed_time", "test"] == {"learner": "bcq_tau0.1", "group": "fixed_time",
+                                                        "cells_of": "test", "cells": 0, "predicted_sign": 1,
+                                                        "with_predicted_sign": 0, "verdict": "too few cells"}
+    md = (tmp_path / "summary.md").read_text()
+    assert "| CQL | state-responsive | 3 test | 3 of 3 | -11.6 [" in md and "| supported |" in md, md
+    assert "| CQL | state-responsive | 2 exploratory | 0 of 2 | +19.9 [" in md and "described only" in md, md

@@ -16,6 +16,12 @@ paired for a drift, each set's apart for a difference), each family Bonferroni-c
 far the average would move over other cells and seeds like these; the cells are one draw of each set. With a
 handful of cells a percentile bootstrap is too narrow (it cannot reach past the cells it has), so each row names
 its number of cells, and a (learner, set) on one cell only has no pooled row.
+
+Last, one test named before its cells were run (`controller_split`): GODA − SynthER at the budget split by the log's
+controller. On the sixteen cells committed when it was named (`EXPLORATORY`), CQL's budget mean on GODA was below its
+mean on SynthER on all 8 logs of state-responsive controllers with a GODA set, and above it on all 6 fixed-time logs.
+Those cells are described only; the cells added since are the test, CQL's rows the primary one (BCQ τ 0.1's rows
+test the same prediction, which its exploratory responsive cells do not show: 2 of 8).
 """
 
 from __future__ import annotations
@@ -132,6 +138,93 @@ def pooled_between(cells: list[dict], level: float = 0.95, n_boot: int = 10_000,
     return rows
 
 
+RESPONSIVE = ("max_pressure", "advanced_max_pressure", "advanced_colight")
+"""log controllers whose phase depends on the traffic; the fixed-time plan's does not"""
+
+EXPLORATORY = frozenset({
+    ("hangzhou_1", "advanced_max_pressure", 0.0), ("hangzhou_1", "advanced_max_pressure", 0.1),
+    ("hangzhou_1", "fixed_time", 0.0), ("hangzhou_1", "fixed_time", 0.1), ("hangzhou_1", "max_pressure", 0.1),
+    ("hangzhou_2", "advanced_max_pressure", 0.1), ("hangzhou_2", "fixed_time", 0.1),
+    ("jinan_1", "advanced_max_pressure", 0.0), ("jinan_1", "advanced_max_pressure", 0.1),
+    ("jinan_1", "fixed_time", 0.0), ("jinan_1", "fixed_time", 0.1), ("jinan_1", "max_pressure", 0.1),
+    ("jinan_2", "advanced_max_pressure", 0.1), ("jinan_2", "fixed_time", 0.1),
+    ("jinan_3", "advanced_max_pressure", 0.1), ("jinan_3", "fixed_time", 0.1)})
+"""the cells (scenario, controller, ε) committed at 47c5188, where the controller split's pattern was seen"""
+
+SPLIT_LEARNERS = ("cql", "bcq_tau0.1")
+"""the learners the split tests: 2 learners × 2 controller groups, Bonferroni over these 4 rows, fixed in advance"""
+
+MIN_CONFIRM = 3
+"""a group's test needs this many new cells for a verdict; with 3 the percentile interval is about the span of the
+cells' values widened by their seeds' noise, so a verdict then says the cells agree in sign beyond that noise"""
+
+
+def split_group(controller: str) -> str:
+    return "responsive" if controller in RESPONSIVE else "fixed_time"
+
+
+PREDICTED = {"responsive": -1, "fixed_time": +1}
+"""the sign of GODA − SynthER at the budget the split predicts, per group"""
+
+
+def controller_split(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
+    """GODA − SynthER at the budget per learner in `SPLIT_LEARNERS`, controller group and kind of cell (the
+    exploratory ones or the new ones, the test): the cells, how many have the predicted sign, the mean over the
+    cells of 100 (GODA − SynthER) / SynthER with `report.hierarchical_draws`' interval (cells, then each set's
+    seeds; Bonferroni over the 4 test rows, also applied to the exploratory rows for a like width), and for the test
+    rows a verdict: "supported" where the interval excludes 0 on the predicted side, "contradicted" where on the
+    other, "not settled" where it holds 0, "too few cells" under `MIN_CONFIRM`."""
+    groups: dict[tuple[str, str, str], list] = {}
+    for c in cells:
+        if c["learner"] not in SPLIT_LEARNERS or not {"goda", "synther"} <= set(c["sets"]):
+            continue
+        budget = next(st for a, b, st, when in comparisons(c) if (a, b, when) == ("goda", "synther", "budget"))
+        kind = "exploratory" if (c["scenario"], c["controller"], c["epsilon"]) in EXPLORATORY else "test"
+        groups.setdefault((c["learner"], split_group(c["controller"]), kind), []).append(
+            (at(c["sets"]["goda"], budget), at(c["sets"]["synther"], budget)))
+    corrected = 1 - (1 - level) / (len(SPLIT_LEARNERS) * len(PREDICTED))
+    rng = np.random.default_rng(seed)
+    rows = []
+    for ln in SPLIT_LEARNERS:
+        for group, sign in PREDICTED.items():
+            for kind in ("exploratory", "test"):
+                pairs = groups.get((ln, group, kind), [])
+                rel = [100 * (x.mean() - y.mean()) / y.mean() for x, y in pairs]
+                row = {"learner": ln, "group": group, "cells_of": kind, "cells": len(pairs),
+                       "predicted_sign": sign, "with_predicted_sign": int(sum(np.sign(r) == sign for r in rel))}
+                if pairs:
+                    lo, hi = (np.quantile(hierarchical_draws(pairs, rng, n_boot),
+                                          [(1 - corrected) / 2, 1 - (1 - corrected) / 2])
+                              if len(pairs) >= MIN_CELLS else (float("nan"), float("nan")))
+                    row |= {"difference_pct": round(float(np.mean(rel)), 2), "low_pct": round(float(lo), 2),
+                            "high_pct": round(float(hi), 2)}
+                if kind == "test":
+                    row["verdict"] = ("too few cells" if len(pairs) < MIN_CONFIRM else
+                                      "supported" if sign * lo > 0 and sign * hi > 0 else
+                                      "contradicted" if sign * lo < 0 and sign * hi < 0 else "not settled")
+                rows.append(row)
+    return rows
+
+
+def _split_lines(rows: list[dict], level: float) -> list[str]:
+    lines = ["", f"Named in advance: GODA − SynthER at the budget, in % of SynthER, split by the log's controller "
+             f"(state-responsive: {', '.join(RESPONSIVE)}; predicted GODA lower there, SynthER lower on fixed-time "
+             f"logs). The exploratory cells are the {len(EXPLORATORY)} where the pattern was seen; the test cells are "
+             f"those added since. Hierarchical bootstrap {100 * level:g} % intervals (the cells, then each set's "
+             f"seeds), Bonferroni over the {len(SPLIT_LEARNERS) * len(PREDICTED)} test rows; a verdict needs "
+             f"{MIN_CONFIRM} test cells:", "",
+             "| learner | log controller | cells | with the predicted sign | GODA − SynthER, % [interval] | verdict |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        value = (f"{r['difference_pct']:+.1f} [{r['low_pct']:+.1f}, {r['high_pct']:+.1f}]"
+                 if "difference_pct" in r and not np.isnan(r["low_pct"]) else
+                 f"{r['difference_pct']:+.1f}" if "difference_pct" in r else "")
+        group = "state-responsive" if r["group"] == "responsive" else "fixed time"
+        lines.append(f"| {learner_label(r['learner'])} | {group} | {r['cells']} {r['cells_of']} | "
+                     f"{r['with_predicted_sign']} of {r['cells']} | {value} | {r.get('verdict', 'described only')} |")
+    return lines
+
+
 def _section(intro: str, header: list[str], rows: list[tuple[list, float, float, float]]) -> list[str]:
     """A table's lines: the intro, the header, and per row its cells then `value [low, high]`, † where the interval
     excludes 0."""
@@ -204,7 +297,10 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
                       [([learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}",
                          r["snapshot"], r["cells"]], r["difference_pct"], r["low_pct"], r["high_pct"])
                        for r in between])
-    return "\n".join(lines) + "\n", {"differences": rows, "pooled_drift": drift, "pooled_between": between}
+    split = controller_split(cells, level)
+    lines += _split_lines(split, level)
+    return "\n".join(lines) + "\n", {"differences": rows, "pooled_drift": drift, "pooled_between": between,
+                                      "controller_split": split}
 
 
 def main(argv=None) -> None:
