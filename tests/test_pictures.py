@@ -776,15 +776,23 @@ def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp
     # GODA: first 280-282, best at 2000, last 340-344
     assert "| GODA | 281.0 ± 1.0 (2000) | 281.0 ± 1.0 (2000) | 342.0 ± 2.0 (4000) |" in md, md
     assert "| Original | 351.0 ± 1.0 (2000) | 351.0 ± 1.0 (2000) | 362.0 ± 2.0 (4000) |" in md, md
-    # the drift last − first trained snapshot, paired over the seeds: 60, 61, 62 s, so +61 ± t(0.9917, 2) / sqrt(3)
-    assert "| GODA | 2000 → 4000 | +61.0 [+56.6, +65.4] † |" in md, md
-    assert "Bonferroni over the 3 sets (each at 98.33 %)" in md
+    # the drift last − first trained snapshot, paired over the seeds: 60, 61, 62 s, so +61 ± t(0.975, 2) / sqrt(3),
+    # t = 61 sqrt(3) (p ~ 1e-4), a test that survives Benjamini–Hochberg over the 3 sets; the log alone's +10, 11, 12
+    # (p = 0.005) too; SynthER's 0, 1, 2 s: +1 ± 2.5, p = 0.23, no mark
+    assert "| GODA | 2000 → 4000 | +61.0 [+58.5, +63.5] * ‡ | < 0.001 |" in md, md
+    assert "| SynthER | 2000 → 4000 | +1.0 [-1.5, +3.5] | 0.225 |" in md, md
+    assert "over the family's 3 tests (2 have p < 0.05, 2 survive)" in md, md
     rows = json.loads((tmp_path / "summary.json").read_text())["differences"]
     got = {(r["a"], r["b"], r["step"]): r["difference"] for r in rows}
     assert got == {("synther", "none", 2000): -60.0, ("synther", "none", 4000): -70.0,  # seeds paired away
                    ("goda", "synther", 2000): -10.0, ("goda", "synther", 4000): 50.0}
-    assert "Bonferroni over the 4 differences (each at 98.75 %)" in md
+    assert "over the family's 4 tests" in md
     assert all(r["low"] < r["difference"] < r["high"] for r in rows)
+    # each difference's 95 % Welch interval: GODA − SynthER at 4000, (342, 344, 346) vs (292, 294, 296): sd 2 a side
+    # over 3 seeds, half width t(0.975, 4) sqrt(8 / 3) = 4.53
+    budget = next(r for r in rows if (r["a"], r["step"]) == ("goda", 4000))
+    assert [budget["low"], budget["high"]] == pytest.approx([45.5, 54.5], abs=0.06), budget
+    assert budget["p"] < 0.001 and budget["survives_bh"]
 
 
 def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp_path):

@@ -4,10 +4,12 @@
 
 For each cell (scenario, log, ε) and learner, each training set's travel time at the first trained snapshot, at its
 best snapshot (lowest mean over the seeds) and at the last one (the evidence grid's budget). Then two families of
-differences, each Bonferroni-corrected over its own rows: each set's drift from the first trained snapshot to the
-last (a paired t interval over the training seeds: does the budget help or hurt?), and between sets at those two
-snapshots, SynthER − Original and every other augmented set − SynthER (Welch's interval over the training seeds).
-The intervals resample nothing else: one augmentation draw, one SUMO episode per snapshot.
+per-cell tests: each set's drift from the first trained snapshot to the last (a paired t test over the training
+seeds: does the budget help or hurt?), and between sets at those two snapshots, SynthER − Original and every other
+augmented set − SynthER (Welch's test over the training seeds). Each row has its 95 % interval and p-value, and a
+mark where its test survives Benjamini–Hochberg at a 5 % false discovery rate over its family, as the grid's report
+marks its per-cell tests (a Bonferroni interval over 100-odd rows with 3 seeds a side is hundreds of seconds wide and
+says nothing). The intervals resample nothing else: one augmentation draw, one SUMO episode per snapshot.
 
 Then the same two questions pooled over the cells, per learner, in % (each cell's relative value, averaged over the
 cells): a set's drift, and the differences between sets at the first trained snapshot and at the budget. Their
@@ -40,10 +42,13 @@ from tsc_goda.report import (  # noqa: E402
     _mean_sd,
     _resample,
     aug_order,
+    benjamini_hochberg,
     hierarchical_draws,
     learner_label,
+    t_cdf,
     t_quantile,
     welch_diff,
+    welch_p,
 )
 
 
@@ -87,6 +92,15 @@ def paired_drift(first: np.ndarray, last: np.ndarray, level: float) -> tuple[flo
         return float(d.mean()), float("nan"), float("nan")
     half = t_quantile(1 - (1 - level) / 2, len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))
     return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
+
+
+def paired_p(first: np.ndarray, last: np.ndarray) -> float:
+    """Two-sided p-value of the paired t test of last − first over the seeds (NaN where `paired_drift` has no
+    interval)."""
+    d = last - first
+    if len(d) < 2 or np.ptp(d) == 0:
+        return float("nan")
+    return 2 * (1 - t_cdf(abs(d.mean()) / (d.std(ddof=1) / np.sqrt(len(d))), len(d) - 1))
 
 
 def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
@@ -236,6 +250,24 @@ def _section(intro: str, header: list[str], rows: list[tuple[list, float, float,
     return lines
 
 
+def _cell_section(intro: str, header: list[str], rows: list[tuple[list, float, float, float, float]],
+                  level: float) -> tuple[list[str], np.ndarray]:
+    """A per-cell family's lines: per row its cells, `value [low, high]` and p; * where the interval excludes 0,
+    ‡ where the test survives Benjamini–Hochberg at 1 − `level` false discovery rate over the family's tests (rows
+    without a p-value are not tests). Also which rows survive."""
+    p = np.array([r[4] for r in rows], float)
+    keep = benjamini_hochberg(p, 1 - level)
+    lines = ["", f"{intro}; * where the interval excludes 0, ‡ where the test survives Benjamini–Hochberg at a "
+             f"{100 * (1 - level):g} % false discovery rate over the family's {int((~np.isnan(p)).sum())} tests "
+             f"({int((p < 1 - level).sum())} have p < {1 - level:g}, {int(keep.sum())} survive):", "",
+             "| " + " | ".join(header) + " | p |", "|" + "---|" * (len(header) + 1)]
+    for (cells, d, lo, hi, pv), bh in zip(rows, keep, strict=True):
+        mark = (" *" if lo > 0 or hi < 0 else "") + (" ‡" if bh else "")
+        lines.append("| " + " | ".join(map(str, cells)) + f" | {d:+.1f} [{lo:+.1f}, {hi:+.1f}]{mark} | "
+                     + ("" if np.isnan(pv) else "< 0.001" if pv < 0.001 else f"{pv:.3f}") + " |")
+    return lines, keep
+
+
 def cell_name(c: dict) -> str:
     return f"{c['scenario']} {c['controller']} ε {c['epsilon']:g}"
 
@@ -256,30 +288,31 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
             lines.append(f"| {cell_name(c)} | {learner_label(c['learner'])} | {AUG_LABELS.get(name, name)} | "
                          f"{_mean_sd(at(s, trained[0]))} ({trained[0]}) | {_mean_sd(at(s, best))} ({best}) | "
                          f"{_mean_sd(at(s, trained[-1]))} ({trained[-1]}) |")
-    drifts = [(c, name, s) for c in cells for name, s in c["sets"].items()]
-    drift_level = 1 - (1 - level) / max(len(drifts), 1)
     table = []
-    for c, name, s in drifts:
+    for c, name, s in [(cell, name, s) for cell in cells for name, s in cell["sets"].items()]:
         trained = [st for st in s["steps"] if st > 0]
-        d, lo, hi = paired_drift(at(s, trained[0]), at(s, trained[-1]), drift_level)
+        first, last = at(s, trained[0]), at(s, trained[-1])
         table.append(([cell_name(c), learner_label(c["learner"]), AUG_LABELS.get(name, name),
-                       f"{trained[0]} → {trained[-1]}"], d, lo, hi))
-    lines += _section(f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made it "
-                      f"slower), a paired t {100 * level:g} % interval over the training seeds, Bonferroni over the "
-                      f"{len(drifts)} sets (each at {100 * drift_level:.2f} %)",
-                      ["cell", "learner", "training data", "steps", "drift [interval]"], table)
-    pairs = [(c, a, b, st) for c in cells for a, b, st, _ in comparisons(c)]
-    corrected = 1 - (1 - level) / max(len(pairs), 1)
+                       f"{trained[0]} → {trained[-1]}"], *paired_drift(first, last, level), paired_p(first, last)))
+    lines += _cell_section(f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made "
+                           f"it slower), a paired t {100 * level:g} % interval and test over the training seeds",
+                           ["cell", "learner", "training data", "steps", "drift [interval]"], table, level)[0]
     rows = []
-    for c, a, b, st in pairs:
-        d, lo, hi = welch_diff([at(c["sets"][a], st)], [at(c["sets"][b], st)], level=corrected)
+    for c, a, b, st in [(cell, a, b, st) for cell in cells for a, b, st, _ in comparisons(cell)]:
+        x, y = [at(c["sets"][a], st)], [at(c["sets"][b], st)]
+        d, lo, hi = welch_diff(x, y, level=level)
+        pv = welch_p(x, y)
         rows.append({"cell": cell_name(c), "learner": c["learner"], "a": a, "b": b, "step": st,
-                     "difference": round(d, 1), "low": round(lo, 1), "high": round(hi, 1)})
-    lines += _section(f"Between sets (s; negative: the first set's policies are faster), Welch {100 * level:g} % "
-                      f"intervals over the training seeds, Bonferroni over the {len(rows)} differences (each at "
-                      f"{100 * corrected:.2f} %)", ["cell", "learner", "difference", "step", "a − b [interval]"],
-                      [([r["cell"], learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}",
-                         r["step"]], r["difference"], r["low"], r["high"]) for r in rows])
+                     "difference": round(d, 1), "low": round(lo, 1), "high": round(hi, 1),
+                     "p": None if np.isnan(pv) else round(pv, 4)})
+    between_lines, keep = _cell_section(
+        f"Between sets (s; negative: the first set's policies are faster), Welch {100 * level:g} % intervals and "
+        f"tests over the training seeds", ["cell", "learner", "difference", "step", "a − b [interval]"],
+        [([r["cell"], learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}", r["step"]],
+          r["difference"], r["low"], r["high"], float("nan") if r["p"] is None else r["p"]) for r in rows], level)
+    lines += between_lines
+    for r, bh in zip(rows, keep, strict=True):
+        r["survives_bh"] = bool(bh)
     drift = pooled_drift(cells, level)
     lines += _section(f"Pooled over the cells, per learner: the drift in % of the first trained snapshot, the mean "
                       f"over the cells with a hierarchical bootstrap {100 * level:g} % interval (the cells resampled, "
