@@ -761,8 +761,8 @@ def test_pictures_of_a_grid_cell_delay_maps_and_the_network_over_time(single_log
 
 def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp_path):
     """results/learning_curves/summary.py: per set the first, best and last snapshot, its drift from the first to
-    the last; SynthER − Original and GODA − SynthER at the first and last trained snapshot with Welch intervals;
-    Bonferroni over each family."""
+    the last (paired t); SynthER − Original and GODA − SynthER at the first and last trained snapshot (Welch); each
+    with its 95 % interval and p, marked where it survives Benjamini–Hochberg over its family."""
     def curve(base, slope):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s, and 2k at the last step
         ys = [[900.0 + k, base + k, base + slope + 2 * k] for k in range(3)]
         return {"steps": [0, 2000, 4000], "per_seed": ys}
@@ -778,7 +778,7 @@ def test_learning_curve_summary_compares_sets_at_the_first_and_last_snapshot(tmp
     assert "| Original | 351.0 ± 1.0 (2000) | 351.0 ± 1.0 (2000) | 362.0 ± 2.0 (4000) |" in md, md
     # the drift last − first trained snapshot, paired over the seeds: 60, 61, 62 s, so +61 ± t(0.975, 2) / sqrt(3),
     # t = 61 sqrt(3) (p ~ 1e-4), a test that survives Benjamini–Hochberg over the 3 sets; the log alone's +10, 11, 12
-    # (p = 0.005) too; SynthER's 0, 1, 2 s: +1 ± 2.5, p = 0.23, no mark
+    # (p = 0.003) too; SynthER's 0, 1, 2 s: +1 ± 2.5, t = sqrt(3), p = 1 - t / sqrt(2 + t^2) = 0.225 (df 2), no mark
     assert "| GODA | 2000 → 4000 | +61.0 [+58.5, +63.5] * ‡ | < 0.001 |" in md, md
     assert "| SynthER | 2000 → 4000 | +1.0 [-1.5, +3.5] | 0.225 |" in md, md
     assert "over the family's 3 tests (2 have p < 0.05, 2 survive)" in md, md
@@ -870,8 +870,9 @@ def test_learning_curve_summary_pools_the_cells_with_a_hierarchical_interval(tmp
 
 def test_learning_curve_summary_tests_the_controller_split_on_new_cells_only(tmp_path):
     """summary.py's split named in advance: GODA − SynthER at the budget by the log's controller, the cells it was
-    seen on (EXPLORATORY) described apart, a verdict from the cells added since, and none under MIN_CONFIRM."""
-    def curve(base):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s
+    seen on (EXPLORATORY) described apart, a verdict from the cells added since (a t interval over the cells,
+    Bonferroni over 4 rows), none under MIN_CONFIRM, logs of neither group left out."""
+    def curve(base):  # 3 seeds, steps 0, 2000, 4000; seed k adds k s: the budget's mean is base + 1
         return {"steps": [0, 2000, 4000], "per_seed": [[900.0 + k, base + 5 + k, base + k] for k in range(3)]}
 
     def write(scenario, controller, eps, learner, goda):
@@ -882,30 +883,69 @@ def test_learning_curve_summary_tests_the_controller_split_on_new_cells_only(tmp
     # exploratory (committed when the split was named): GODA far behind on responsive logs, against the prediction
     for scenario, controller in (("jinan_1", "max_pressure"), ("jinan_2", "advanced_max_pressure")):
         write(scenario, controller, 0.1, "cql", 360)
-    # new cells: responsive logs with GODA 30-40 s ahead (predicted), fixed-time logs with GODA ahead (not predicted)
+    # new cells: responsive logs with GODA 30-40 s ahead (predicted); fixed-plan logs with GODA ahead (not predicted),
+    # one of them hangzhou_1's eps 0 log, committed at 47c5188 without a GODA set, so a test cell
     for scenario, goda in (("jinan_3", 260), ("jinan_2", 270), ("hangzhou_2", 265)):
         write(scenario, "max_pressure", 0.1, "cql", goda)
+    for scenario, goda in (("hangzhou_1", 260), ("jinan_2", 270), ("jinan_3", 265)):
         write(scenario, "fixed_time", 0.0, "cql", goda)
-    write("jinan_3", "max_pressure", 0.1, "bcq_tau0.1", 260)  # one new cell: no verdict
+    for scenario, goda in (("jinan_3", 260), ("jinan_2", 340), ("hangzhou_2", 300)):  # -40, +40, 0 s: no verdict
+        write(scenario, "max_pressure", 0.1, "bcq_tau0.1", goda)
+    for scenario in ("jinan_3", "jinan_2"):  # two cells: an interval, no verdict
+        write(scenario, "webster", 0.1, "bcq_tau0.1", 280 if scenario == "jinan_3" else 290)
+    write("jinan_3", "random", 0.1, "cql", 100)  # neither group
     script = ROOT / "results" / "learning_curves" / "summary.py"
     res = subprocess.run([sys.executable, str(script), "--folder", tmp_path], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
-    rows = {(r["learner"], r["group"], r["cells_of"]): r
-            for r in json.loads((tmp_path / "summary.json").read_text())["controller_split"]}
+    text = (tmp_path / "summary.json").read_text()
+    assert "NaN" not in text
+    rows = {(r["learner"], r["group"], r["cells_of"]): r for r in json.loads(text)["controller_split"]}
     assert len(rows) == 8  # 2 learners x 2 groups x (exploratory, test), empty ones included
     explored = rows["cql", "responsive", "exploratory"]
     assert explored["cells"] == 2 and explored["with_predicted_sign"] == 0 and "verdict" not in explored
     assert explored["difference_pct"] == pytest.approx(100 * 60 / 301, abs=0.01)  # 361 vs 301
+    assert explored["low_pct"] is None  # the two cells alike: no spread, no interval
+    from tsc_goda.report import t_quantile
+
+    def t_bounds(values):  # the t interval over the cells at 1 - 0.05 / 4
+        v = np.array(values) / 301 * 100
+        half = t_quantile(1 - 0.05 / 8, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v))
+        return [round(v.mean() - half, 2), round(v.mean() + half, 2)]
     test = rows["cql", "responsive", "test"]
     assert test["cells"] == 3 and test["with_predicted_sign"] == 3 and test["verdict"] == "supported", test
     assert test["difference_pct"] == pytest.approx(100 * np.mean([-40, -30, -35]) / 301, abs=0.01)
-    assert test["high_pct"] < 0
-    fixed = rows["cql", "fixed_time", "test"]
+    assert [test["low_pct"], test["high_pct"]] == pytest.approx(t_bounds([-40, -30, -35]), abs=0.011)
+    fixed = rows["cql", "fixed", "test"]
     assert fixed["cells"] == 3 and fixed["with_predicted_sign"] == 0 and fixed["verdict"] == "contradicted", fixed
-    assert rows["bcq_tau0.1", "responsive", "test"]["verdict"] == "too few cells"
-    assert rows["bcq_tau0.1", "fixed_time", "test"] == {"learner": "bcq_tau0.1", "group": "fixed_time",
-                                                        "cells_of": "test", "cells": 0, "predicted_sign": 1,
-                                                        "with_predicted_sign": 0, "verdict": "too few cells"}
+    mixed = rows["bcq_tau0.1", "responsive", "test"]
+    assert mixed["cells"] == 3 and mixed["with_predicted_sign"] == 1 and mixed["verdict"] == "not settled", mixed
+    assert [mixed["low_pct"], mixed["high_pct"]] == pytest.approx(t_bounds([-40, 40, 0]), abs=0.011)
+    two = rows["bcq_tau0.1", "fixed", "test"]
+    assert two["cells"] == 2 and two["verdict"] == "too few cells" and two["low_pct"] < two["high_pct"], two
+    assert rows["bcq_tau0.1", "fixed", "exploratory"] == {"learner": "bcq_tau0.1", "group": "fixed",
+                                                          "cells_of": "exploratory", "cells": 0,
+                                                          "predicted_sign": 1, "with_predicted_sign": 0}
     md = (tmp_path / "summary.md").read_text()
     assert "| CQL | state-responsive | 3 test | 3 of 3 | -11.6 [" in md and "| supported |" in md, md
-    assert "| CQL | state-responsive | 2 exploratory | 0 of 2 | +19.9 [" in md and "described only" in md, md
+    assert "| CQL | state-responsive | 2 exploratory | 0 of 2 | +19.9 (no interval) | described only |" in md, md
+
+
+def test_learning_curve_summary_marks_benjamini_hochberg_not_bonferroni(tmp_path):
+    """summary.py's per-cell mark ‡ is Benjamini–Hochberg's step-up at 5 %: p = 0.01, 0.02, 0.03, 0.04 all survive
+    (Bonferroni would keep 0.01 alone, Holm none past it); * reads the unrounded bounds."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("learning_curves_summary",
+                                                  ROOT / "results" / "learning_curves" / "summary.py")
+    summary = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(summary)
+    rows = [([f"row {i}"], 1.0, 0.01, 2.0, p) for i, p in enumerate((0.04, 0.01, 0.03, 0.02))]
+    rows += [(["just above"], 1.0, -0.04, 2.0, 0.06), (["no spread"], 0.0, float("nan"), float("nan"), float("nan"))]
+    lines, keep = summary._cell_section("intro", ["what", "d"], rows, 0.95)
+    assert keep.tolist() == [True, True, True, True, False, False]
+    assert "over the family's 5 tests (4 have p < 0.05, 4 survive)" in lines[1]
+    assert "| row 0 | +1.0 [+0.0, +2.0] * ‡ | 0.040 |" in lines  # the bound 0.01 shows as +0.0, still excludes 0
+    assert "| just above | +1.0 [-0.0, +2.0] | 0.060 |" in lines
+    rows[0] = (["row 0"], 1.0, 0.01, 2.0, 0.051)  # 0.051 > 0.05: BH keeps 0.01, 0.02, 0.03 (0.03 <= 0.05 * 3 / 5)
+    assert summary._cell_section("intro", ["what", "d"], rows, 0.95)[1].tolist() == [False, True, True, True,
+                                                                                    False, False]

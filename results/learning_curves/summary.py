@@ -22,8 +22,8 @@ its number of cells, and a (learner, set) on one cell only has no pooled row.
 Last, one test named before its cells were run (`controller_split`): GODA − SynthER at the budget split by the log's
 controller. On the sixteen cells committed when it was named (`EXPLORATORY`), CQL's budget mean on GODA was below its
 mean on SynthER on all 8 logs of state-responsive controllers with a GODA set, and above it on all 6 fixed-time logs.
-Those cells are described only; the cells added since are the test, CQL's rows the primary one (BCQ τ 0.1's rows
-test the same prediction, which its exploratory responsive cells do not show: 2 of 8).
+Those cells are described only; the cells added since are the test. BCQ τ 0.1's rows test the same prediction,
+which its exploratory cells show on the fixed-time logs (6 of 6) but not on the responsive ones (2 of 8).
 """
 
 from __future__ import annotations
@@ -152,68 +152,83 @@ def pooled_between(cells: list[dict], level: float = 0.95, n_boot: int = 10_000,
     return rows
 
 
-RESPONSIVE = ("max_pressure", "advanced_max_pressure", "advanced_colight")
-"""log controllers whose phase depends on the traffic; the fixed-time plan's does not"""
+RESPONSIVE = ("max_pressure", "advanced_max_pressure", "efficient_max_pressure", "advanced_colight")
+"""log controllers whose phase depends on the traffic at run time"""
+
+FIXED = ("fixed_time", "webster")
+"""log controllers whose phase plan does not (Webster's plan is set from the demand beforehand); logs of any other
+controller (random) are in neither group"""
 
 EXPLORATORY = frozenset({
-    ("hangzhou_1", "advanced_max_pressure", 0.0), ("hangzhou_1", "advanced_max_pressure", 0.1),
-    ("hangzhou_1", "fixed_time", 0.0), ("hangzhou_1", "fixed_time", 0.1), ("hangzhou_1", "max_pressure", 0.1),
+    ("hangzhou_1", "advanced_max_pressure", 0.1), ("hangzhou_1", "fixed_time", 0.1),
+    ("hangzhou_1", "max_pressure", 0.1),
     ("hangzhou_2", "advanced_max_pressure", 0.1), ("hangzhou_2", "fixed_time", 0.1),
     ("jinan_1", "advanced_max_pressure", 0.0), ("jinan_1", "advanced_max_pressure", 0.1),
     ("jinan_1", "fixed_time", 0.0), ("jinan_1", "fixed_time", 0.1), ("jinan_1", "max_pressure", 0.1),
     ("jinan_2", "advanced_max_pressure", 0.1), ("jinan_2", "fixed_time", 0.1),
     ("jinan_3", "advanced_max_pressure", 0.1), ("jinan_3", "fixed_time", 0.1)})
-"""the cells (scenario, controller, ε) committed at 47c5188, where the controller split's pattern was seen"""
+"""the 14 cells (scenario, controller, ε) with a GODA and a SynthER set at 47c5188, where the split's pattern was seen
+(both learners ran on each); a GODA set added later to one of that commit's other cells is a test cell"""
 
 SPLIT_LEARNERS = ("cql", "bcq_tau0.1")
-"""the learners the split tests: 2 learners × 2 controller groups, Bonferroni over these 4 rows, fixed in advance"""
+"""the learners the split tests: 2 learners × 2 controller groups, Bonferroni over these 4 test rows"""
 
 MIN_CONFIRM = 3
-"""a group's test needs this many new cells for a verdict; with 3 the percentile interval is about the span of the
-cells' values widened by their seeds' noise, so a verdict then says the cells agree in sign beyond that noise"""
+"""a test row needs this many cells for a verdict (a t interval over the cells needs 2; with 3 its half width is
+t(0.99375, 2) = 8.9 times the cells' standard error)"""
 
-
-def split_group(controller: str) -> str:
-    return "responsive" if controller in RESPONSIVE else "fixed_time"
-
-
-PREDICTED = {"responsive": -1, "fixed_time": +1}
+PREDICTED = {"responsive": -1, "fixed": +1}
 """the sign of GODA − SynthER at the budget the split predicts, per group"""
 
 
-def controller_split(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
+def split_group(controller: str) -> str | None:
+    return "responsive" if controller in RESPONSIVE else "fixed" if controller in FIXED else None
+
+
+def cells_t_interval(values: list[float], level: float) -> tuple[float, float]:
+    """A t interval (n − 1 degrees of freedom) for the mean of the cells' values: the cells are the units, so each
+    cell's own seed noise is in their spread; NaN bounds under 2 cells or where the values do not vary."""
+    v = np.asarray(values, float)
+    if len(v) < 2 or np.ptp(v) == 0:
+        return float("nan"), float("nan")
+    half = t_quantile(1 - (1 - level) / 2, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v))
+    return float(v.mean() - half), float(v.mean() + half)
+
+
+def controller_split(cells: list[dict], level: float = 0.95) -> list[dict]:
     """GODA − SynthER at the budget per learner in `SPLIT_LEARNERS`, controller group and kind of cell (the
-    exploratory ones or the new ones, the test): the cells, how many have the predicted sign, the mean over the
-    cells of 100 (GODA − SynthER) / SynthER with `report.hierarchical_draws`' interval (cells, then each set's
-    seeds; Bonferroni over the 4 test rows, also applied to the exploratory rows for a like width), and for the test
-    rows a verdict: "supported" where the interval excludes 0 on the predicted side, "contradicted" where on the
-    other, "not settled" where it holds 0, "too few cells" under `MIN_CONFIRM`."""
-    groups: dict[tuple[str, str, str], list] = {}
+    exploratory ones or the ones added since, the test): the cells, how many have the predicted sign, the mean over
+    the cells of 100 (GODA − SynthER) / SynthER with `cells_t_interval` at Bonferroni's level over the 4 test rows
+    (the exploratory rows at the same level, for a like width), and for the test rows a verdict: "supported" where
+    the interval excludes 0 on the predicted side, "contradicted" where on the other, "not settled" where it holds
+    0, "too few cells" under `MIN_CONFIRM`. A cell whose GODA and SynthER sets share no budget snapshot is left
+    out."""
+    groups: dict[tuple[str, str, str], list[float]] = {}
     for c in cells:
-        if c["learner"] not in SPLIT_LEARNERS or not {"goda", "synther"} <= set(c["sets"]):
+        group = split_group(c["controller"])
+        if c["learner"] not in SPLIT_LEARNERS or group is None or not {"goda", "synther"} <= set(c["sets"]):
             continue
-        budget = next(st for a, b, st, when in comparisons(c) if (a, b, when) == ("goda", "synther", "budget"))
+        budget = next((st for a, b, st, when in comparisons(c) if (a, b, when) == ("goda", "synther", "budget")), None)
+        if budget is None:
+            continue
+        x, y = at(c["sets"]["goda"], budget), at(c["sets"]["synther"], budget)
         kind = "exploratory" if (c["scenario"], c["controller"], c["epsilon"]) in EXPLORATORY else "test"
-        groups.setdefault((c["learner"], split_group(c["controller"]), kind), []).append(
-            (at(c["sets"]["goda"], budget), at(c["sets"]["synther"], budget)))
+        groups.setdefault((c["learner"], group, kind), []).append(100 * (x.mean() - y.mean()) / y.mean())
     corrected = 1 - (1 - level) / (len(SPLIT_LEARNERS) * len(PREDICTED))
-    rng = np.random.default_rng(seed)
     rows = []
     for ln in SPLIT_LEARNERS:
         for group, sign in PREDICTED.items():
             for kind in ("exploratory", "test"):
-                pairs = groups.get((ln, group, kind), [])
-                rel = [100 * (x.mean() - y.mean()) / y.mean() for x, y in pairs]
-                row = {"learner": ln, "group": group, "cells_of": kind, "cells": len(pairs),
+                rel = groups.get((ln, group, kind), [])
+                row = {"learner": ln, "group": group, "cells_of": kind, "cells": len(rel),
                        "predicted_sign": sign, "with_predicted_sign": int(sum(np.sign(r) == sign for r in rel))}
-                if pairs:
-                    lo, hi = (np.quantile(hierarchical_draws(pairs, rng, n_boot),
-                                          [(1 - corrected) / 2, 1 - (1 - corrected) / 2])
-                              if len(pairs) >= MIN_CELLS else (float("nan"), float("nan")))
-                    row |= {"difference_pct": round(float(np.mean(rel)), 2), "low_pct": round(float(lo), 2),
-                            "high_pct": round(float(hi), 2)}
+                lo, hi = cells_t_interval(rel, corrected)
+                if rel:
+                    row |= {"difference_pct": round(float(np.mean(rel)), 2),
+                            "low_pct": None if np.isnan(lo) else round(lo, 2),
+                            "high_pct": None if np.isnan(hi) else round(hi, 2)}
                 if kind == "test":
-                    row["verdict"] = ("too few cells" if len(pairs) < MIN_CONFIRM else
+                    row["verdict"] = ("too few cells" if len(rel) < MIN_CONFIRM else
                                       "supported" if sign * lo > 0 and sign * hi > 0 else
                                       "contradicted" if sign * lo < 0 and sign * hi < 0 else "not settled")
                 rows.append(row)
@@ -221,19 +236,26 @@ def controller_split(cells: list[dict], level: float = 0.95, n_boot: int = 10_00
 
 
 def _split_lines(rows: list[dict], level: float) -> list[str]:
-    lines = ["", f"Named in advance: GODA − SynthER at the budget, in % of SynthER, split by the log's controller "
-             f"(state-responsive: {', '.join(RESPONSIVE)}; predicted GODA lower there, SynthER lower on fixed-time "
-             f"logs). The exploratory cells are the {len(EXPLORATORY)} where the pattern was seen; the test cells are "
-             f"those added since. Hierarchical bootstrap {100 * level:g} % intervals (the cells, then each set's "
-             f"seeds), Bonferroni over the {len(SPLIT_LEARNERS) * len(PREDICTED)} test rows; a verdict needs "
-             f"{MIN_CONFIRM} test cells:", "",
+    k = len(SPLIT_LEARNERS) * len(PREDICTED)
+    lines = ["", f"Named in advance (at 6c5060e, before any test cell ran): GODA − SynthER at the budget, in % of "
+             f"SynthER, split by the log's controller. Predicted: below 0 (GODA's policies faster) on the logs of "
+             f"state-responsive controllers ({', '.join(RESPONSIVE)}), above 0 on fixed-plan logs "
+             f"({', '.join(FIXED)}). The exploratory cells are the {len(EXPLORATORY)} with GODA where the pattern "
+             f"was seen, described only; the test cells are those added since. Each interval is a t interval over "
+             f"the cells' values (n − 1 degrees of freedom) at {100 * (1 - (1 - level) / k):.2f} %, Bonferroni over "
+             f"the {k} test rows, the exploratory rows at the same level. A test row's verdict, from {MIN_CONFIRM} "
+             f"cells on: supported (the interval excludes 0 on the predicted side), contradicted (on the other), "
+             f"not settled (it holds 0):", "",
              "| learner | log controller | cells | with the predicted sign | GODA − SynthER, % [interval] | verdict |",
              "|---|---|---|---|---|---|"]
     for r in rows:
-        value = (f"{r['difference_pct']:+.1f} [{r['low_pct']:+.1f}, {r['high_pct']:+.1f}]"
-                 if "difference_pct" in r and not np.isnan(r["low_pct"]) else
-                 f"{r['difference_pct']:+.1f}" if "difference_pct" in r else "")
-        group = "state-responsive" if r["group"] == "responsive" else "fixed time"
+        if r["cells"] == 0:
+            value = "no cell yet"
+        elif r["low_pct"] is None:
+            value = f"{r['difference_pct']:+.1f} (no interval)"
+        else:
+            value = f"{r['difference_pct']:+.1f} [{r['low_pct']:+.1f}, {r['high_pct']:+.1f}]"
+        group = "state-responsive" if r["group"] == "responsive" else "fixed plan"
         lines.append(f"| {learner_label(r['learner'])} | {group} | {r['cells']} {r['cells_of']} | "
                      f"{r['with_predicted_sign']} of {r['cells']} | {value} | {r.get('verdict', 'described only')} |")
     return lines
@@ -252,13 +274,15 @@ def _section(intro: str, header: list[str], rows: list[tuple[list, float, float,
 
 def _cell_section(intro: str, header: list[str], rows: list[tuple[list, float, float, float, float]],
                   level: float) -> tuple[list[str], np.ndarray]:
-    """A per-cell family's lines: per row its cells, `value [low, high]` and p; * where the interval excludes 0,
-    ‡ where the test survives Benjamini–Hochberg at 1 − `level` false discovery rate over the family's tests (rows
-    without a p-value are not tests). Also which rows survive."""
+    """A per-cell family's lines: per row its cells, `value [low, high]` and p; * where the (uncorrected) interval
+    excludes 0, ‡ where the test survives Benjamini–Hochberg at 1 − `level` false discovery rate over the family's
+    tests (rows without a p-value are not tests). Also which rows survive. The rows' values unrounded: the marks are
+    read from them, the table rounds."""
     p = np.array([r[4] for r in rows], float)
     keep = benjamini_hochberg(p, 1 - level)
-    lines = ["", f"{intro}; * where the interval excludes 0, ‡ where the test survives Benjamini–Hochberg at a "
-             f"{100 * (1 - level):g} % false discovery rate over the family's {int((~np.isnan(p)).sum())} tests "
+    n = int((~np.isnan(p)).sum())
+    lines = ["", f"{intro}; * where the interval (uncorrected) excludes 0, ‡ where the test survives "
+             f"Benjamini–Hochberg at a {100 * (1 - level):g} % false discovery rate over the family's {n} tests "
              f"({int((p < 1 - level).sum())} have p < {1 - level:g}, {int(keep.sum())} survive):", "",
              "| " + " | ".join(header) + " | p |", "|" + "---|" * (len(header) + 1)]
     for (cells, d, lo, hi, pv), bh in zip(rows, keep, strict=True):
@@ -273,8 +297,9 @@ def cell_name(c: dict) -> str:
 
 
 def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
-    """The markdown and its numbers: the per-cell differences' rows (cell, learner, a, b, step, difference,
-    interval) and the pooled drifts and differences."""
+    """The markdown and its numbers: the per-cell differences' rows (cell, learner, a, b, step, difference, its 95 %
+    interval, p and whether it survives Benjamini–Hochberg), the pooled drifts and differences, and the controller
+    split's rows."""
     lines = ["# Travel-time learning curves: what they say", "",
              "Average travel time (s), mean ± std over the training seeds; each snapshot on one SUMO episode "
              "(the values files name the seed). Written by `summary.py` from the `travel_time_curves_*.json` here.", "",
@@ -297,11 +322,12 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
     lines += _cell_section(f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made "
                            f"it slower), a paired t {100 * level:g} % interval and test over the training seeds",
                            ["cell", "learner", "training data", "steps", "drift [interval]"], table, level)[0]
-    rows = []
+    rows, exact = [], []
     for c, a, b, st in [(cell, a, b, st) for cell in cells for a, b, st, _ in comparisons(cell)]:
         x, y = [at(c["sets"][a], st)], [at(c["sets"][b], st)]
         d, lo, hi = welch_diff(x, y, level=level)
         pv = welch_p(x, y)
+        exact.append((d, lo, hi, pv))
         rows.append({"cell": cell_name(c), "learner": c["learner"], "a": a, "b": b, "step": st,
                      "difference": round(d, 1), "low": round(lo, 1), "high": round(hi, 1),
                      "p": None if np.isnan(pv) else round(pv, 4)})
@@ -309,7 +335,7 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
         f"Between sets (s; negative: the first set's policies are faster), Welch {100 * level:g} % intervals and "
         f"tests over the training seeds", ["cell", "learner", "difference", "step", "a − b [interval]"],
         [([r["cell"], learner_label(r["learner"]), f"{AUG_LABELS[r['a']]} − {AUG_LABELS[r['b']]}", r["step"]],
-          r["difference"], r["low"], r["high"], float("nan") if r["p"] is None else r["p"]) for r in rows], level)
+          *e) for r, e in zip(rows, exact, strict=True)], level)
     lines += between_lines
     for r, bh in zip(rows, keep, strict=True):
         r["survives_bh"] = bool(bh)
