@@ -237,7 +237,8 @@ def controller_split(cells: list[dict], level: float = 0.95) -> list[dict]:
 
 def _split_lines(rows: list[dict], level: float) -> list[str]:
     k = len(SPLIT_LEARNERS) * len(PREDICTED)
-    lines = ["", f"Named in advance (at 6c5060e, before any test cell ran): GODA − SynthER at the budget, in % of "
+    lines = ["", f"Named in advance (at 6c5060e, its test made a t interval over the cells at d16cfe3, both before any "
+             f"test cell's GODA − SynthER was known): GODA − SynthER at the budget, in % of "
              f"SynthER, split by the log's controller. Predicted: below 0 (GODA's policies faster) on the logs of "
              f"state-responsive controllers ({', '.join(RESPONSIVE)}), above 0 on fixed-plan logs "
              f"({', '.join(FIXED)}). The exploratory cells are the {len(EXPLORATORY)} with GODA where the pattern "
