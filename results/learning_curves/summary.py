@@ -84,23 +84,17 @@ MIN_CELLS = 2
 interval (its per-cell rows say what it shows)"""
 
 
-def paired_drift(first: np.ndarray, last: np.ndarray, level: float) -> tuple[float, float, float]:
-    """last − first over the same seeds' runs: the mean and a t interval on the per-seed differences (NaN bounds where
-    they do not vary: no spread measured, no interval, as `welch_diff`)."""
-    d = last - first
-    if len(d) < 2 or np.ptp(d) == 0:
-        return float(d.mean()), float("nan"), float("nan")
-    half = t_quantile(1 - (1 - level) / 2, len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))
-    return float(d.mean()), float(d.mean() - half), float(d.mean() + half)
-
-
-def paired_p(first: np.ndarray, last: np.ndarray) -> float:
-    """Two-sided p-value of the paired t test of last − first over the seeds (NaN where `paired_drift` has no
-    interval)."""
-    d = last - first
-    if len(d) < 2 or np.ptp(d) == 0:
-        return float("nan")
-    return 2 * (1 - t_cdf(abs(d.mean()) / (d.std(ddof=1) / np.sqrt(len(d))), len(d) - 1))
+def one_sample_t(values, level: float) -> tuple[float, float, float, float]:
+    """(mean, t interval at `level`, two-sided p of the mean against 0) of `values` with n − 1 degrees of freedom:
+    a set's per-seed drifts (a paired test) or the split's per-cell differences (the cells the units). NaN bounds
+    and p under 2 values or where they do not vary: no spread measured, no interval, as `welch_diff`."""
+    v = np.asarray(values, float)
+    if len(v) < 2 or np.ptp(v) == 0:
+        return float(v.mean()) if len(v) else float("nan"), float("nan"), float("nan"), float("nan")
+    se = v.std(ddof=1) / np.sqrt(len(v))
+    half = t_quantile(1 - (1 - level) / 2, len(v) - 1) * se
+    p = 2 * (1 - t_cdf(abs(v.mean()) / se, len(v) - 1))
+    return float(v.mean()), float(v.mean() - half), float(v.mean() + half), float(p)
 
 
 def pooled_drift(cells: list[dict], level: float = 0.95, n_boot: int = 10_000, seed: int = 0) -> list[dict]:
@@ -185,24 +179,14 @@ def split_group(controller: str) -> str | None:
     return "responsive" if controller in RESPONSIVE else "fixed" if controller in FIXED else None
 
 
-def cells_t_interval(values: list[float], level: float) -> tuple[float, float]:
-    """A t interval (n − 1 degrees of freedom) for the mean of the cells' values: the cells are the units, so each
-    cell's own seed noise is in their spread; NaN bounds under 2 cells or where the values do not vary."""
-    v = np.asarray(values, float)
-    if len(v) < 2 or np.ptp(v) == 0:
-        return float("nan"), float("nan")
-    half = t_quantile(1 - (1 - level) / 2, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v))
-    return float(v.mean() - half), float(v.mean() + half)
-
-
 def controller_split(cells: list[dict], level: float = 0.95) -> list[dict]:
     """GODA − SynthER at the budget per learner in `SPLIT_LEARNERS`, controller group and kind of cell (the
     exploratory ones or the ones added since, the test): the cells, how many have the predicted sign, the mean over
-    the cells of 100 (GODA − SynthER) / SynthER with `cells_t_interval` at Bonferroni's level over the 4 test rows
-    (the exploratory rows at the same level, for a like width), and for the test rows a verdict: "supported" where
-    the interval excludes 0 on the predicted side, "contradicted" where on the other, "not settled" where it holds
-    0, "too few cells" under `MIN_CONFIRM`. A cell whose GODA and SynthER sets share no budget snapshot is left
-    out."""
+    the cells of 100 (GODA − SynthER) / SynthER with `one_sample_t`'s interval at Bonferroni's level over the 4
+    test rows (the exploratory rows at the same level, for a like width), and for the test rows a verdict:
+    "supported" where the interval excludes 0 on the predicted side, "contradicted" where on the other, "not
+    settled" where it holds 0, "too few cells" under `MIN_CONFIRM`. A cell whose GODA and SynthER sets share no
+    budget snapshot is left out."""
     groups: dict[tuple[str, str, str], list[float]] = {}
     for c in cells:
         group = split_group(c["controller"])
@@ -222,7 +206,7 @@ def controller_split(cells: list[dict], level: float = 0.95) -> list[dict]:
                 rel = groups.get((ln, group, kind), [])
                 row = {"learner": ln, "group": group, "cells_of": kind, "cells": len(rel),
                        "predicted_sign": sign, "with_predicted_sign": int(sum(np.sign(r) == sign for r in rel))}
-                lo, hi = cells_t_interval(rel, corrected)
+                _, lo, hi, _ = one_sample_t(rel, corrected)
                 if rel:
                     row |= {"difference_pct": round(float(np.mean(rel)), 2),
                             "low_pct": None if np.isnan(lo) else round(lo, 2),
@@ -317,9 +301,8 @@ def summary(cells: list[dict], level: float = 0.95) -> tuple[str, dict]:
     table = []
     for c, name, s in [(cell, name, s) for cell in cells for name, s in cell["sets"].items()]:
         trained = [st for st in s["steps"] if st > 0]
-        first, last = at(s, trained[0]), at(s, trained[-1])
         table.append(([cell_name(c), learner_label(c["learner"]), AUG_LABELS.get(name, name),
-                       f"{trained[0]} → {trained[-1]}"], *paired_drift(first, last, level), paired_p(first, last)))
+                       f"{trained[0]} → {trained[-1]}"], *one_sample_t(at(s, trained[-1]) - at(s, trained[0]), level)))
     lines += _cell_section(f"Drift: the last snapshot − the first trained one, per set (s; positive: training on made "
                            f"it slower), a paired t {100 * level:g} % interval and test over the training seeds",
                            ["cell", "learner", "training data", "steps", "drift [interval]"], table, level)[0]
