@@ -1,6 +1,9 @@
 """The studies' figure scripts: each draws its PNG from the committed files of its folder alone (nothing simulated),
-and results/goda_samples/quality_table.py writes the committed table.md, which the README's Result section shows."""
+results/goda_samples/quality_table.py writes the committed table.md, which the README's Result section shows, and
+results/learning_curves/summary.py writes the committed summary.md and summary.json from the committed values files,
+each of whose cells and training sets provenance.json names."""
 
+import json
 import struct
 import subprocess
 import sys
@@ -45,3 +48,22 @@ def test_goda_samples_table_is_the_committed_one_and_the_readmes(tmp_path):
     assert written == committed.read_text(), "results/goda_samples/table.md is not what quality_table.py writes"
     result = (ROOT / "results" / "goda_samples" / "README.md").read_text().split("## Result")[1].split("## Reading")[0]
     assert written.strip() in result, "the README's Result table is not the committed table.md"
+
+
+def test_learning_curves_summary_is_the_committed_one_and_every_cell_has_provenance(tmp_path):
+    folder = ROOT / "results" / "learning_curves"
+    res = subprocess.run([sys.executable, str(folder / "summary.py"), "--out", str(tmp_path / "summary.md")],
+                         cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, f"summary.py failed:\n{res.stdout[-2000:]}\n{res.stderr[-3000:]}"
+    for name in ("summary.md", "summary.json"):
+        assert (tmp_path / name).read_text() == (folder / name).read_text(), \
+            f"results/learning_curves/{name} is not what summary.py writes from the committed values files"
+    cells = json.loads((folder / "provenance.json").read_text())["cells"]
+    values = sorted(folder.glob("travel_time_curves_*.json"))
+    assert len(values) >= 2 * len(cells) - 1
+    for path in values:
+        v = json.loads(path.read_text())
+        cell = cells.get(f"{v['scenario']} {v['controller']} eps {v['epsilon']:g}")
+        assert cell is not None and "sha256" in cell["log"], f"provenance.json has no cell for {path.name}"
+        named = {"datalight"} if v["learner"] == "datalight" else {s for s in v["sets"] if s != "none"}
+        assert named <= set(cell), f"provenance.json's cell of {path.name} lacks {sorted(named - set(cell))}"
